@@ -1,0 +1,1 @@
+"""The ``currigen`` command line: one module per command group."""
