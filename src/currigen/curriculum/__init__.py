@@ -1,0 +1,72 @@
+"""The domain-agnostic curriculum loop (SPEC §1).
+
+A teacher proposes cases one at a time; after each stage an optimizer reports how its best
+policy does on the accumulated bag, and the teacher answers with the next case. This package
+holds the protocols that a domain, its optimizer and a teacher implement, the stage loop, the
+run directory (transcript, stage folders, summary) and resume. It imports nothing from any
+domain: navigation plugs in through :class:`DomainPlugin`.
+"""
+
+from currigen.curriculum._protocols import (
+    Assessment,
+    Assessor,
+    CaseError,
+    CaseProbe,
+    CaseProblem,
+    CaseProposal,
+    CaseRejection,
+    CaseSource,
+    Domain,
+    DomainDescription,
+    DomainPlugin,
+    Feedback,
+    Optimizer,
+    ProbeResult,
+    Progression,
+    QualityScale,
+    StageFeedback,
+    StageOutcome,
+    Teacher,
+    TeacherContext,
+    TeacherError,
+    TeacherFactory,
+    TeacherHistory,
+    TeacherOptions,
+    TranscriptEntry,
+    TranscriptLog,
+    Usage,
+)
+from currigen.curriculum._seeding import stage_seed, teacher_rng, teacher_seed
+
+__all__ = [
+    "Assessment",
+    "Assessor",
+    "CaseError",
+    "CaseProbe",
+    "CaseProblem",
+    "CaseProposal",
+    "CaseRejection",
+    "CaseSource",
+    "Domain",
+    "DomainDescription",
+    "DomainPlugin",
+    "Feedback",
+    "Optimizer",
+    "ProbeResult",
+    "Progression",
+    "QualityScale",
+    "StageFeedback",
+    "StageOutcome",
+    "Teacher",
+    "TeacherContext",
+    "TeacherError",
+    "TeacherFactory",
+    "TeacherHistory",
+    "TeacherOptions",
+    "TranscriptEntry",
+    "TranscriptLog",
+    "Usage",
+    "stage_seed",
+    "teacher_rng",
+    "teacher_seed",
+]

@@ -1,0 +1,36 @@
+"""Seeds derived from the run seed and a position, never from call history.
+
+Every random choice of a run comes from ``SeedSequence(seed, spawn_key=(stream, stage))``, so
+the stage-k optimizer seed (or the teacher's stage-k generator) is the same whether the run
+went straight through or was resumed at stage k.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+_OPTIMIZER, _TEACHER, _FALLBACK = 0, 1, 2
+
+
+def _derive(seed: int, stream: int, stage: int) -> np.random.SeedSequence:
+    return np.random.SeedSequence(int(seed), spawn_key=(stream, int(stage)))
+
+
+def stage_seed(seed: int, stage: int) -> int:
+    """The optimizer seed of stage ``stage`` (1-based), a 63-bit int."""
+    return int(_derive(seed, _OPTIMIZER, stage).generate_state(1, np.uint64)[0] >> np.uint64(1))
+
+
+def teacher_seed(seed: int) -> int:
+    """The seed a teacher factory receives."""
+    return int(_derive(seed, _TEACHER, 0).generate_state(1, np.uint64)[0] >> np.uint64(1))
+
+
+def teacher_rng(seed: int, stage: int) -> np.random.Generator:
+    """A teacher's generator for the proposal of stage ``stage``."""
+    return np.random.default_rng(_derive(seed, _TEACHER, stage))
+
+
+def fallback_rng(seed: int, stage: int) -> np.random.Generator:
+    """The generator for a fallback case drawn by the loop at stage ``stage``."""
+    return np.random.default_rng(_derive(seed, _FALLBACK, stage))
