@@ -1,0 +1,72 @@
+"""Chat providers over the official SDKs, with our own retries, usage and cost.
+
+The curriculum teacher talks to a language model through one small interface::
+
+    from currigen.llm import Message, ProviderSettings, make_provider
+
+    settings = ProviderSettings(provider="anthropic", model="claude-sonnet-4-5",
+                                thinking_budget=4000, max_tokens=8000)
+    provider = make_provider(settings)          # reads ANTHROPIC_API_KEY now
+    reply = provider.complete("You design curricula.", [Message("user", "First case?")])
+    reply.text, reply.usage.cost(settings.effective_prices)
+
+- :class:`ProviderSettings` is a validated pydantic model that never holds the key; only the
+  *name* of its environment variable (``api_key_env``).
+- :class:`AnthropicProvider` and :class:`OpenAIProvider` (any OpenAI-compatible ``base_url``,
+  e.g. Ollama) implement :class:`ChatProvider`; :data:`PROVIDERS` maps names to classes.
+- Retries (429, 5xx, timeouts, connection errors) use capped exponential backoff with jitter
+  from an explicit generator and honour ``Retry-After``; 401/403 fail at once with
+  :class:`AuthenticationFailed`.
+- The SDKs are optional (``pip install "currigen[llm]"``) and imported only when a provider is
+  built, so ``import currigen.llm`` works without them.
+"""
+
+from currigen.llm._anthropic import AnthropicProvider
+from currigen.llm._base import BaseProvider, ChatProvider
+from currigen.llm._errors import (
+    AuthenticationFailed,
+    InvalidResponse,
+    LLMError,
+    LLMUnavailable,
+    MissingAPIKey,
+    MissingSDK,
+    RequestRejected,
+    ResponseTooLarge,
+)
+from currigen.llm._keys import resolve_api_key
+from currigen.llm._messages import Completion, ImagePart, Message
+from currigen.llm._openai import OpenAIProvider
+from currigen.llm._registry import PROVIDERS, make_provider
+from currigen.llm._retry import RetryPolicy, backoff_delay, retry_after
+from currigen.llm._settings import DEFAULT_KEY_ENV, ProviderSettings
+from currigen.llm._usage import PRICES, Prices, Usage, price_for
+
+__all__ = [
+    "DEFAULT_KEY_ENV",
+    "PRICES",
+    "PROVIDERS",
+    "AnthropicProvider",
+    "AuthenticationFailed",
+    "BaseProvider",
+    "ChatProvider",
+    "Completion",
+    "ImagePart",
+    "InvalidResponse",
+    "LLMError",
+    "LLMUnavailable",
+    "Message",
+    "MissingAPIKey",
+    "MissingSDK",
+    "OpenAIProvider",
+    "Prices",
+    "ProviderSettings",
+    "RequestRejected",
+    "ResponseTooLarge",
+    "RetryPolicy",
+    "Usage",
+    "backoff_delay",
+    "make_provider",
+    "price_for",
+    "resolve_api_key",
+    "retry_after",
+]

@@ -1,0 +1,94 @@
+"""Anthropic messages API through the official ``anthropic`` SDK.
+
+Images go as base64 PNG ``image`` blocks before the text of their user turn (Anthropic's advice
+for vision prompts). With ``thinking_budget`` set, extended thinking is enabled and the thinking
+text is returned apart from the answer. Earlier assistant turns are resent as plain text; the
+API does not need old thinking blocks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from contextlib import AbstractContextManager
+from types import ModuleType
+from typing import Any
+
+from currigen.llm._base import BaseProvider, ParsedReply, count, require
+from currigen.llm._errors import InvalidResponse
+from currigen.llm._messages import Message
+from currigen.llm._usage import Usage
+
+__all__ = ["AnthropicProvider"]
+
+
+class AnthropicProvider(BaseProvider):
+    """Claude models (``provider="anthropic"``). See :class:`BaseProvider` for arguments."""
+
+    name = "anthropic"
+    supports_images = True
+    sdk_module = "anthropic"
+
+    def _make_client(self, sdk: ModuleType, api_key: str) -> Any:
+        s = self.settings
+        return sdk.Anthropic(
+            api_key=api_key, base_url=s.base_url, timeout=s.timeout_s, max_retries=0
+        )
+
+    def _request_kwargs(self, system: str, messages: Sequence[Message]) -> dict[str, Any]:
+        s = self.settings
+        kwargs: dict[str, Any] = {
+            "model": s.model,
+            "max_tokens": s.max_tokens,
+            "messages": [_turn(m) for m in messages],
+        }
+        if system:
+            kwargs["system"] = system
+        if s.thinking_budget is not None:
+            kwargs["thinking"] = {"type": "enabled", "budget_tokens": s.thinking_budget}
+        if s.temperature is not None:
+            # Recent SDK releases dropped the keyword, but the API still takes the field.
+            kwargs["extra_body"] = {"temperature": s.temperature}
+        return kwargs
+
+    def _open(self, kwargs: dict[str, Any]) -> AbstractContextManager[Any]:
+        return self._client.messages.with_streaming_response.create(**kwargs)
+
+    def _parse(self, data: Any) -> ParsedReply:
+        blocks = require(data, "content")
+        if not isinstance(blocks, list):
+            raise InvalidResponse("Anthropic response 'content' is not a list of blocks.")
+        texts = [
+            b.get("text", "") for b in blocks if isinstance(b, dict) and b.get("type") == "text"
+        ]
+        thoughts = [
+            b.get("thinking", "")
+            for b in blocks
+            if isinstance(b, dict) and b.get("type") == "thinking"
+        ]
+        usage = data.get("usage") or {}
+        return ParsedReply(
+            text="".join(texts),
+            usage=Usage(
+                input_tokens=count(usage, "input_tokens"),
+                output_tokens=count(usage, "output_tokens"),
+                cache_read_tokens=count(usage, "cache_read_input_tokens"),
+                cache_write_tokens=count(usage, "cache_creation_input_tokens"),
+            ),
+            model=data.get("model"),
+            thinking="\n\n".join(thoughts) if thoughts else None,
+            finish_reason=data.get("stop_reason"),
+        )
+
+
+def _turn(message: Message) -> dict[str, Any]:
+    if not message.images:
+        return {"role": message.role, "content": message.text}
+    content: list[dict[str, Any]] = [
+        {
+            "type": "image",
+            "source": {"type": "base64", "media_type": "image/png", "data": image.base64},
+        }
+        for image in message.images
+    ]
+    content.append({"type": "text", "text": message.text})
+    return {"role": message.role, "content": content}
