@@ -1,0 +1,162 @@
+"""Arena files: one arena per line, ``name grid`` or just ``grid``.
+
+Format::
+
+    # whole-line comment
+    barrier  eeeeeeeeeeeeeee|...|eeeeeeesseeeeee   # trailing comment
+    eeeeeeeeeeeeeee|...                              # unnamed: gets an automatic name
+
+A line whose first word contains ``|`` is a grid without a name. Otherwise the first word is the
+name and the rest of the line is the grid. ``#`` starts a comment anywhere on a line (it is never
+a grid character). Unnamed arenas are called ``<stem>_<k>``, where ``<stem>`` is the file's stem
+(``arena`` for text without a file) and ``k`` the 1-based position of the arena in the file, two
+digits wide (``expert_03``).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from currigen.arena._arena import Arena, parse_grid
+from currigen.arena._grid import SEPARATOR, ArenaError, GridProblem
+
+
+@dataclass(frozen=True)
+class LineError:
+    """A bad line of an arena file.
+
+    Attributes:
+        line: 1-based line number.
+        message: What is wrong with the line as a whole.
+        problems: The grid problems, when the line held a grid that failed validation.
+    """
+
+    line: int
+    message: str
+    problems: list[GridProblem] = field(default_factory=list)
+
+
+class ArenaFileError(ValueError):
+    """An arena file (or text) has bad lines; every bad line is reported, not just the first.
+
+    Attributes:
+        source: The file path or a ``<label>`` for text.
+        errors: One :class:`LineError` per bad line, in file order.
+    """
+
+    def __init__(self, source: str, errors: list[LineError]) -> None:
+        self.source = source
+        self.errors = list(errors)
+        n = len(self.errors)
+        lines = [f"{source}: {n} bad line{'s' if n != 1 else ''}"]
+        for err in self.errors:
+            lines.append(f"  line {err.line}: {err.message}")
+            lines += [f"    - {p.message}" for p in err.problems]
+        super().__init__("\n".join(lines))
+
+
+def parse_arena_text(text: str, *, source: str = "<text>", stem: str | None = None) -> list[Arena]:
+    """Parse the text of an arena file.
+
+    Args:
+        text: File contents.
+        source: Where the text came from, used in error messages.
+        stem: Prefix of automatic names; defaults to the stem of ``source`` when it is a path,
+            else ``"arena"``.
+
+    Returns:
+        The arenas in file order.
+
+    Raises:
+        ArenaFileError: If any line is bad (every bad line is listed with its line number).
+    """
+    if stem is None:
+        stem = "arena" if source.startswith("<") else Path(source).stem
+    arenas: list[Arena] = []
+    errors: list[LineError] = []
+    seen: dict[str, int] = {}
+    for number, raw in enumerate(text.splitlines(), start=1):
+        content = raw.split("#", 1)[0].strip()
+        if not content:
+            continue
+        first, *rest = content.split(None, 1)
+        if SEPARATOR in first:
+            name, grid = "", content
+        else:
+            name, grid = first, "".join(rest)
+        if not grid:
+            errors.append(LineError(number, f"{first!r} has no grid; write 'name grid' or 'grid'"))
+            continue
+        name = name or f"{stem}_{len(arenas) + len(errors) + 1:02d}"
+        if name in seen:
+            errors.append(
+                LineError(number, f"name {name!r} is already used on line {seen[name]}; rename it")
+            )
+            continue
+        seen[name] = number
+        try:
+            arenas.append(parse_grid(grid, name=name))
+        except ArenaError as exc:
+            errors.append(LineError(number, f"arena {name!r} is invalid", exc.problems))
+    if errors:
+        raise ArenaFileError(source, errors)
+    return arenas
+
+
+def load_arenas(path: str | os.PathLike[str]) -> list[Arena]:
+    """Read an arena file (UTF-8).
+
+    Args:
+        path: File path.
+
+    Returns:
+        The arenas in file order; unnamed ones are named after the file's stem.
+
+    Raises:
+        FileNotFoundError: If the file does not exist.
+        ArenaFileError: If any line is bad.
+    """
+    path = Path(path)
+    return parse_arena_text(path.read_text(encoding="utf-8"), source=str(path))
+
+
+def dump_arenas(arenas: Iterable[Arena], *, header: str | None = None) -> str:
+    """Format arenas as arena-file text, one ``name grid`` line each.
+
+    Args:
+        arenas: Arenas to write; an unnamed arena is written as a bare grid.
+        header: Optional text written first as ``#`` comment lines.
+
+    Returns:
+        The file text, ending with a newline.
+    """
+    lines = [f"# {line}".rstrip() for line in header.splitlines()] if header else []
+    for arena in arenas:
+        lines.append(f"{arena.name} {arena.grid}" if arena.name else arena.grid)
+    return "\n".join(lines) + "\n"
+
+
+def save_arenas(
+    arenas: Iterable[Arena], path: str | os.PathLike[str], *, header: str | None = None
+) -> None:
+    """Write arenas to a file atomically (a temporary file in the same folder, then a rename).
+
+    Args:
+        arenas: Arenas to write.
+        path: Destination; its folder must exist.
+        header: Optional comment text for the top of the file.
+    """
+    path = Path(path)
+    text = dump_arenas(arenas, header=header)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
