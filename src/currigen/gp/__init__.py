@@ -1,0 +1,44 @@
+"""Genetic-programming trees as flat prefix opcode arrays.
+
+A :class:`Tree` is two arrays in prefix order (DEAP's encoding, as integer opcodes): a subtree
+is a slice, and the numba stack machine in :mod:`currigen.sim` evaluates it without Python
+objects. This package builds trees (full, grow, ramped half-and-half), mutates them (subtree
+and Gaussian constant mutation), simplifies them exactly before simulation, and prints them as
+formulas (SymPy, LaTeX, standalone Python). Generated text is never evaluated.
+"""
+
+from currigen.gp._builders import TreeShape, full_tree, grow_tree, ramped_half_and_half
+from currigen.gp._formula import simplified_formula, to_infix, to_latex, to_python, to_sympy
+from currigen.gp._mutation import MutationConfig, constant_mutation, mutate, subtree_mutation
+from currigen.gp._opcodes import (
+    ADD,
+    ARITY,
+    CONST,
+    DIV,
+    GT,
+    IF,
+    INPUT_NAMES,
+    LOG,
+    LT,
+    MAX,
+    MIN,
+    MUL,
+    N_INPUTS,
+    NAMES,
+    SUB,
+    TANH,
+    VAR,
+)
+from currigen.gp._scalar import apply_op
+from currigen.gp._simplify import simplify_program
+from currigen.gp._structure import node_depths, subtree_end, tree_height
+from currigen.gp._tree import Tree, TreeFormatError, subtree
+
+__all__ = [
+    "ADD", "ARITY", "CONST", "DIV", "GT", "IF", "INPUT_NAMES", "LOG", "LT", "MAX", "MIN", "MUL",
+    "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
+    "MutationConfig", "Tree", "TreeFormatError", "TreeShape",
+    "apply_op", "constant_mutation", "full_tree", "grow_tree", "mutate", "node_depths",
+    "ramped_half_and_half", "simplified_formula", "simplify_program", "subtree", "subtree_end",
+    "subtree_mutation", "to_infix", "to_latex", "to_python", "to_sympy", "tree_height",
+]  # fmt: skip

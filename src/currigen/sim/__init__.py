@@ -1,0 +1,23 @@
+"""Simulation of the differential-drive robot in an arena.
+
+The fast path is :func:`evaluate_trees` / :class:`Evaluator`: numba kernels that simulate P
+trees x C arenas in one call, in parallel over trees, interpreting each tree once per step for
+all of its arenas. :mod:`currigen.sim._reference` is a plain NumPy implementation of one
+episode, kept as the test oracle. :class:`NavigationEnv` exposes the same physics through the
+Gymnasium API (``gymnasium.make("currigen/Navigation-v0", arena=...)``).
+"""
+
+from currigen.sim._config import SimConfig
+from currigen.sim._evaluate import EpisodeBatch, Evaluator, EvaluatorStats, evaluate_trees
+from currigen.sim._geometry_pack import ArenaPack, pack_arenas, split_segments
+
+__all__ = [
+    "ArenaPack",
+    "EpisodeBatch",
+    "Evaluator",
+    "EvaluatorStats",
+    "SimConfig",
+    "evaluate_trees",
+    "pack_arenas",
+    "split_segments",
+]

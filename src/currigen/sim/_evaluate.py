@@ -1,0 +1,226 @@
+"""Batch evaluation of trees on arenas, with exact simplification and a result cache.
+
+The cache is keyed by the *simplified* program and the arena geometry, so two genotypes that
+simplify to the same program (a mutation in a dead branch, say) are simulated once. Cached
+records are exact: the kernels are deterministic.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numba
+import numpy as np
+
+from currigen.gp import Tree, simplify_program
+from currigen.sim._config import SimConfig
+from currigen.sim._geometry_pack import pack_arenas
+from currigen.sim._kernels import simulate_batch
+
+# Per-episode record stored in the cache: final, mean, min distance, collisions, final x, y.
+_RECORD_WIDTH = 6
+
+
+@dataclass(frozen=True)
+class EpisodeBatch:
+    """Results of P trees on C arenas; every array has leading shape ``(P, C)``.
+
+    Attributes:
+        fitness: ``f_single = w d(T) + (1 - w) mean_k d(k)`` (lower is better).
+        final_distance: ``d(T)`` in metres (the *quality* shown to teachers).
+        mean_distance, min_distance: over the post-move distances ``d(1..T)``, metres.
+        collisions: number of blocked steps.
+        reached: ``final_distance < reach_threshold``.
+        final_position: ``(P, C, 2)`` robot position after the last step, metres.
+        trajectories: ``(P, C, T+1, 3)`` poses ``(x, y, heading)`` or None.
+    """
+
+    fitness: np.ndarray
+    final_distance: np.ndarray
+    mean_distance: np.ndarray
+    min_distance: np.ndarray
+    collisions: np.ndarray
+    reached: np.ndarray
+    final_position: np.ndarray
+    trajectories: np.ndarray | None = None
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.fitness.shape  # type: ignore[return-value]
+
+
+@dataclass
+class EvaluatorStats:
+    """Counters of the work an evaluator did (episodes and robot steps)."""
+
+    episodes_requested: int = 0
+    episodes_simulated: int = 0
+    steps_simulated: int = 0
+    nodes_interpreted: int = 0  # simplified nodes x steps x arenas
+
+    @property
+    def cache_hit_rate(self) -> float:
+        if self.episodes_requested == 0:
+            return 0.0
+        return 1.0 - self.episodes_simulated / self.episodes_requested
+
+
+def arena_key(arena) -> bytes:
+    """Identity of an arena's geometry (segments, start and target)."""
+    h = hashlib.sha1()
+    for arr in (arena.segments, arena.start, arena.target):
+        h.update(np.ascontiguousarray(arr, dtype=np.float64).tobytes())
+    return h.digest()
+
+
+@dataclass
+class Evaluator:
+    """Evaluates trees on arenas, simulating each (program, arena) pair at most once.
+
+    Args:
+        config: Physical and episode parameters.
+        cache_size: Maximum number of cached episode records (least recently used go first);
+            0 disables the cache.
+    """
+
+    config: SimConfig = field(default_factory=SimConfig)
+    cache_size: int = 2_000_000
+    stats: EvaluatorStats = field(default_factory=EvaluatorStats)
+
+    def __post_init__(self) -> None:
+        self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
+        self._programs: dict[bytes, tuple[bytes, np.ndarray, np.ndarray]] = {}
+
+    def _program(self, tree: Tree) -> tuple[bytes, np.ndarray, np.ndarray]:
+        hit = self._programs.get(tree.key)
+        if hit is None:
+            ops, vals = simplify_program(tree.ops, tree.vals)
+            digest = hashlib.sha1(ops.tobytes() + vals.tobytes()).digest()
+            hit = (digest, ops, vals)
+            if len(self._programs) > 200_000:
+                self._programs.clear()
+            self._programs[tree.key] = hit
+        return hit
+
+    def evaluate(
+        self, trees: Sequence[Tree], arenas: Sequence, *, trajectories: bool = False
+    ) -> EpisodeBatch:
+        """Evaluates every tree on every arena.
+
+        Args:
+            trees: P trees.
+            arenas: C arenas (objects with ``segments``, ``start`` and ``target``).
+            trajectories: Also return the ``(P, C, T+1, 3)`` poses (bypasses the cache).
+        """
+        n_p, n_c = len(trees), len(arenas)
+        cfg = self.config
+        records = np.empty((n_p, n_c, _RECORD_WIDTH))
+        akeys = [arena_key(a) for a in arenas]
+        use_cache = self.cache_size > 0 and not trajectories
+
+        # Group the missing (program, arena) pairs by program, deduplicated.
+        pending: dict[bytes, tuple[np.ndarray, np.ndarray, list[int], list[tuple[int, int]]]] = {}
+        for i, tree in enumerate(trees):
+            digest, ops, vals = self._program(tree)
+            for c in range(n_c):
+                rec = self._records.get((digest, akeys[c])) if use_cache else None
+                if rec is not None:
+                    self._records.move_to_end((digest, akeys[c]))
+                    records[i, c] = rec
+                    continue
+                entry = pending.setdefault(digest, (ops, vals, [], []))
+                if c not in entry[2]:
+                    entry[2].append(c)
+                entry[3].append((i, c))
+        self.stats.episodes_requested += n_p * n_c
+
+        traj = None
+        if trajectories:
+            traj = np.empty((n_p, n_c, cfg.steps + 1, 3))
+        if pending:
+            out, out_traj, task_list = self._simulate(pending, arenas, trajectories)
+            for digest, (_, _, cs, targets) in pending.items():
+                slots = task_list[digest]
+                for i, c in targets:
+                    t = slots[cs.index(c)]
+                    records[i, c] = out[t]
+                    if trajectories:
+                        traj[i, c] = out_traj[t]
+                if use_cache:
+                    for c in cs:
+                        self._records[(digest, akeys[c])] = out[slots[cs.index(c)]]
+            if use_cache:
+                while len(self._records) > self.cache_size:
+                    self._records.popitem(last=False)
+        return _batch_from_records(records, cfg, traj)
+
+    def _simulate(self, pending, arenas, record_traj: bool):
+        cfg = self.config
+        pack = pack_arenas(arenas)
+        # Longest programs first, so the dynamic schedule ends with the short ones.
+        order = sorted(pending, key=lambda d: -len(pending[d][0]) * len(pending[d][2]))
+        prog_ptr = [0]
+        task_ptr = [0]
+        tasks_arena: list[int] = []
+        task_list: dict[bytes, list[int]] = {}
+        ops_parts, vals_parts = [], []
+        for digest in order:
+            ops, vals, cs, _ = pending[digest]
+            ops_parts.append(ops)
+            vals_parts.append(vals)
+            prog_ptr.append(prog_ptr[-1] + len(ops))
+            base = len(tasks_arena)
+            tasks_arena.extend(cs)
+            task_ptr.append(len(tasks_arena))
+            task_list[digest] = [base + k for k in range(len(cs))]
+            self.stats.nodes_interpreted += len(ops) * len(cs) * cfg.steps
+        n_t = len(tasks_arena)
+        out_final = np.empty(n_t)
+        out_mean = np.empty(n_t)
+        out_min = np.empty(n_t)
+        out_coll = np.empty(n_t, dtype=np.int64)
+        out_pos = np.empty((n_t, 2))
+        out_traj = np.empty((n_t if record_traj else 0, cfg.steps + 1, 3))
+        with numba.parallel_chunksize(1):
+            simulate_batch(
+                np.concatenate(ops_parts), np.concatenate(vals_parts),
+                np.array(prog_ptr, dtype=np.int64), np.array(task_ptr, dtype=np.int64),
+                np.array(tasks_arena, dtype=np.int64),
+                pack.hseg, pack.h_ptr, pack.vseg, pack.v_ptr, pack.starts, pack.targets,
+                cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,
+                out_final, out_mean, out_min, out_coll, out_pos, record_traj, out_traj,
+            )  # fmt: skip
+        self.stats.episodes_simulated += n_t
+        self.stats.steps_simulated += n_t * cfg.steps
+        out = np.column_stack([out_final, out_mean, out_min, out_coll, out_pos])
+        return out, out_traj, task_list
+
+
+def _batch_from_records(records: np.ndarray, cfg: SimConfig, traj) -> EpisodeBatch:
+    final = records[..., 0].copy()
+    mean = records[..., 1].copy()
+    return EpisodeBatch(
+        fitness=cfg.final_weight * final + (1.0 - cfg.final_weight) * mean,
+        final_distance=final,
+        mean_distance=mean,
+        min_distance=records[..., 2].copy(),
+        collisions=records[..., 3].astype(np.int64),
+        reached=final < cfg.reach_threshold,
+        final_position=records[..., 4:6].copy(),
+        trajectories=traj,
+    )
+
+
+def evaluate_trees(
+    trees: Sequence[Tree],
+    arenas: Sequence,
+    *,
+    trajectories: bool = False,
+    config: SimConfig | None = None,
+) -> EpisodeBatch:
+    """Evaluates trees on arenas without keeping a cache between calls."""
+    ev = Evaluator(config=config or SimConfig(), cache_size=0)
+    return ev.evaluate(trees, arenas, trajectories=trajectories)

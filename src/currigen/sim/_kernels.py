@@ -1,0 +1,323 @@
+"""Numba kernels that simulate P trees x C arenas (SPEC §3, §5b; docs/architecture.md).
+
+Why numba: a paper-sized run is 216 M robot steps, each interpreting a GP tree of ~100 nodes
+and casting 5 rays against the walls. The kernels interpret each tree once per time step for
+all of its arenas together (the stack holds one value per arena), take only flat arrays, and
+run trees in parallel. Trees are independent, so results do not depend on the thread count.
+
+Walls are axis-aligned, which makes ray casting and the collision test a few multiplications
+per segment. Segments are split per arena into horizontal rows ``(y, x_lo, x_hi)`` and
+vertical rows ``(x, y_lo, y_hi)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from currigen.gp._opcodes import (
+    ADD,
+    CONST,
+    DIV,
+    GT,
+    IF,
+    LOG,
+    LT,
+    MAX,
+    MIN,
+    MUL,
+    SUB,
+    TANH,
+    VAR,
+)
+
+#: Ray directions relative to the heading, in radians.
+RAY_ANGLES = np.array([-math.pi / 2, -math.pi / 4, 0.0, math.pi / 4, math.pi / 2])
+
+N_READINGS = 7
+HISTORY = 5  # o(k-4) .. o(k)
+MAX_STACK = 64  # a height-10 tree of arity <= 3 needs at most 2 * 9 + 1 slots
+
+
+@numba.njit(cache=True, inline="always")
+def _sign(x):
+    if x > 0.0:
+        return 1.0
+    if x < 0.0:
+        return -1.0
+    if x == 0.0:
+        return 0.0
+    return x
+
+
+@numba.njit(cache=True)
+def eval_tree_vec(ops, vals, start, end, inputs, n, stack, out):
+    """Evaluates the prefix program ``ops[start:end]`` for ``n`` input rows at once.
+
+    Args:
+        ops, vals: flat program arrays; the program is the slice ``start:end``.
+        inputs: ``(C, 21)`` float64 controller inputs, one row per arena.
+        n: number of rows of ``inputs`` in use.
+        stack: ``(MAX_STACK, C)`` float64 scratch.
+        out: ``(C,)`` float64 output; non-finite values are returned as they are.
+    """
+    sp = 0
+    for i in range(end - 1, start - 1, -1):
+        op = ops[i]
+        if op == CONST:
+            v = vals[i]
+            for j in range(n):
+                stack[sp, j] = v
+            sp += 1
+        elif op == VAR:
+            k = int(vals[i])
+            for j in range(n):
+                stack[sp, j] = inputs[j, k]
+            sp += 1
+        elif op == TANH:
+            for j in range(n):
+                stack[sp - 1, j] = math.tanh(stack[sp - 1, j])
+        elif op == LOG:
+            for j in range(n):
+                x = stack[sp - 1, j]
+                stack[sp - 1, j] = math.log(x) if x > 0.0 else 0.0
+        elif op == IF:
+            for j in range(n):
+                x = stack[sp - 1, j]
+                stack[sp - 3, j] = stack[sp - 2, j] if x > 0.0 else stack[sp - 3, j]
+            sp -= 2
+        else:
+            # Binary: first child x on top, second child y below it; result replaces y.
+            a = sp - 1
+            b = sp - 2
+            if op == ADD:
+                for j in range(n):
+                    stack[b, j] = stack[a, j] + stack[b, j]
+            elif op == SUB:
+                for j in range(n):
+                    stack[b, j] = stack[a, j] - stack[b, j]
+            elif op == MUL:
+                for j in range(n):
+                    stack[b, j] = stack[a, j] * stack[b, j]
+            elif op == DIV:
+                for j in range(n):
+                    y = stack[b, j]
+                    stack[b, j] = 1.0 if y == 0.0 else stack[a, j] / y
+            elif op == MAX:
+                for j in range(n):
+                    x = stack[a, j]
+                    y = stack[b, j]
+                    if x != x or y != y:
+                        stack[b, j] = np.nan
+                    else:
+                        stack[b, j] = x if x >= y else y
+            elif op == MIN:
+                for j in range(n):
+                    x = stack[a, j]
+                    y = stack[b, j]
+                    if x != x or y != y:
+                        stack[b, j] = np.nan
+                    else:
+                        stack[b, j] = x if x <= y else y
+            elif op == GT:
+                for j in range(n):
+                    stack[b, j] = _sign(stack[a, j] - stack[b, j])
+            elif op == LT:
+                for j in range(n):
+                    stack[b, j] = _sign(stack[b, j] - stack[a, j])
+            sp -= 1
+    for j in range(n):
+        out[j] = stack[0, j]
+
+
+@numba.njit(cache=True, inline="always")
+def _cast(px, py, dx, dy, hseg, h0, h1, vseg, v0, v1, cap):
+    """Distance along the unit ray (dx, dy) from (px, py) to the nearest segment, capped."""
+    best = cap
+    if dy != 0.0:
+        for s in range(h0, h1):
+            t = (hseg[s, 0] - py) / dy
+            if t >= 0.0 and t < best:
+                x = px + t * dx
+                if hseg[s, 1] <= x <= hseg[s, 2]:
+                    best = t
+    if dx != 0.0:
+        for s in range(v0, v1):
+            t = (vseg[s, 0] - px) / dx
+            if t >= 0.0 and t < best:
+                y = py + t * dy
+                if vseg[s, 1] <= y <= vseg[s, 2]:
+                    best = t
+    return best
+
+
+@numba.njit(cache=True, inline="always")
+def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
+    """True if the point is within ``radius`` of any segment (distance <= r).
+
+    Beside a segment the distance is the plain coordinate gap (no squaring), so a robot that
+    drives square onto a wall stops exactly where the spec's ``distance <= r`` says.
+    """
+    for s in range(h0, h1):
+        ddy = py - hseg[s, 0]
+        if abs(ddy) <= radius:
+            if hseg[s, 1] <= px <= hseg[s, 2]:
+                return True
+            ddx = hseg[s, 1] - px if px < hseg[s, 1] else px - hseg[s, 2]
+            if math.sqrt(ddx * ddx + ddy * ddy) <= radius:
+                return True
+    for s in range(v0, v1):
+        ddx = px - vseg[s, 0]
+        if abs(ddx) <= radius:
+            if vseg[s, 1] <= py <= vseg[s, 2]:
+                return True
+            ddy = vseg[s, 1] - py if py < vseg[s, 1] else py - vseg[s, 2]
+            if math.sqrt(ddx * ddx + ddy * ddy) <= radius:
+                return True
+    return False
+
+
+@numba.njit(cache=True, inline="always")
+def _wrap(a):
+    return a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
+
+
+@numba.njit(cache=True)
+def _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out):
+    """Writes the 7 normalized readings of one pose into ``out`` (7,)."""
+    for k in range(5):
+        a = th + RAY_ANGLES[k]
+        d = _cast(x, y, math.cos(a), math.sin(a), hseg, h0, h1, vseg, v0, v1, cap)
+        out[k] = d / (cap / 2.0) - 1.0
+    ddx = tx - x
+    ddy = ty - y
+    dist = math.sqrt(ddx * ddx + ddy * ddy)
+    out[5] = min(dist, cap) / (cap / 2.0) - 1.0
+    out[6] = _wrap(math.atan2(ddy, ddx) - th) / math.pi
+
+
+@numba.njit(cache=True)
+def _simulate_tree(
+    ops, vals, p_start, p_end, tasks_arena, t0, t1,
+    hseg, h_ptr, vseg, v_ptr, starts, targets,
+    steps, radius, v_max, cap,
+    out_final, out_mean, out_min, out_coll, out_pos, record, out_traj,
+):  # fmt: skip
+    n = t1 - t0
+    xs = np.empty(n)
+    ys = np.empty(n)
+    ths = np.zeros(n)
+    hist = np.empty((n, HISTORY, N_READINGS))
+    inputs = np.empty((n, 3 * N_READINGS))
+    stack = np.empty((MAX_STACK, n))
+    act = np.empty(n)
+    sum_d = np.zeros(n)
+    min_d = np.full(n, np.inf)
+    last_d = np.zeros(n)
+    coll = np.zeros(n, dtype=np.int64)
+    obs = np.empty(N_READINGS)
+    for j in range(n):
+        a = tasks_arena[t0 + j]
+        xs[j] = starts[a, 0]
+        ys[j] = starts[a, 1]
+        if record:
+            out_traj[t0 + j, 0, 0] = xs[j]
+            out_traj[t0 + j, 0, 1] = ys[j]
+            out_traj[t0 + j, 0, 2] = 0.0
+    for k in range(steps):
+        slot = k % HISTORY
+        old = (k + 1) % HISTORY  # holds o(k-4)
+        for j in range(n):
+            a = tasks_arena[t0 + j]
+            _observe(
+                xs[j], ys[j], ths[j], targets[a, 0], targets[a, 1],
+                hseg, h_ptr[a], h_ptr[a + 1], vseg, v_ptr[a], v_ptr[a + 1], cap, obs,
+            )  # fmt: skip
+            if k == 0:
+                for h in range(HISTORY):
+                    for i in range(N_READINGS):
+                        hist[j, h, i] = obs[i]
+            else:
+                for i in range(N_READINGS):
+                    hist[j, slot, i] = obs[i]
+            for i in range(N_READINGS):
+                inputs[j, i] = obs[i]
+                inputs[j, N_READINGS + i] = obs[i] - hist[j, old, i]
+                # Oldest first, as the reference sums: o(k-4) + ... + o(k).
+                acc = hist[j, old, i]
+                for h in range(1, HISTORY):
+                    acc += hist[j, (old + h) % HISTORY, i]
+                inputs[j, 2 * N_READINGS + i] = acc / HISTORY
+        eval_tree_vec(ops, vals, p_start, p_end, inputs, n, stack, act)
+        for j in range(n):
+            a = tasks_arena[t0 + j]
+            out = act[j]
+            if not math.isfinite(out):
+                out = 0.0
+            tq = math.tanh(out)
+            left = v_max * (1.0 + 2.0 * min(0.0, tq))
+            right = v_max * (1.0 - 2.0 * max(0.0, tq))
+            s = (left + right) / 2.0
+            nx = xs[j] + s * math.cos(ths[j])
+            ny = ys[j] + s * math.sin(ths[j])
+            if _collides(
+                nx, ny, hseg, h_ptr[a], h_ptr[a + 1], vseg, v_ptr[a], v_ptr[a + 1], radius
+            ):
+                coll[j] += 1
+            else:
+                xs[j] = nx
+                ys[j] = ny
+            ths[j] += (right - left) / (2.0 * radius)
+            ddx = xs[j] - targets[a, 0]
+            ddy = ys[j] - targets[a, 1]
+            d = math.sqrt(ddx * ddx + ddy * ddy)
+            sum_d[j] += d
+            if d < min_d[j]:
+                min_d[j] = d
+            last_d[j] = d
+            if record:
+                out_traj[t0 + j, k + 1, 0] = xs[j]
+                out_traj[t0 + j, k + 1, 1] = ys[j]
+                out_traj[t0 + j, k + 1, 2] = ths[j]
+    for j in range(n):
+        t = t0 + j
+        out_final[t] = last_d[j]
+        out_mean[t] = sum_d[j] / steps
+        out_min[t] = min_d[j]
+        out_coll[t] = coll[j]
+        out_pos[t, 0] = xs[j]
+        out_pos[t, 1] = ys[j]
+
+
+@numba.njit(cache=True, parallel=True)
+def simulate_batch(
+    ops, vals, prog_ptr, task_ptr, tasks_arena,
+    hseg, h_ptr, vseg, v_ptr, starts, targets,
+    steps, radius, v_max, cap,
+    out_final, out_mean, out_min, out_coll, out_pos, record, out_traj,
+):  # fmt: skip
+    """Simulates every program on its arenas; one parallel item per program.
+
+    Args:
+        ops, vals: concatenated prefix programs; program p is ``prog_ptr[p]:prog_ptr[p+1]``.
+        task_ptr: ``(P+1,)``; program p runs on tasks ``task_ptr[p]:task_ptr[p+1]``.
+        tasks_arena: ``(T,)`` arena index of each task.
+        hseg, vseg: ``(H, 3)``/``(V, 3)`` horizontal ``(y, x_lo, x_hi)`` and vertical
+            ``(x, y_lo, y_hi)`` segments; arena a owns rows ``h_ptr[a]:h_ptr[a+1]`` etc.
+        starts, targets: ``(A, 2)`` positions in metres.
+        steps: episode length; radius (m), v_max (m/step), cap (m, sensor range).
+        out_*: ``(T,)`` outputs (final, mean and min distance in metres, collisions) and
+            ``(T, 2)`` final positions; ``out_traj`` is ``(T, steps+1, 3)`` when ``record``.
+    """
+    n_prog = prog_ptr.shape[0] - 1
+    for p in numba.prange(n_prog):
+        t0 = task_ptr[p]
+        t1 = task_ptr[p + 1]
+        if t1 > t0:
+            _simulate_tree(
+                ops, vals, prog_ptr[p], prog_ptr[p + 1], tasks_arena, t0, t1,
+                hseg, h_ptr, vseg, v_ptr, starts, targets, steps, radius, v_max, cap,
+                out_final, out_mean, out_min, out_coll, out_pos, record, out_traj,
+            )  # fmt: skip
