@@ -19,9 +19,9 @@ from collections.abc import Iterator
 
 import pytest
 
-from fake_llm.server import (
-    Fault,
+from .server import (
     FakeLLMServer,
+    Fault,
     RecordedRequest,
     Reply,
     Step,

@@ -21,6 +21,7 @@ from currigen.llm import (
     AuthenticationFailed,
     ChatProvider,
     ImagePart,
+    InvalidResponse,
     LLMUnavailable,
     Message,
     MissingSDK,
@@ -267,17 +268,29 @@ def test_persistent_server_errors_raise_llm_unavailable_with_the_last_status(
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_a_401_fails_at_once_naming_the_variable_but_never_the_key(
-    fake_llm: FakeLLMServer, secret_key: str, sleeps: SleepRecorder, name: str
+@pytest.mark.parametrize("status", [401, 403])
+def test_an_auth_failure_fails_at_once_naming_the_variable_but_never_the_key(
+    fake_llm: FakeLLMServer, secret_key: str, sleeps: SleepRecorder, name: str, status: int
 ) -> None:
     # Real servers sometimes echo the rejected key; it must be scrubbed.
-    fake_llm.script(Fault(401, f"Incorrect API key provided: {secret_key}"), Reply("unused"))
+    fake_llm.script(Fault(status, f"Incorrect API key provided: {secret_key}"), Reply("unused"))
     with pytest.raises(AuthenticationFailed) as info:
         provider_for(fake_llm, name, sleeps).complete("sys", HELLO)
-    assert KEY_ENV in str(info.value) and "HTTP 401" in str(info.value)
+    assert KEY_ENV in str(info.value) and f"HTTP {status}" in str(info.value)
     assert secret_key not in str(info.value)
     assert info.value.__cause__ is None and info.value.__suppress_context__
     assert len(fake_llm.requests) == 1 and sleeps.delays == []
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_json_of_the_wrong_shape_raises_invalid_response_naming_the_missing_field(
+    fake_llm: FakeLLMServer, secret_key: str, sleeps: SleepRecorder, name: str
+) -> None:
+    fake_llm.script(Fault(200, raw_body=b'{"detail": "not a chat API"}'))
+    missing = "'content'" if name == "anthropic" else "'choices'"
+    with pytest.raises(InvalidResponse, match=missing):
+        provider_for(fake_llm, name, sleeps).complete("sys", HELLO)
+    assert sleeps.delays == []
 
 
 @pytest.mark.parametrize("name", NAMES)

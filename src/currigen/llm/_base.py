@@ -18,9 +18,8 @@ import logging
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
-from contextlib import AbstractContextManager, suppress
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
-from functools import cache
 from types import ModuleType
 from typing import Any, ClassVar, Protocol, runtime_checkable
 
@@ -28,16 +27,15 @@ import numpy as np
 
 from currigen.llm._errors import (
     AuthenticationFailed,
-    InvalidResponse,
     MissingSDK,
     RequestRejected,
-    ResponseTooLarge,
 )
 from currigen.llm._keys import redact, resolve_api_key
 from currigen.llm._messages import Completion, Message, check_conversation
 from currigen.llm._retry import RetryPolicy, TransientFailure, call_with_retries, retry_after
 from currigen.llm._settings import ProviderSettings
 from currigen.llm._usage import Usage
+from currigen.llm._wire import read_bounded, transport_errors
 
 __all__ = ["BaseProvider", "ChatProvider", "ParsedReply", "import_sdk"]
 
@@ -86,17 +84,6 @@ def import_sdk(module: str, provider: str) -> ModuleType:
             f"The {provider!r} provider needs the official {module!r} SDK, which is not "
             f'installed. Install the LLM extra: pip install "currigen[llm]"'
         ) from exc
-
-
-@cache
-def _transport_errors() -> tuple[type[BaseException], ...]:
-    # A stall or reset while *reading the body* surfaces as the HTTP library's own exception,
-    # not the SDK's, because the SDK has already returned the response object.
-    errors: list[type[BaseException]] = [OSError]
-    for name in ("httpx2", "httpx"):
-        with suppress(ImportError, AttributeError):
-            errors.append(importlib.import_module(name).TransportError)
-    return tuple(errors)
 
 
 class BaseProvider(ABC):
@@ -191,10 +178,7 @@ class BaseProvider(ABC):
             raise ValueError(f"Provider {self.name!r} does not accept images; use feedback N.")
         kwargs = self._request_kwargs(system, messages)
         n_images = sum(len(m.images) for m in messages)
-        logger.debug(
-            "%s request: model=%s turns=%d images=%d", self.name, self.settings.model,
-            len(messages), n_images,
-        )  # fmt: skip
+        logger.debug("%s request: %d turn(s), %d image(s)", self, len(messages), n_images)
         start = time.perf_counter()
         reply, attempts = call_with_retries(
             lambda: self._attempt(kwargs),
@@ -213,27 +197,21 @@ class BaseProvider(ABC):
             thinking=reply.thinking,
             finish_reason=reply.finish_reason,
         )
-        logger.info(
-            "%s %s: %d in + %d out tokens (cache %d read, %d write), %.2f s, %d attempt(s), "
-            "finish=%s",
-            self.name, completion.model, reply.usage.input_tokens, reply.usage.output_tokens,
-            reply.usage.cache_read_tokens, reply.usage.cache_write_tokens, latency, attempts,
-            reply.finish_reason,
-        )  # fmt: skip
+        logger.info("%s answered: %s", self, _summary(completion))
         return completion
 
     def _attempt(self, kwargs: dict[str, Any]) -> ParsedReply:
         sdk = self._sdk
         try:
             with self._open(kwargs) as response:
-                body = self._read_bounded(response)
+                body = read_bounded(response, self.settings.max_response_chars, self.name)
         except sdk.APIStatusError as exc:
             raise self._status_failure(exc) from None
         except sdk.APITimeoutError:
             raise TransientFailure(f"timed out after {self.settings.timeout_s:g} s") from None
         except sdk.APIConnectionError as exc:
             raise TransientFailure(f"connection error: {self._scrub(exc)}") from None
-        except _transport_errors() as exc:
+        except transport_errors() as exc:
             reason = f"connection broke while reading the body: {type(exc).__name__}"
             raise TransientFailure(reason) from None
         try:
@@ -242,29 +220,6 @@ class BaseProvider(ABC):
             # Truncated bodies come from proxies or dropped connections: worth another try.
             raise TransientFailure(f"response body is not valid JSON ({len(body)} chars)") from None
         return self._parse(data)
-
-    def _read_bounded(self, response: Any) -> str:
-        limit = self.settings.max_response_chars
-        # UTF-8 needs at most 4 bytes per character, so more bytes than this is surely too big.
-        byte_limit = 4 * limit
-        chunks: list[bytes] = []
-        size = 0
-        for chunk in response.iter_bytes():
-            size += len(chunk)
-            if size > byte_limit:
-                raise self._too_large(f"more than {byte_limit} bytes")
-            chunks.append(chunk)
-        text = b"".join(chunks).decode("utf-8", errors="replace")
-        if len(text) > limit:
-            raise self._too_large(f"{len(text)} characters")
-        return text
-
-    def _too_large(self, size: str) -> ResponseTooLarge:
-        return ResponseTooLarge(
-            f"{self.name} response body has {size}, over max_response_chars="
-            f"{self.settings.max_response_chars}. Lower max_tokens, or raise max_response_chars "
-            "if such long answers are expected."
-        )
 
     def _scrub(self, exc: BaseException) -> str:
         return redact(str(getattr(exc, "message", None) or exc), self._secret)
@@ -291,21 +246,10 @@ class BaseProvider(ABC):
         )
 
 
-def require(data: Any, *path: str | int) -> Any:
-    """Fetch ``data[path[0]][path[1]]...`` or raise :class:`InvalidResponse` naming the path."""
-    node = data
-    for i, key in enumerate(path):
-        try:
-            node = node[key]
-        except (KeyError, IndexError, TypeError):
-            where = "".join(f"[{k!r}]" for k in path[: i + 1])
-            raise InvalidResponse(
-                f"Response JSON lacks {where}; is base_url pointing at the right kind of API?"
-            ) from None
-    return node
-
-
-def count(data: Any, key: str) -> int:
-    """Read an optional token count; servers send ``null`` or omit unknown ones."""
-    value = data.get(key) if isinstance(data, dict) else None
-    return int(value) if isinstance(value, int | float) else 0
+def _summary(done: Completion) -> str:
+    u = done.usage
+    return (
+        f"{u.input_tokens} in + {u.output_tokens} out tokens (cache {u.cache_read_tokens} read, "
+        f"{u.cache_write_tokens} write), {done.latency_s:.2f} s, {done.attempts} attempt(s), "
+        f"finish={done.finish_reason}"
+    )

@@ -13,9 +13,10 @@ from contextlib import AbstractContextManager
 from types import ModuleType
 from typing import Any
 
-from currigen.llm._base import BaseProvider, ParsedReply, count, require
+from currigen.llm._base import BaseProvider, ParsedReply
 from currigen.llm._messages import Message
 from currigen.llm._usage import Usage
+from currigen.llm._wire import count, require
 
 __all__ = ["OpenAIProvider"]
 
