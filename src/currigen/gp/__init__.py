@@ -29,6 +29,7 @@ from currigen.gp._opcodes import (
     TANH,
     VAR,
 )
+from currigen.gp._policy_file import POLICY_FORMAT, PolicyFile, load_policy, save_policy
 from currigen.gp._scalar import apply_op
 from currigen.gp._simplify import simplify_program
 from currigen.gp._structure import node_depths, subtree_end, tree_height
@@ -37,8 +38,8 @@ from currigen.gp._tree import Tree, TreeFormatError, subtree
 __all__ = [
     "ADD", "ARITY", "CONST", "DIV", "GT", "IF", "INPUT_NAMES", "LOG", "LT", "MAX", "MIN", "MUL",
     "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
-    "MutationConfig", "Tree", "TreeFormatError", "TreeShape",
-    "apply_op", "constant_mutation", "full_tree", "grow_tree", "mutate", "node_depths",
+    "MutationConfig", "POLICY_FORMAT", "PolicyFile", "Tree", "TreeFormatError", "TreeShape",
+    "apply_op", "constant_mutation", "load_policy", "save_policy", "full_tree", "grow_tree", "mutate", "node_depths",
     "ramped_half_and_half", "simplified_formula", "simplify_program", "subtree", "subtree_end",
     "subtree_mutation", "to_infix", "to_latex", "to_python", "to_sympy", "tree_height",
 ]  # fmt: skip
