@@ -83,3 +83,23 @@ def test_collides_means_within_the_radius_inclusive():
     assert collides((0.52, 0.3), segments, 0.03)
     assert not collides((0.46, 0.3), segments, 0.03)
     assert collides((0.25, 0.3), segments, 0.25)  # exactly r away touches
+
+
+def test_an_oblique_wall_is_hit_where_its_line_crosses_the_ray():
+    # Wall on y = x - 0.2: the front ray crosses it at (0.7, 0.5), the -pi/4 ray at (0.6, 0.4);
+    # the pi/4 ray runs parallel to it and reaches the capped corner.
+    segments = np.array([*FRAME, (0.55, 0.35, 0.8, 0.6)])
+    rays = ray_distances((0.5, 0.5), 0.0, segments, RAY_ANGLES, 0.5)
+    expected = [0.5, 0.1 * math.sqrt(2), 0.2, 0.5, 0.5]
+    np.testing.assert_allclose(rays, expected, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("heading", [0.0, 0.4, 1.3, math.pi, -2.2])
+def test_segment_orientation_does_not_change_the_ray_distances(heading):
+    walls = [(0.2, 0.3, 0.8, 0.3), (0.7, 0.1, 0.7, 0.9), (0.3, 0.75, 0.6, 0.75)]
+    forward = np.array([*FRAME, *walls])
+    backward = np.array([*FRAME, *[(x2, y2, x1, y1) for x1, y1, x2, y2 in walls]])
+    np.testing.assert_array_equal(
+        ray_distances((0.45, 0.5), heading, forward),
+        ray_distances((0.45, 0.5), heading, backward),
+    )

@@ -181,6 +181,50 @@ def collides(pos: Sequence[float], segments: np.ndarray, radius: float) -> bool:
     return any(point_segment_distance(px, py, seg) <= radius for seg in segments)
 
 
+def ray_segment_distance(
+    px: float, py: float, dx: float, dy: float, segment: Sequence[float]
+) -> float:
+    """Distance (metres) along the unit ray ``p + t d`` to a closed segment, or ``inf``.
+
+    A hit needs ``t >= 0`` and the crossing point on the segment, end points included. A ray
+    parallel to the segment never hits it, collinear included.
+
+    Arena walls are axis-aligned, and for those the distance is computed with a single
+    rounding, the most accurate possible: for a horizontal segment at height ``c``, parallel
+    means ``dy == 0.0`` exactly, ``t = (c - py) / dy`` and the hit test is
+    ``lo <= px + t * dx <= hi`` (vertical: swap the axes). Because the rays decide where a
+    policy steers, any other rounding differs by an ulp now and then, and that ulp grows into a
+    different trajectory within a few hundred steps; the kernels use these same expressions.
+
+    Any other segment ``q + u s`` (``w = q - p``, ``a x b = ax*by - ay*bx``) uses the general
+    solution: ``den = d x s`` (parallel when ``den == 0.0``), ``t = (w x s) / den`` and
+    ``u = (w x d) / den`` with ``0 <= u <= 1``.
+    """
+    x1, y1, x2, y2 = (float(c) for c in segment)
+    if y1 == y2 and x1 != x2:  # horizontal
+        if dy == 0.0:
+            return math.inf
+        t = (y1 - py) / dy
+        cross = px + t * dx
+        hit = t >= 0.0 and min(x1, x2) <= cross <= max(x1, x2)
+        return t if hit else math.inf
+    if x1 == x2 and y1 != y2:  # vertical
+        if dx == 0.0:
+            return math.inf
+        t = (x1 - px) / dx
+        cross = py + t * dy
+        hit = t >= 0.0 and min(y1, y2) <= cross <= max(y1, y2)
+        return t if hit else math.inf
+    sx, sy = x2 - x1, y2 - y1
+    den = dx * sy - dy * sx
+    if den == 0.0:
+        return math.inf
+    wx, wy = x1 - px, y1 - py
+    t = (wx * sy - wy * sx) / den
+    u = (wx * dy - wy * dx) / den
+    return t if t >= 0.0 and 0.0 <= u <= 1.0 else math.inf
+
+
 def ray_distances(
     pos: Sequence[float],
     heading: float,
@@ -190,11 +234,9 @@ def ray_distances(
 ) -> np.ndarray:
     """Distances (metres) along rays from the robot centre to the nearest segment, capped.
 
-    Ray ``j`` has direction ``d = (cos(heading + angles[j]), sin(heading + angles[j]))``. For a
-    segment ``q + u s`` with ``w = q - p`` and ``a x b = ax*by - ay*bx``:
-    ``den = d x s``; ``den == 0.0`` exactly means parallel and never hits (collinear included);
-    otherwise ``t = (w x s) / den`` and ``u = (w x d) / den``, and a hit needs ``t >= 0`` and
-    ``0 <= u <= 1`` (endpoints count). ``d`` is a unit vector, so ``t`` is the distance.
+    Ray ``j`` has the unit direction ``(cos(heading + angles[j]), sin(heading + angles[j]))``
+    (the offset is added to the heading before the cosine); see
+    :func:`ray_segment_distance` for the hit rules.
 
     Args:
         pos: (2,) robot centre.
@@ -213,16 +255,7 @@ def ray_distances(
         dx, dy = math.cos(angle), math.sin(angle)
         best = cap
         for seg in segments:
-            qx, qy = float(seg[0]), float(seg[1])
-            sx, sy = float(seg[2]) - qx, float(seg[3]) - qy
-            den = dx * sy - dy * sx
-            if den == 0.0:
-                continue
-            wx, wy = qx - px, qy - py
-            t = (wx * sy - wy * sx) / den
-            u = (wx * dy - wy * dx) / den
-            if t >= 0.0 and 0.0 <= u <= 1.0 and t < best:
-                best = t
+            best = min(best, ray_segment_distance(px, py, dx, dy, seg))
         out[j] = best
     return out
 
