@@ -7,6 +7,7 @@ counted in ``cache_read_tokens`` and ``cache_write_tokens``. The OpenAI provider
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -76,10 +77,17 @@ class Usage:
             self.cache_write_tokens + other.cache_write_tokens,
         )
 
-    def cost(self, prices: Prices | None) -> float | None:
-        """Cost in USD under ``prices``, or ``None`` when the price is unknown."""
+    def cost(self, prices: Prices | Mapping[str, float] | None) -> float | None:
+        """Cost in USD under ``prices``, or ``None`` when the price is unknown.
+
+        Args:
+            prices: USD per million tokens, as :class:`Prices` or a mapping with the same keys
+                (``{"input": 3, "output": 15}``).
+        """
         if prices is None:
             return None
+        if not isinstance(prices, Prices):
+            prices = Prices.model_validate(prices)
         read = prices.input if prices.cache_read is None else prices.cache_read
         write = prices.input if prices.cache_write is None else prices.cache_write
         total = (

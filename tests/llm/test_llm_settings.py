@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
 from llm_helpers import KEY_ENV, SECRET
 from pydantic import ValidationError
@@ -87,7 +90,7 @@ def test_cost_uses_per_million_prices_and_cache_rates() -> None:
     prices = Prices(input=3.0, output=15.0, cache_read=0.3)
     usage = Usage(input_tokens=1_000_000, output_tokens=100_000, cache_read_tokens=1_000_000)
     assert usage.cost(prices) == pytest.approx(3.0 + 1.5 + 0.3)
-    assert Usage(1_000_000, 0, 0, 1_000_000).cost(Prices(input=2, output=8)) == pytest.approx(4)
+    assert Usage(1_000_000, 0, 0, 1_000_000).cost({"input": 2, "output": 8}) == pytest.approx(4)
 
 
 def test_unknown_models_have_no_price_and_no_cost() -> None:
@@ -107,3 +110,9 @@ def test_explicit_prices_override_the_built_in_table() -> None:
         provider="anthropic", model="claude-sonnet-4-5", prices={"input": 1, "output": 2}
     )
     assert settings.effective_prices == Prices(input=1, output=2)
+
+
+def test_importing_currigen_llm_does_not_import_the_sdks() -> None:
+    code = "import sys, currigen.llm; print('anthropic' in sys.modules, 'openai' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"]
