@@ -1,0 +1,129 @@
+"""From run directories to the campaign's results, statistics tables and figures."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from currigen.experiments._stats import (
+    ALPHA,
+    batch_vs_progressive,
+    describe,
+    pairwise,
+    significance_matrix,
+)
+from currigen.experiments._tables import write_table
+from currigen.experiments._tidy import METRICS, final_rows, method_order, write_results
+
+_NOTES = (
+    f"Final stage of complete runs. Two-sided Mann-Whitney U; p_holm: Holm-corrected over the "
+    f"comparisons of one metric; * / significant: p_holm < {ALPHA}. A12(a, b) = P(a > b) + "
+    "P(a = b)/2; every metric is a cost, so A12 < 0.5 means a is better. NaN: no test (see note)."
+)
+
+
+@dataclass
+class CampaignStats:
+    """All statistics of a campaign, one table per kind.
+
+    Attributes:
+        summary: ``variant, method, metric, n, median, q1, q3``.
+        pairwise: Per metric, the pairwise table of the progressive methods.
+        matrix: Per metric, the significance matrix.
+        batch: ``metric, method, ...``: progressive against batch (empty if no batch runs).
+    """
+
+    summary: pd.DataFrame
+    pairwise: dict[str, pd.DataFrame] = field(default_factory=dict)
+    matrix: dict[str, pd.DataFrame] = field(default_factory=dict)
+    batch: pd.DataFrame = field(default_factory=pd.DataFrame)
+
+
+def _groups(final: pd.DataFrame, metric: str, methods: list[str]) -> dict[str, list[float]]:
+    return {m: final.loc[final["method"] == m, metric].dropna().tolist() for m in methods}
+
+
+def campaign_statistics(results: pd.DataFrame, methods: list[str] | None = None) -> CampaignStats:
+    """Compute every table from the tidy results.
+
+    Args:
+        results: The tidy table (``tidy_results``).
+        methods: Method order; defaults to the order of appearance.
+    """
+    methods = methods or list(dict.fromkeys(results["method"]))
+    methods = [m for m in methods if m in set(results["method"])]
+    prog, bat = final_rows(results), final_rows(results, variant="batch")
+    rows = []
+    for variant, final in (("progressive", prog), ("batch", bat)):
+        for m in methods:
+            for metric in METRICS:
+                values = final.loc[final["method"] == m, metric].dropna() if len(final) else []
+                if variant == "batch" and not len(values):
+                    continue
+                rows.append(
+                    {"variant": variant, "method": m, "metric": metric, **describe(list(values))}
+                )
+    stats = CampaignStats(summary=pd.DataFrame(rows))
+    batch_tables = []
+    for metric in METRICS:
+        groups = _groups(prog, metric, methods) if len(prog) else {m: [] for m in methods}
+        stats.pairwise[metric] = pairwise(groups)
+        stats.matrix[metric] = significance_matrix(stats.pairwise[metric], methods)
+        if len(bat):
+            table = batch_vs_progressive(groups, _groups(bat, metric, methods))
+            batch_tables.append(table.assign(metric=metric))
+    if batch_tables:
+        frame = pd.concat(batch_tables, ignore_index=True)
+        stats.batch = frame[["metric", *[c for c in frame.columns if c != "metric"]]]
+    return stats
+
+
+def write_statistics(campaign_dir: str | Path, stats: CampaignStats) -> list[Path]:
+    """Write ``stats/*.csv|md|tex`` and return the paths."""
+    out = Path(campaign_dir) / "stats"
+    paths = write_table(
+        stats.summary,
+        out / "summary",
+        title="Final-stage summary",
+        notes="Median and quartiles over repetitions of complete runs.",
+    )
+    for metric in METRICS:
+        pairs = stats.pairwise[metric]
+        if not pairs.empty:
+            paths += write_table(
+                pairs,
+                out / f"pairwise_{metric}",
+                title=f"Pairwise comparisons of {metric}",
+                notes=_NOTES,
+            )
+        paths += write_table(
+            stats.matrix[metric],
+            out / f"matrix_{metric}",
+            index=True,
+            title=f"Significance matrix of {metric}",
+            notes="Cell (row a, column b): Holm-corrected p and A12(a, b). " + _NOTES,
+        )
+    if not stats.batch.empty:
+        paths += write_table(
+            stats.batch,
+            out / "batch_vs_progressive",
+            title="Progressive versus batch administration",
+            notes=_NOTES.replace("A12(a, b)", "A12(progressive, batch)"),
+        )
+    return paths
+
+
+def analyse_campaign(campaign_dir: str | Path, *, figures: bool = True) -> CampaignStats:
+    """Write ``results.csv|parquet``, ``stats/`` and (optionally) ``figures/`` of a campaign."""
+    root = Path(campaign_dir)
+    results = write_results(root)
+    order = method_order(root) or list(dict.fromkeys(results["method"]))
+    stats = campaign_statistics(results, order)
+    write_statistics(root, stats)
+    if figures and not results.empty:
+        from currigen.experiments._figures import campaign_figures
+
+        campaign_figures(root, results, stats, order)
+    return stats

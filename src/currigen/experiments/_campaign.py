@@ -1,0 +1,274 @@
+"""Campaign files: the TOML description of an experiment and its expansion into runs.
+
+A campaign is a set of *methods* (a teacher plus its options), each repeated ``repetitions`` times
+with fixed seeds, optionally followed by a *batch* variant of every finished progressive run
+(RQ2 of the paper: the same cases, trained once in a single stage). The file is validated with
+pydantic models that forbid unknown keys, and every error names the file and the field.
+
+Example::
+
+    [campaign]
+    name = "smoke"
+    repetitions = 2
+    stages = 3
+    evaluations = 300
+    seed = 1
+
+    [batch]
+    evaluations = "equal-episodes"
+
+    [[methods]]
+    name = "expert"
+    teacher = "expert"
+"""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+#: Environment variable that holds the key of each provider, when the method names none.
+_KEY_ENV: dict[str, str] = {"anthropic": "ANTHROPIC_API_KEY", "openai": "OPENAI_API_KEY"}
+
+#: Evaluations of the paper's batch runs (its §4 says 40,000).
+PAPER_BATCH_EVALUATIONS = 40_000
+
+
+class CampaignError(ValueError):
+    """A campaign file that cannot be read or validated; the message names file and field."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class MethodSpec(_Strict):
+    """One compared method: a teacher and the run options that differ from the defaults.
+
+    Attributes:
+        name: Short identifier, used in folder names, tables and figures (``[a-z0-9_-]``).
+        label: Display name in figures and tables; defaults to ``name``.
+        teacher: Teacher spec as ``currigen run`` takes it (``expert``, ``random``,
+            ``procedural``, ``llm``, ``llm-static``, ``file:PATH``).
+        feedback: Feedback modality for interactive teachers (``n``, ``np``, ``npb``).
+        provider: LLM provider (``anthropic`` or ``openai``), for LLM teachers.
+        model: Provider model name.
+        base_url: OpenAI-compatible endpoint; a local endpoint needs no key.
+        api_key_env: Environment variable holding the key; defaults to the provider's usual one.
+        overrides: Any further ``RunConfig`` fields, passed through unchanged.
+    """
+
+    name: str = Field(pattern=r"^[a-z0-9][a-z0-9_-]*$")
+    label: str | None = None
+    teacher: str
+    feedback: Literal["n", "np", "npb"] | None = None
+    provider: str | None = None
+    model: str | None = None
+    base_url: str | None = None
+    api_key_env: str | None = None
+    overrides: dict[str, Any] = Field(default_factory=dict)
+
+    @property
+    def display(self) -> str:
+        """The label shown in figures and tables."""
+        return self.label or self.name
+
+    @property
+    def uses_llm(self) -> bool:
+        """Whether the teacher calls a language model (and so may need a key)."""
+        return self.teacher.split(":", 1)[0] in {"llm", "llm-static"}
+
+    def missing_key(self, environ: dict[str, str] | None = None) -> str | None:
+        """The environment variable this method needs but is unset, or None when it can run.
+
+        Args:
+            environ: Environment to look in; defaults to ``os.environ``.
+        """
+        if not self.uses_llm:
+            return None
+        env = os.environ if environ is None else environ
+        var = self.api_key_env
+        if var is None:
+            if self.base_url is not None:  # local OpenAI-compatible servers need no key
+                return None
+            var = _KEY_ENV.get(self.provider or "anthropic")
+        if var is None or env.get(var):
+            return None
+        return var
+
+
+class BatchSpec(_Strict):
+    """The batch variant (RQ2): every finished progressive curriculum, trained in one stage.
+
+    Attributes:
+        enabled: Whether to run the batch variant at all.
+        evaluations: ``"equal-episodes"`` (as many episodes as the progressive run:
+            ``sum_i evaluations * i / n_stages``), ``"paper"`` (40,000) or a number.
+    """
+
+    enabled: bool = True
+    evaluations: Literal["equal-episodes", "paper"] | int = "equal-episodes"
+
+    @field_validator("evaluations")
+    @classmethod
+    def _positive(cls, value: str | int) -> str | int:
+        if isinstance(value, int) and value <= 0:
+            raise ValueError(f"must be positive, got {value}")
+        return value
+
+    def budget(self, *, stages: int, evaluations: int) -> int:
+        """Evaluations of one batch run for a progressive design of ``stages`` x ``evaluations``.
+
+        Equal episodes: the progressive run spends ``sum_{i=1..n} evaluations * i`` episodes; a
+        batch evaluation costs ``n`` episodes, hence ``evaluations * (n + 1) / 2`` (45,000 for
+        8 x 10,000), rounded to the nearest integer.
+        """
+        if self.evaluations == "paper":
+            return PAPER_BATCH_EVALUATIONS
+        if self.evaluations == "equal-episodes":
+            return round(evaluations * (stages + 1) / 2)
+        return int(self.evaluations)
+
+
+class CampaignSettings(_Strict):
+    """The design shared by all methods (table ``[campaign]``).
+
+    Attributes:
+        name: Campaign name, shown in the report.
+        description: Free text, shown in the report.
+        repetitions: Runs per method (paper: 10).
+        seed: Base seed; repetition k gets the k-th child of ``SeedSequence(seed)``.
+        seeds: Explicit per-repetition seeds instead of ``seed`` (length ``repetitions``).
+        stages: Curriculum stages (paper: 8).
+        evaluations: Fitness evaluations per stage (paper: 10,000).
+        test_arenas: Test-arena spec passed to every run (e.g. ``"builtin"`` or a file path).
+    """
+
+    name: str
+    description: str = ""
+    repetitions: int = Field(10, ge=1)
+    seed: int | None = Field(None, ge=0)
+    seeds: list[int] | None = None
+    stages: int = Field(8, ge=1)
+    evaluations: int = Field(10_000, ge=1)
+    test_arenas: str | list[str] | None = None
+
+    @model_validator(mode="after")
+    def _one_seed_source(self) -> CampaignSettings:
+        if self.seeds is not None and len(self.seeds) != self.repetitions:
+            raise ValueError(
+                f"seeds has {len(self.seeds)} entries but repetitions = {self.repetitions}; "
+                "give one seed per repetition or use 'seed' for derived seeds"
+            )
+        if self.seeds is None and self.seed is None:
+            raise ValueError("give 'seed' (base seed) or 'seeds' (one per repetition)")
+        if self.seeds is not None and self.seed is not None:
+            raise ValueError("give either 'seed' or 'seeds', not both")
+        return self
+
+    def rep_seeds(self) -> list[int]:
+        """One seed per repetition, shared by all methods (common random numbers)."""
+        if self.seeds is not None:
+            return list(self.seeds)
+        children = np.random.SeedSequence(self.seed).spawn(self.repetitions)
+        return [int(c.generate_state(1, dtype=np.uint32)[0]) for c in children]
+
+
+class Campaign(_Strict):
+    """A whole campaign file.
+
+    Attributes:
+        campaign: The shared design.
+        batch: The batch variant; omit the table to skip RQ2.
+        defaults: ``RunConfig`` fields applied to every method before its own.
+        methods: The compared methods, in display order (this order fixes figure colours).
+    """
+
+    campaign: CampaignSettings
+    batch: BatchSpec = Field(default_factory=lambda: BatchSpec(enabled=False))
+    defaults: dict[str, Any] = Field(default_factory=dict)
+    methods: list[MethodSpec] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _unique_names(self) -> Campaign:
+        names = [m.name for m in self.methods]
+        dupes = sorted({n for n in names if names.count(n) > 1})
+        if dupes:
+            raise ValueError(f"method names must be unique; repeated: {', '.join(dupes)}")
+        return self
+
+    def method(self, name: str) -> MethodSpec:
+        """The method called ``name``."""
+        for m in self.methods:
+            if m.name == name:
+                return m
+        raise KeyError(f"no method {name!r}; known: {', '.join(m.name for m in self.methods)}")
+
+    def batch_budget(self) -> int | None:
+        """Evaluations of each batch run, or None when the batch variant is off."""
+        if not self.batch.enabled:
+            return None
+        s = self.campaign
+        return self.batch.budget(stages=s.stages, evaluations=s.evaluations)
+
+    def run_config(self, method: MethodSpec, seed: int) -> dict[str, Any]:
+        """The ``RunConfig`` fields of one progressive repetition, as a plain dict.
+
+        Unset optional fields are left out, so ``RunConfig``'s own defaults apply.
+        """
+        s = self.campaign
+        fields: dict[str, Any] = {
+            "teacher": method.teacher,
+            "feedback": method.feedback,
+            "provider": method.provider,
+            "model": method.model,
+            "base_url": method.base_url,
+            "stages": s.stages,
+            "evaluations": s.evaluations,
+            "seed": seed,
+            "test_arenas": s.test_arenas,
+            "administration": "progressive",
+        }
+        config = {k: v for k, v in fields.items() if v is not None}
+        return {**self.defaults, **config, **method.overrides}
+
+
+def _format_errors(path: Path, error: ValidationError) -> str:
+    lines = [f"{path}: invalid campaign file"]
+    for e in error.errors():
+        loc = ".".join(str(p) for p in e["loc"]) or "(top level)"
+        lines.append(f"  {loc}: {e['msg']}")
+    return "\n".join(lines)
+
+
+def parse_campaign(data: dict[str, Any], *, source: str | Path = "<campaign>") -> Campaign:
+    """Validate an already-parsed campaign mapping.
+
+    Raises:
+        CampaignError: naming ``source`` and every offending field.
+    """
+    try:
+        return Campaign.model_validate(data)
+    except ValidationError as error:
+        raise CampaignError(_format_errors(Path(source), error)) from None
+
+
+def load_campaign(path: str | Path) -> Campaign:
+    """Read and validate a campaign TOML file.
+
+    Raises:
+        CampaignError: if the file is missing, is not TOML, or breaks the schema.
+    """
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CampaignError(f"{path}: campaign file not found") from None
+    except tomllib.TOMLDecodeError as error:
+        raise CampaignError(f"{path}: not valid TOML: {error}") from None
+    return parse_campaign(data, source=path)

@@ -1,0 +1,273 @@
+"""Campaign figures: progression over stages, final distributions, progressive versus batch.
+
+Every figure is written as PNG (for the report) and PDF (for papers) into ``DIR/figures/``.
+Methods keep their campaign colour in every figure (``method_colors``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only; never open a window, also on machines without a display
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from currigen.experiments._palette import method_colors  # noqa: E402
+from currigen.experiments._tidy import METRICS, final_rows, method_labels  # noqa: E402
+
+AXIS_LABELS = {
+    "f_train": r"$f(s^\star; C_\mathrm{train})$",
+    "f_test": r"$f(s^\star; C_\mathrm{test})$",
+    "archive_best_test": r"$\min_s f(s; C_\mathrm{test})$",
+}
+
+
+def save(fig: plt.Figure, stem: Path) -> list[Path]:
+    """Write ``stem.png`` (150 dpi) and ``stem.pdf`` and close the figure."""
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    paths = [stem.with_suffix(".png"), stem.with_suffix(".pdf")]
+    for p in paths:
+        fig.savefig(p, dpi=150, bbox_inches="tight")
+    plt.close(fig)
+    return paths
+
+
+def plot_progression(
+    ax: plt.Axes,
+    results: pd.DataFrame,
+    metric: str,
+    methods: Sequence[str],
+    colors: dict[str, str],
+    labels: dict[str, str],
+) -> None:
+    """Median (line) and interquartile range (band) over repetitions, against stage."""
+    prog = results[results["variant"] == "progressive"]
+    for m in methods:
+        rows = prog[prog["method"] == m]
+        if rows.empty:
+            continue
+        q = rows.groupby("stage")[metric].quantile([0.25, 0.5, 0.75]).unstack()
+        ax.fill_between(q.index, q[0.25], q[0.75], color=colors[m], alpha=0.2, linewidth=0)
+        ax.plot(q.index, q[0.5], color=colors[m], marker="o", markersize=3, label=labels.get(m, m))
+    ax.set_xlabel("stage")
+    ax.set_ylabel(AXIS_LABELS.get(metric, metric))
+    ax.xaxis.get_major_locator().set_params(integer=True)
+    ax.grid(alpha=0.3)
+
+
+def _levels(pairs: list[tuple[int, int]]) -> list[int]:
+    """Stack brackets: each gets the lowest level on which it overlaps no earlier bracket."""
+    taken: list[list[tuple[int, int]]] = []
+    out = []
+    for lo, hi in sorted(pairs, key=lambda p: (p[1] - p[0], p[0])):
+        level = next(
+            (i for i, spans in enumerate(taken) if all(hi < a or lo > b for a, b in spans)),
+            len(taken),
+        )
+        if level == len(taken):
+            taken.append([])
+        taken[level].append((lo, hi))
+        out.append(((lo, hi), level))
+    lookup = dict(out)
+    return [lookup[p] for p in pairs]
+
+
+def _stars(p: float) -> str:
+    return "***" if p < 0.001 else "**" if p < 0.01 else "*"
+
+
+def plot_final(
+    ax: plt.Axes,
+    final: pd.DataFrame,
+    metric: str,
+    methods: Sequence[str],
+    colors: dict[str, str],
+    labels: dict[str, str],
+    pairs: pd.DataFrame | None = None,
+) -> None:
+    """Box plots of the final values, with brackets over Holm-significant pairs."""
+    shown = [m for m in methods if (final["method"] == m).any()]
+    data = [final.loc[final["method"] == m, metric].dropna().to_numpy() for m in shown]
+    if not shown:
+        ax.text(0.5, 0.5, "no complete runs", ha="center", va="center", transform=ax.transAxes)
+        return
+    box = ax.boxplot(
+        data,
+        patch_artist=True,
+        widths=0.6,
+        showfliers=False,  # points are drawn
+        medianprops={"color": "black"},
+    )
+    for patch, m in zip(box["boxes"], shown, strict=True):
+        patch.set_facecolor(colors[m])
+        patch.set_alpha(0.75)
+    for i, values in enumerate(data, start=1):
+        jitter = np.random.default_rng(i).uniform(-0.12, 0.12, len(values))  # fixed, not global
+        ax.scatter(i + jitter, values, s=8, color="black", alpha=0.5, zorder=3, linewidths=0)
+    ax.set_xticks(
+        range(1, len(shown) + 1),
+        [labels.get(m, m) for m in shown],
+        rotation=30 if len(shown) > 4 else 0,
+        ha="right" if len(shown) > 4 else "center",
+    )
+    ax.set_ylabel(AXIS_LABELS.get(metric, metric))
+    ax.grid(axis="y", alpha=0.3)
+    if pairs is None or pairs.empty:
+        return
+    sig = pairs[
+        pairs["significant"] & pairs["method_a"].isin(shown) & pairs["method_b"].isin(shown)
+    ]
+    if sig.empty:
+        return
+    top = max(float(np.nanmax(v)) for v in data if len(v))
+    bottom = min(float(np.nanmin(v)) for v in data if len(v))
+    step = 0.09 * ((top - bottom) or 1.0)
+    if len(sig) <= MAX_BRACKETS:
+        _brackets(ax, sig, shown, top, step)
+    else:
+        _star_rows(ax, sig, shown, colors, top, step)
+
+
+#: Up to this many significant pairs get brackets; beyond, brackets would stack too high, so
+#: each box gets a row of stars coloured like the methods it differs from (the paper's style).
+MAX_BRACKETS = 4
+
+
+def _brackets(ax: plt.Axes, sig: pd.DataFrame, shown: list[str], top: float, step: float) -> None:
+    index = {m: i for i, m in enumerate(shown, start=1)}
+    spans = [(index[a], index[b]) for a, b in zip(sig["method_a"], sig["method_b"], strict=True)]
+    levels = _levels(spans)
+    for (lo, hi), level, p in zip(spans, levels, sig["p_holm"], strict=True):
+        y = top + step * (level + 0.6)
+        ax.plot([lo, lo, hi, hi], [y - step * 0.25, y, y, y - step * 0.25], color="0.2", lw=0.8)
+        ax.text((lo + hi) / 2, y, _stars(p), ha="center", va="bottom", fontsize=8)
+    ax.set_ylim(top=top + step * (max(levels) + 1.6))
+
+
+def _star_rows(
+    ax: plt.Axes,
+    sig: pd.DataFrame,
+    shown: list[str],
+    colors: dict[str, str],
+    top: float,
+    step: float,
+) -> None:
+    pairs = set(zip(sig["method_a"], sig["method_b"], strict=True))
+    n = len(shown)
+    offsets = np.linspace(-0.3, 0.3, n) if n > 1 else np.zeros(1)
+    y = top + step * 0.7
+    for i, a in enumerate(shown, start=1):
+        for j, b in enumerate(shown):
+            if (a, b) in pairs or (b, a) in pairs:
+                ax.scatter(
+                    i + offsets[j],
+                    y,
+                    marker="*",
+                    s=28,
+                    color=colors[b],
+                    zorder=4,
+                    linewidths=0.3,
+                    edgecolors="0.2",
+                )
+    ax.set_ylim(top=top + step * 1.5)
+
+
+def plot_batch(
+    ax: plt.Axes,
+    results: pd.DataFrame,
+    metric: str,
+    methods: Sequence[str],
+    colors: dict[str, str],
+    labels: dict[str, str],
+    table: pd.DataFrame | None = None,
+) -> None:
+    """Per method, a progressive box (filled) beside a batch box (hatched)."""
+    prog, bat = final_rows(results), final_rows(results, variant="batch")
+    shown = [m for m in methods if (bat["method"] == m).any()] if len(bat) else []
+    marks = []
+    for i, m in enumerate(shown):
+        highest = -np.inf
+        for offset, frame, hatch in ((-0.2, prog, ""), (0.2, bat, "///")):
+            values = frame.loc[frame["method"] == m, metric].dropna().to_numpy()
+            if not len(values):
+                continue
+            b = ax.boxplot(
+                [values],
+                positions=[i + offset],
+                widths=0.34,
+                patch_artist=True,
+                showfliers=False,
+                medianprops={"color": "black"},
+            )
+            ax.scatter(
+                i + offset + np.random.default_rng(i).uniform(-0.07, 0.07, len(values)),
+                values,
+                s=6,
+                color="black",
+                alpha=0.5,
+                zorder=3,
+                linewidths=0,
+            )
+            highest = max(highest, float(values.max()))
+            b["boxes"][0].set(facecolor=colors[m], alpha=0.75, hatch=hatch)
+        if table is not None and not table.empty:
+            row = table[(table["method"] == m) & (table["metric"] == metric)]
+            if len(row) and bool(row["significant"].iloc[0]):
+                marks.append((i, highest, _stars(float(row["p_holm"].iloc[0]))))
+    lo, hi = ax.get_ylim()
+    for i, y, text in marks:  # above the taller of the two boxes
+        ax.text(i, y + 0.03 * (hi - lo), text, ha="center", va="bottom", fontsize=9)
+    if marks:
+        ax.set_ylim(top=max(hi, max(y for _, y, _ in marks) + 0.12 * (hi - lo)))
+    ax.set_xticks(range(len(shown)), [labels.get(m, m) for m in shown])
+    ax.set_xlim(-0.6, len(shown) - 0.4)
+    ax.set_ylabel(AXIS_LABELS.get(metric, metric))
+    ax.grid(axis="y", alpha=0.3)
+
+
+def campaign_figures(
+    campaign_dir: str | Path, results: pd.DataFrame, stats, methods: Sequence[str]
+) -> list[Path]:
+    """Write every campaign figure into ``campaign_dir/figures``; return the paths.
+
+    Args:
+        campaign_dir: The campaign directory.
+        results: The tidy table.
+        stats: ``CampaignStats`` (for the significance marks).
+        methods: Method order (fixes colours).
+    """
+    out = Path(campaign_dir) / "figures"
+    colors = method_colors(methods)
+    labels = method_labels(campaign_dir)
+    final = final_rows(results)
+    paths: list[Path] = []
+    for metric in METRICS:
+        fig, ax = plt.subplots(figsize=(4.2, 3.2))
+        plot_progression(ax, results, metric, methods, colors, labels)
+        ax.legend(fontsize=7, frameon=False, loc="best")
+        ax.set_title("Progression (median, IQR)", fontsize=9)
+        paths += save(fig, out / f"progression_{metric}")
+        fig, ax = plt.subplots(figsize=(max(3.2, 0.7 * len(methods) + 1.5), 3.2))
+        plot_final(ax, final, metric, methods, colors, labels, stats.pairwise.get(metric))
+        ax.set_title("Final distribution", fontsize=9)
+        paths += save(fig, out / f"final_{metric}")
+    if (results["variant"] == "batch").any():
+        width = max(4.0, 0.9 * len(methods) + 1.5)
+        fig, axes = plt.subplots(
+            len(METRICS), 1, figsize=(width, 2.4 * len(METRICS)), sharex=True, layout="constrained"
+        )
+        for ax, metric in zip(axes, METRICS, strict=True):
+            plot_batch(ax, results, metric, methods, colors, labels, stats.batch)
+        from matplotlib.patches import Patch
+
+        handles = [
+            Patch(facecolor="0.7", label="progressive"),
+            Patch(facecolor="0.7", hatch="///", label="batch"),
+        ]
+        fig.legend(handles=handles, loc="outside upper center", ncols=2, frameon=False)
+        paths += save(fig, out / "batch_vs_progressive")
+    return paths

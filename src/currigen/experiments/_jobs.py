@@ -1,0 +1,153 @@
+"""One campaign job (a single run directory) and the function that executes it in a worker.
+
+``execute_job`` is a plain module-level function of picklable arguments, so a process pool and
+ray run exactly the same code. It never raises: a failure comes back as a ``JobResult`` with the
+error, so one broken run does not stop a campaign.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import os
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+#: The backend that really runs curricula. A backend is a module with
+#: ``start(config: dict, out_dir: Path)`` and ``resume(out_dir: Path)``; a string, so that it
+#: pickles by name into any worker.
+DEFAULT_BACKEND = "currigen.experiments._backend"
+
+Variant = Literal["progressive", "batch"]
+
+
+@dataclass(frozen=True)
+class RunJob:
+    """Everything a worker needs to produce one run directory.
+
+    Attributes:
+        key: Campaign-unique id, ``<method>/rep_<k>`` or ``<method>/rep_<k>_batch``.
+        method: Method name.
+        variant: ``progressive`` or ``batch``.
+        rep: Repetition number, from 1.
+        seed: The run's seed.
+        out_dir: The run directory (absolute).
+        config: ``RunConfig`` fields. For a batch job, the teacher and administration fields
+            are filled in by the worker from ``source_dir``.
+        source_dir: For a batch job, the finished progressive run whose cases it retrains on.
+        batch_budget: For a batch job, its evaluations.
+        work: Expected episodes, the unit of the campaign progress bar.
+    """
+
+    key: str
+    method: str
+    variant: Variant
+    rep: int
+    seed: int
+    out_dir: str
+    config: dict[str, Any] = field(default_factory=dict)
+    source_dir: str | None = None
+    batch_budget: int | None = None
+    work: float = 1.0
+
+
+@dataclass(frozen=True)
+class JobResult:
+    """The outcome of one job: ``complete``, ``failed`` or ``skipped`` (already complete)."""
+
+    key: str
+    status: str
+    error: str | None = None
+    wall_time_s: float = 0.0
+
+
+def run_status(out_dir: str | Path) -> str:
+    """``absent``, ``started`` (directory but no summary), ``running``, ``complete`` or ``failed``.
+
+    ``running`` is also what an interrupted run leaves behind.
+    """
+    out_dir = Path(out_dir)
+    summary = out_dir / "summary.json"
+    if not summary.exists():
+        return "started" if (out_dir / "config.json").exists() else "absent"
+    try:
+        return str(json.loads(summary.read_text(encoding="utf-8")).get("status", "running"))
+    except (json.JSONDecodeError, OSError):
+        return "running"  # caught mid-write; the run will rewrite it
+
+
+def read_cases(run_dir: str | Path) -> list[str]:
+    """The case grid strings of a finished run, in stage order."""
+    summary = json.loads((Path(run_dir) / "summary.json").read_text(encoding="utf-8"))
+    return [stage["case"] for stage in summary["stages"]]
+
+
+def write_curriculum_file(cases: list[str], path: Path, *, source: str) -> Path:
+    """Write cases as an arena file: one grid string per line, ``#`` comments."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    lines = [f"# curriculum of {source}, one 15x15 grid per line (rows joined by '|')", *cases]
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def batch_config(job: RunJob) -> dict[str, Any]:
+    """The full ``RunConfig`` fields of a batch job, writing its curriculum file first."""
+    assert job.source_dir is not None and job.batch_budget is not None
+    cases = read_cases(job.source_dir)
+    curriculum = write_curriculum_file(
+        cases, Path(job.out_dir) / "curriculum.txt", source=job.source_dir
+    )
+    return {
+        **job.config,
+        "teacher": f"file:{curriculum}",
+        "stages": len(cases),
+        "administration": "batch",
+        "batch_evaluations": job.batch_budget,
+    }
+
+
+def execute_job(
+    job: RunJob, backend: str = DEFAULT_BACKEND, single_thread: bool = False
+) -> JobResult:
+    """Produce ``job.out_dir``: skip it if complete, resume it if begun, else start it.
+
+    Args:
+        job: The job.
+        backend: Module path of the backend (see ``DEFAULT_BACKEND``).
+        single_thread: Set ``NUMBA_NUM_THREADS=1`` first, so parallel workers do not each
+            start one thread per core (it only takes effect before numba is imported).
+
+    Returns:
+        The outcome; exceptions are caught and returned as ``failed`` with the traceback.
+    """
+    if single_thread:
+        os.environ["NUMBA_NUM_THREADS"] = "1"
+    t0 = time.perf_counter()
+    status = run_status(job.out_dir)
+    if status == "complete":
+        return JobResult(job.key, "skipped")
+    try:
+        module = importlib.import_module(backend)
+        if status == "absent":
+            Path(job.out_dir).mkdir(parents=True, exist_ok=True)
+            config = batch_config(job) if job.variant == "batch" else dict(job.config)
+            module.start(config, Path(job.out_dir))
+        else:
+            module.resume(Path(job.out_dir))
+    except Exception as error:  # recorded, never fatal to the campaign
+        detail = "".join(traceback.format_exception(error))
+        return JobResult(
+            job.key,
+            "failed",
+            f"{type(error).__name__}: {error}\n{detail}",
+            time.perf_counter() - t0,
+        )
+    final = run_status(job.out_dir)
+    if final != "complete":
+        return JobResult(
+            job.key, "failed", f"run ended with status {final!r}", time.perf_counter() - t0
+        )
+    return JobResult(job.key, "complete", None, time.perf_counter() - t0)
