@@ -148,10 +148,8 @@ def _per_arena(values, n: int, what: str) -> list:
 def _as_list(entry) -> list[np.ndarray]:
     if entry is None:
         return []
-    if isinstance(entry, np.ndarray) and entry.ndim == 2:
-        entries = [entry]
-    else:
-        entries = list(entry)
+    single = isinstance(entry, np.ndarray) and entry.ndim == 2
+    entries = [entry] if single else list(entry)
     out = []
     for traj in entries:
         traj = np.asarray(traj, dtype=np.float64)
