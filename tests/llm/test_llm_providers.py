@@ -293,6 +293,15 @@ def test_json_of_the_wrong_shape_raises_invalid_response_naming_the_missing_fiel
     assert sleeps.delays == []
 
 
+def test_a_long_error_page_is_cut_short_in_the_message(
+    fake_llm: FakeLLMServer, secret_key: str, sleeps: SleepRecorder
+) -> None:
+    fake_llm.script(Fault(404, "<html>" + "no such page " * 2000))
+    with pytest.raises(RequestRejected) as info:
+        provider_for(fake_llm, "openai", sleeps).complete("sys", HELLO)
+    assert len(str(info.value)) < 800 and "[...]" in str(info.value)
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_other_4xx_are_rejected_without_retry(
     fake_llm: FakeLLMServer, secret_key: str, sleeps: SleepRecorder, name: str

@@ -43,6 +43,7 @@ logger = logging.getLogger("currigen.llm")
 
 # The same statuses the SDKs themselves retry: timeout, lock conflict, rate limit, server side.
 RETRYABLE_STATUS = frozenset({408, 409, 429})
+MAX_DETAIL_CHARS = 500
 
 
 @runtime_checkable
@@ -222,7 +223,9 @@ class BaseProvider(ABC):
         return self._parse(data)
 
     def _scrub(self, exc: BaseException) -> str:
-        return redact(str(getattr(exc, "message", None) or exc), self._secret)
+        text = redact(str(getattr(exc, "message", None) or exc), self._secret)
+        # Proxies answer errors with whole HTML pages; keep messages readable.
+        return text if len(text) <= MAX_DETAIL_CHARS else text[:MAX_DETAIL_CHARS] + " [...]"
 
     def _status_failure(self, exc: Any) -> Exception:
         status = int(exc.status_code)

@@ -14,6 +14,7 @@ from types import ModuleType
 from typing import Any
 
 from currigen.llm._base import BaseProvider, ParsedReply
+from currigen.llm._errors import InvalidResponse
 from currigen.llm._messages import Message
 from currigen.llm._usage import Usage
 from currigen.llm._wire import count, require
@@ -50,6 +51,8 @@ class OpenAIProvider(BaseProvider):
     def _parse(self, data: Any) -> ParsedReply:
         choice = require(data, "choices", 0)
         message = require(choice, "message")
+        if not isinstance(message, dict):
+            raise InvalidResponse("OpenAI response choices[0].message is not a JSON object.")
         usage = data.get("usage") or {}
         details = usage.get("prompt_tokens_details") or {}
         cached = count(details, "cached_tokens")
