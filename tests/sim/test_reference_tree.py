@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hand_cases import TREE_CASES, TREE_INPUTS, TreeCase, as_arrays, c, tree, x
+from hand_cases import SUB, TREE_CASES, TREE_INPUTS, TreeCase, as_arrays, c, tree, x
 
 from currigen.sim._reference import ADD, CONST, reference_tree_value
 
@@ -35,7 +35,7 @@ def test_var_leaf_reads_the_input_named_by_its_value():
 
 def test_operator_pops_its_first_child_from_the_top_of_the_stack():
     # [SUB, [SUB, 10, 3], 2] = (10 - 3) - 2, not 10 - (3 - 2) or 2 - 7.
-    ops, vals = as_arrays(tree(1, 1, c(10), c(3), c(2)))
+    ops, vals = as_arrays(tree(SUB, SUB, c(10), c(3), c(2)))
     assert reference_tree_value(ops, vals, np.zeros(21)) == 5.0
 
 
