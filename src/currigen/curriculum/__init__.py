@@ -5,8 +5,15 @@ policy does on the accumulated bag, and the teacher answers with the next case. 
 holds the protocols that a domain, its optimizer and a teacher implement, the stage loop, the
 run directory (transcript, stage folders, summary) and resume. It imports nothing from any
 domain: navigation plugs in through :class:`DomainPlugin`.
+
+Entry points:
+    ``run_curriculum(config, out_dir, *, progress=None) -> RunSummary``
+    ``resume_run(out_dir, *, progress=None) -> RunSummary``
 """
 
+from currigen.curriculum._accept import CurriculumStopped
+from currigen.curriculum._config import RunConfig
+from currigen.curriculum._progress import NullProgress, ProgressSink
 from currigen.curriculum._protocols import (
     Assessment,
     Assessor,
@@ -36,9 +43,26 @@ from currigen.curriculum._protocols import (
     TranscriptLog,
     Usage,
 )
+from currigen.curriculum._records import CaseRecord, RunSummary, StageMetrics, StageRecord
+from currigen.curriculum._rundir import RunDirectory, RunDirectoryError
+from currigen.curriculum._runner import resolve_plugin, resolve_teacher, resume_run, run_curriculum
 from currigen.curriculum._seeding import stage_seed, teacher_rng, teacher_seed
 
 __all__ = [
+    "CaseRecord",
+    "CurriculumStopped",
+    "NullProgress",
+    "ProgressSink",
+    "RunConfig",
+    "RunDirectory",
+    "RunDirectoryError",
+    "RunSummary",
+    "StageMetrics",
+    "StageRecord",
+    "resolve_plugin",
+    "resolve_teacher",
+    "resume_run",
+    "run_curriculum",
     "Assessment",
     "Assessor",
     "CaseError",

@@ -27,7 +27,59 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Protocol, runtime_checkable
 
-import numpy as np
+from currigen.curriculum._cases import (
+    CaseError,
+    CaseProblem,
+    Domain,
+    DomainDescription,
+    QualityScale,
+)
+from currigen.curriculum._optimizing import (
+    Assessment,
+    Assessor,
+    CaseProbe,
+    DomainPlugin,
+    OnProgress,
+    Optimizer,
+    PluginFactory,
+    ProbeResult,
+    Progression,
+    StageOutcome,
+)
+
+__all__ = [
+    "Assessment",
+    "Assessor",
+    "CaseError",
+    "CaseProbe",
+    "CaseProblem",
+    "CaseProposal",
+    "CaseRejection",
+    "CaseSource",
+    "Domain",
+    "DomainDescription",
+    "DomainPlugin",
+    "Feedback",
+    "MessageKind",
+    "OnProgress",
+    "Optimizer",
+    "PluginFactory",
+    "ProbeResult",
+    "Progression",
+    "QualityScale",
+    "Role",
+    "StageFeedback",
+    "StageOutcome",
+    "Teacher",
+    "TeacherContext",
+    "TeacherError",
+    "TeacherFactory",
+    "TeacherHistory",
+    "TeacherOptions",
+    "TranscriptEntry",
+    "TranscriptLog",
+    "Usage",
+]
 
 Feedback = Literal["n", "np", "npb"]
 """Feedback modality: numeric, numeric + progression plot, numeric + progression + behaviour."""
@@ -35,266 +87,6 @@ Feedback = Literal["n", "np", "npb"]
 Role = Literal["system", "user", "assistant"]
 MessageKind = Literal["context", "feedback", "repair", "response", "static"]
 CaseSource = Literal["teacher", "repaired", "fallback"]
-
-
-# --------------------------------------------------------------------------------------------
-# Cases and their problems
-# --------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class CaseProblem:
-    """One reason why a case text is not a valid case.
-
-    Attributes:
-        code: Short stable identifier, e.g. ``"no-path"`` or ``"missing-key"``.
-        message: A sentence that names the problem and how to fix it.
-        location: Where it is, in the domain's words (``"row 3, column 7"``), or None.
-    """
-
-    code: str
-    message: str
-    location: str | None = None
-
-
-class CaseError(ValueError):
-    """A case text was rejected. ``problems`` says why, one entry per problem."""
-
-    def __init__(self, problems: Sequence[CaseProblem]):
-        self.problems: tuple[CaseProblem, ...] = tuple(problems)
-        super().__init__("; ".join(p.message for p in self.problems) or "invalid case")
-
-
-@dataclass(frozen=True)
-class QualityScale:
-    """How to read a quality value (lower is better in every current domain)."""
-
-    unit: str
-    optimal_below: float
-    solid_below: float
-    lower_is_better: bool = True
-
-
-@dataclass(frozen=True)
-class DomainDescription:
-    """What a teacher must know to write cases; prompt templates fill themselves from this.
-
-    Attributes:
-        name: Domain name, e.g. ``"navigation"``.
-        case_key: JSON key of the case in a response (``"grid"``).
-        case_noun: What a case is called in prose (``"arena"``).
-        task: The task the policies solve, and the goal of generalizing to unseen cases.
-        quality: What the per-case quality number means.
-        scale: Thresholds for reading quality.
-        case_format: The exact text encoding of a case.
-        constraints: Hard constraints, one sentence each (the loop rejects violations).
-        advice: Soft guidance for designers (e.g. vary start and target across stages).
-        example: One valid case text.
-    """
-
-    name: str
-    case_key: str
-    case_noun: str
-    task: str
-    quality: str
-    scale: QualityScale
-    case_format: str
-    constraints: tuple[str, ...]
-    advice: tuple[str, ...]
-    example: str
-
-
-@runtime_checkable
-class Domain(Protocol):
-    """A problem whose cases a teacher writes as text. Cases are opaque objects to the loop."""
-
-    name: str
-    case_key: str
-
-    def describe(self) -> DomainDescription:
-        """Return the format, constraints, example and meaning of quality."""
-        ...
-
-    def parse_case(self, text: str, *, name: str) -> Any:
-        """Read a case text; raise :class:`CaseError` listing every problem."""
-        ...
-
-    def case_text(self, case: Any) -> str:
-        """Write a case back to its canonical text."""
-        ...
-
-    def repair_case(self, text: str, *, name: str) -> tuple[Any, tuple[str, ...]]:
-        """Deterministic minimal repair: the nearest valid case and what changed.
-
-        Raises:
-            CaseError: if the text is too far from a case to repair.
-        """
-        ...
-
-    def random_case(self, rng: np.random.Generator, *, name: str) -> Any:
-        """Draw a fresh valid case."""
-        ...
-
-    def mutate_case(self, case: Any, rng: np.random.Generator, *, name: str) -> Any:
-        """Return a valid small variation of ``case``."""
-        ...
-
-    def load_cases(self, spec: str) -> list[Any]:
-        """Load a list of cases from a spec such as a file path or ``"builtin:NAME"``."""
-        ...
-
-    def render_cases(self, cases: Sequence[Any], *, titles: Sequence[str] | None = None) -> bytes:
-        """Draw the cases as one PNG image."""
-        ...
-
-
-# --------------------------------------------------------------------------------------------
-# Optimizer side
-# --------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Progression:
-    """Quality of the best-so-far policy over one stage.
-
-    Attributes:
-        evaluations: ``(I,)`` evaluations spent after each iteration.
-        quality: ``(I, C)`` per-case quality of the best-so-far policy.
-        fitness: ``(I, C)`` per-case fitness of the best-so-far policy.
-    """
-
-    evaluations: np.ndarray
-    quality: np.ndarray
-    fitness: np.ndarray
-
-
-@dataclass(frozen=True)
-class StageOutcome:
-    """What an optimizer stage produced, in domain-free numbers.
-
-    Attributes:
-        quality: ``(C,)`` quality of the stage's best policy on each case of the bag.
-        fitness: ``(C,)`` fitness of the best policy on each case.
-        best_fitness: Fitness of the best policy on the whole bag (what the optimizer minimized).
-        evaluations: Fitness evaluations spent.
-        wall_time_s: Seconds spent optimizing.
-        progression: The per-iteration record.
-        reached: ``(C,)`` whether the policy solved each case (domain's own notion).
-        state: Opaque optimizer result; only the optimizer reads it.
-    """
-
-    quality: tuple[float, ...]
-    fitness: tuple[float, ...]
-    best_fitness: float
-    evaluations: int
-    wall_time_s: float
-    progression: Progression
-    reached: tuple[bool, ...]
-    state: Any = field(repr=False, default=None)
-
-
-@dataclass(frozen=True)
-class ProbeResult:
-    """Quality of the current policies on candidate cases (lower is better).
-
-    Attributes:
-        best: ``(n,)`` quality of the best policy (s*) on each candidate.
-        elites: ``(k, n)`` quality of the top-k elites (best first) on each candidate.
-    """
-
-    best: np.ndarray
-    elites: np.ndarray
-
-
-CaseProbe = Callable[[Sequence[Any]], ProbeResult]
-"""Scores candidate cases with the current policies; given to teachers with the feedback."""
-
-OnProgress = Callable[[int, Sequence[float]], None]
-"""Called by an optimizer as ``on_progress(evaluations_so_far, per_case_quality)``."""
-
-
-@dataclass(frozen=True)
-class Assessment:
-    """Held-out measurements of one stage's results (never shown to a teacher).
-
-    Attributes:
-        metrics: JSON-ready mapping with ``f_train``, ``f_test``, ``archive_best_test``,
-            ``quality_mean``, ``train`` and ``test`` (see docs/architecture.md).
-        test_png: The best policy's behaviour on the held-out cases, or None.
-    """
-
-    metrics: Mapping[str, Any]
-    test_png: bytes | None
-
-
-@runtime_checkable
-class Optimizer(Protocol):
-    """Runs stages on accumulating bags, warm-started from the previous stage's saved state."""
-
-    def run_stage(
-        self,
-        cases: Sequence[Any],
-        *,
-        evaluations: int,
-        seed: int,
-        warm_start: Any | None,
-        on_progress: OnProgress | None = None,
-    ) -> StageOutcome:
-        """Optimize on ``cases``; ``warm_start`` is a state from :meth:`load_state`, or None."""
-        ...
-
-    def save_state(self, outcome: StageOutcome, folder: Path) -> None:
-        """Write everything needed to warm-start and to report (archive, best, progression)."""
-        ...
-
-    def load_state(self, folder: Path) -> Any:
-        """Read back what :meth:`save_state` wrote; the loop warm-starts only from this."""
-        ...
-
-    def best_json(self, state: Any) -> Mapping[str, Any]:
-        """The stage's best policy as a JSON-ready mapping (the run's ``best.json``)."""
-        ...
-
-    def render_progression(self, state: Any, case_names: Sequence[str]) -> bytes:
-        """PNG: quality against evaluations, one line per case, legend ``case_names``."""
-        ...
-
-    def render_behaviour(
-        self, state: Any, cases: Sequence[Any], case_names: Sequence[str]
-    ) -> bytes:
-        """PNG: the best policy's behaviour on every training case."""
-        ...
-
-    def probe(self, state: Any, *, top_k: int = 8) -> CaseProbe:
-        """A scorer of candidate cases by the best policy and the top-k elites of ``state``."""
-        ...
-
-
-@runtime_checkable
-class Assessor(Protocol):
-    """Measures generalization on held-out cases that it alone holds."""
-
-    def assess(self, state: Any, cases: Sequence[Any], case_names: Sequence[str]) -> Assessment:
-        """Score the stage's best policy and archive on the training bag and the held-out set."""
-        ...
-
-
-@dataclass(frozen=True)
-class DomainPlugin:
-    """The parts a domain contributes to a run."""
-
-    domain: Domain
-    optimizer: Optimizer
-    assessor: Assessor
-
-
-PluginFactory = Callable[[str, Mapping[str, Any]], DomainPlugin]
-"""``factory(test_cases_spec, optimizer_options) -> DomainPlugin``."""
-
-
-# --------------------------------------------------------------------------------------------
-# Teacher side
-# --------------------------------------------------------------------------------------------
 
 
 @dataclass(frozen=True)

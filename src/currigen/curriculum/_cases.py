@@ -1,0 +1,118 @@
+"""Domain-side contracts: what a case is, how it fails, and what a teacher is told about it.
+
+Case objects are opaque to the loop (``object``): only the domain looks inside them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class CaseProblem:
+    """One reason why a case text is not a valid case.
+
+    Attributes:
+        code: Short stable identifier, e.g. ``"no-path"`` or ``"missing-key"``.
+        message: A sentence that names the problem and how to fix it.
+        location: Where it is, in the domain's words (``"row 3, column 7"``), or None.
+    """
+
+    code: str
+    message: str
+    location: str | None = None
+
+
+class CaseError(ValueError):
+    """A case text was rejected. ``problems`` says why, one entry per problem."""
+
+    def __init__(self, problems: Sequence[CaseProblem]):
+        self.problems: tuple[CaseProblem, ...] = tuple(problems)
+        super().__init__("; ".join(p.message for p in self.problems) or "invalid case")
+
+
+@dataclass(frozen=True)
+class QualityScale:
+    """How to read a quality value (lower is better in every current domain)."""
+
+    unit: str
+    optimal_below: float
+    solid_below: float
+    lower_is_better: bool = True
+
+
+@dataclass(frozen=True)
+class DomainDescription:
+    """What a teacher must know to write cases; prompt templates fill themselves from this.
+
+    Attributes:
+        name: Domain name, e.g. ``"navigation"``.
+        case_key: JSON key of the case in a response (``"grid"``).
+        case_noun: What a case is called in prose (``"arena"``).
+        task: The task the policies solve, and the goal of generalizing to unseen cases.
+        quality: What the per-case quality number means.
+        scale: Thresholds for reading quality.
+        case_format: The exact text encoding of a case.
+        constraints: Hard constraints, one sentence each (the loop rejects violations).
+        advice: Soft guidance for designers (e.g. vary start and target across stages).
+        example: One valid case text.
+    """
+
+    name: str
+    case_key: str
+    case_noun: str
+    task: str
+    quality: str
+    scale: QualityScale
+    case_format: str
+    constraints: tuple[str, ...]
+    advice: tuple[str, ...]
+    example: str
+
+
+@runtime_checkable
+class Domain(Protocol):
+    """A problem whose cases a teacher writes as text. Cases are opaque objects to the loop."""
+
+    name: str
+    case_key: str
+
+    def describe(self) -> DomainDescription:
+        """Return the format, constraints, example and meaning of quality."""
+        ...
+
+    def parse_case(self, text: str, *, name: str) -> Any:
+        """Read a case text; raise :class:`CaseError` listing every problem."""
+        ...
+
+    def case_text(self, case: Any) -> str:
+        """Write a case back to its canonical text."""
+        ...
+
+    def repair_case(self, text: str, *, name: str) -> tuple[Any, tuple[str, ...]]:
+        """Deterministic minimal repair: the nearest valid case and what changed.
+
+        Raises:
+            CaseError: if the text is too far from a case to repair.
+        """
+        ...
+
+    def random_case(self, rng: np.random.Generator, *, name: str) -> Any:
+        """Draw a fresh valid case."""
+        ...
+
+    def mutate_case(self, case: Any, rng: np.random.Generator, *, name: str) -> Any:
+        """Return a valid small variation of ``case``."""
+        ...
+
+    def load_cases(self, spec: str) -> list[Any]:
+        """Load a list of cases from a spec such as a file path or ``"builtin:NAME"``."""
+        ...
+
+    def render_cases(self, cases: Sequence[Any], *, titles: Sequence[str] | None = None) -> bytes:
+        """Draw the cases as one PNG image."""
+        ...

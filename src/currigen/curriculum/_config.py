@@ -1,0 +1,101 @@
+"""The configuration of one curriculum run (``config.json`` in the run directory)."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
+
+# Keys that must never reach disk, whatever provider settings hold.
+_SECRET_KEYS = frozenset({"api_key", "apikey", "key", "token", "secret", "password"})
+
+
+class RunConfig(BaseModel):
+    """One run: a teacher, a domain, the stage schedule and the safety rules.
+
+    Attributes:
+        teacher: Teacher spec (``"procedural"``, ``"llm"``, ``"file:cur.txt"``, ...).
+        feedback: Feedback modality: ``n``, ``np`` (+ progression plot) or ``npb``
+            (+ behaviour image).
+        provider: LLM provider settings, opaque to the loop (None for offline teachers).
+            Secrets are never stored; name an environment variable instead.
+        domain: Domain plug-in name.
+        stages: Number of stages, and of cases in the curriculum.
+        evaluations: Fitness evaluations per stage (progressive administration).
+        seed: Run seed; every stage and teacher seed derives from it.
+        test_cases: Held-out cases for generalization metrics (``"builtin:test"`` or a path);
+            never shown to the teacher or the optimizer.
+        administration: ``"progressive"`` (SPEC §1) or ``"batch"``: ONE stage on all cases of
+            a fixed curriculum with ``batch_evaluations``.
+        batch_evaluations: Budget of the batch stage; None means equal episodes with the
+            progressive schedule, ``evaluations * (stages + 1) / 2`` (45,000 for 8 x 10,000).
+        repair_tries: How many times a rejected case goes back to the teacher.
+        repair_fallback: After that: ``"repair"`` (the domain's minimal repair, else a random
+            case) or ``"stop"`` (the run fails with the problems).
+        optimizer: Options passed to the domain's optimizer (e.g. MAP-Elites settings).
+        top_k: How many archive elites adaptive teachers may probe candidates with.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    teacher: str = "procedural"
+    feedback: Literal["n", "np", "npb"] = "npb"
+    provider: dict[str, Any] | None = None
+    domain: str = "navigation"
+    stages: int = Field(8, ge=1, le=100)
+    evaluations: int = Field(10_000, ge=1)
+    seed: int = Field(0, ge=0)
+    test_cases: str = Field(
+        "builtin:test", validation_alias=AliasChoices("test_cases", "test_arenas")
+    )
+    administration: Literal["progressive", "batch"] = "progressive"
+    batch_evaluations: int | None = Field(None, ge=1)
+    repair_tries: int = Field(2, ge=0, le=10)
+    repair_fallback: Literal["repair", "stop"] = "repair"
+    optimizer: dict[str, Any] = Field(default_factory=dict)
+    top_k: int = Field(8, ge=1)
+
+    @field_validator("teacher")
+    @classmethod
+    def _teacher_not_empty(cls, value: str) -> str:
+        if not value.strip():
+            raise ValueError("teacher spec is empty; use e.g. 'procedural' or 'file:PATH'")
+        return value.strip()
+
+    @field_validator("provider")
+    @classmethod
+    def _no_secrets(cls, value: dict[str, Any] | None) -> dict[str, Any] | None:
+        if value is None:
+            return None
+        leaked = sorted(k for k, v in value.items() if k.lower() in _SECRET_KEYS and v)
+        if leaked:
+            raise ValueError(
+                f"provider settings hold a secret ({', '.join(leaked)}); pass the name of an "
+                "environment variable instead (api_key_env)"
+            )
+        return value
+
+    @model_validator(mode="after")
+    def _resolve_batch(self) -> RunConfig:
+        if self.administration == "batch" and self.batch_evaluations is None:
+            # Same number of episodes as progressive: sum_k evaluations*k = batch*stages.
+            object.__setattr__(
+                self, "batch_evaluations", (self.evaluations * (self.stages + 1) + 1) // 2
+            )
+        return self
+
+    @property
+    def stage_count(self) -> int:
+        """Optimizer stages actually run: ``stages``, or 1 in batch administration."""
+        return 1 if self.administration == "batch" else self.stages
+
+    def stage_budget(self) -> int:
+        """Evaluations per optimizer stage."""
+        if self.administration == "batch":
+            assert self.batch_evaluations is not None
+            return self.batch_evaluations
+        return self.evaluations
+
+    def to_json_dict(self) -> dict[str, Any]:
+        """The resolved configuration as written to ``config.json``."""
+        return self.model_dump(mode="json")

@@ -1,0 +1,152 @@
+"""Typed records of a run: ``summary.json`` and each stage's ``case.json`` (see
+docs/architecture.md, "Run directory")."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from currigen.curriculum._protocols import CaseProblem, CaseProposal, Usage
+
+
+class _Record(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class UsageRecord(_Record):
+    input_tokens: int = 0
+    output_tokens: int = 0
+    cost_usd: float | None = None
+
+    @classmethod
+    def of(cls, usage: Usage) -> UsageRecord:
+        return cls(
+            input_tokens=usage.input_tokens,
+            output_tokens=usage.output_tokens,
+            cost_usd=usage.cost_usd,
+        )
+
+    def to_usage(self) -> Usage:
+        return Usage(self.input_tokens, self.output_tokens, self.cost_usd)
+
+
+class CaseScore(_Record):
+    name: str
+    fitness: float
+    final_distance: float
+    reached: bool
+
+
+class StageMetrics(_Record):
+    f_train: float
+    f_test: float | None
+    archive_best_test: float | None
+    quality_mean: float
+    train: list[CaseScore]
+    test: list[CaseScore]
+
+
+class StageImages(_Record):
+    progression: str
+    behaviour: str
+    test: str | None
+
+
+class CurriculumCase(_Record):
+    """One case of a batch curriculum (batch administration only)."""
+
+    case_name: str
+    case: str
+    understood: str
+    reasoning: str
+    source: Literal["teacher", "repaired", "fallback"]
+
+
+class StageRecord(_Record):
+    """One entry of ``summary.json["stages"]``: the case added at this stage and the results."""
+
+    stage: int
+    case_name: str
+    case: str
+    understood: str
+    reasoning: str
+    source: Literal["teacher", "repaired", "fallback"]
+    metrics: StageMetrics
+    evaluations: int
+    wall_time_s: float
+    usage: UsageRecord
+    images: StageImages
+    # Batch administration trains once on the whole curriculum; its cases are listed here.
+    curriculum: list[CurriculumCase] | None = None
+
+
+class Totals(_Record):
+    wall_time_s: float = 0.0
+    evaluations: int = 0
+    input_tokens: int = 0
+    output_tokens: int = 0
+    cost_usd: float | None = None
+
+
+class RunSummary(_Record):
+    """``summary.json``; rewritten atomically after every stage."""
+
+    status: Literal["running", "complete", "failed"]
+    error: str | None = None
+    config: dict[str, Any]
+    stages: list[StageRecord] = Field(default_factory=list)
+    totals: Totals = Field(default_factory=Totals)
+
+    def with_totals(self) -> RunSummary:
+        """Recompute ``totals`` from the stages."""
+        costs = [s.usage.cost_usd for s in self.stages if s.usage.cost_usd is not None]
+        totals = Totals(
+            wall_time_s=sum(s.wall_time_s for s in self.stages),
+            evaluations=sum(s.evaluations for s in self.stages),
+            input_tokens=sum(s.usage.input_tokens for s in self.stages),
+            output_tokens=sum(s.usage.output_tokens for s in self.stages),
+            cost_usd=sum(costs) if costs else None,
+        )
+        return self.model_copy(update={"totals": totals})
+
+
+class ProblemRecord(_Record):
+    code: str
+    message: str
+    location: str | None = None
+
+
+class CaseRecord(_Record):
+    """``stages/stage_NN/case.json``: the accepted proposal, written before the stage runs.
+
+    It is the commit point of a teacher answer: a resumed run reuses it instead of asking the
+    teacher again.
+    """
+
+    stage: int
+    case_name: str
+    case: str
+    understood: str
+    reasoning: str
+    source: Literal["teacher", "repaired", "fallback"]
+    teacher: str
+    attempts: int
+    raw: str | None = None
+    proposed_case: str
+    problems: list[ProblemRecord] = Field(default_factory=list)
+    repairs: list[str] = Field(default_factory=list)
+    usage: UsageRecord = Field(default_factory=UsageRecord)
+
+    def proposal(self) -> CaseProposal:
+        """The teacher's proposal as accepted (the canonical case text)."""
+        return CaseProposal(
+            case_text=self.case,
+            understood=self.understood,
+            reasoning=self.reasoning,
+            source=self.teacher,
+            attempts=self.attempts,
+            raw=self.raw,
+            problems=tuple(CaseProblem(p.code, p.message, p.location) for p in self.problems),
+            usage=self.usage.to_usage(),
+        )

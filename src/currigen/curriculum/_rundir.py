@@ -1,0 +1,154 @@
+"""The run directory on disk: layout, crash-safe writes and content-addressed images.
+
+Every file is replaced atomically (a temporary file in the same folder, fsync, ``os.replace``),
+and every JSONL line is flushed and fsynced, so a run killed at any instant leaves either the old
+or the new version of each file, never half of one. ``summary.json`` is the commit point of a
+stage: a stage counts as done only once the summary lists it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from currigen.curriculum._config import RunConfig
+from currigen.curriculum._records import RunSummary
+
+
+class RunDirectoryError(RuntimeError):
+    """The directory cannot be used for this run; the message says what to do instead."""
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` so that readers see the old file or the new one."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def to_json_text(obj: Any) -> str:
+    """Stable JSON text (floats as Python writes them, which round-trips exactly)."""
+    return json.dumps(obj, indent=2, allow_nan=True) + "\n"
+
+
+def atomic_write_json(path: Path, obj: Any) -> None:
+    """Atomically write ``obj`` as indented JSON."""
+    atomic_write_bytes(path, to_json_text(obj).encode())
+
+
+def append_jsonl(path: Path, obj: Any) -> None:
+    """Append one JSON line, flushed and fsynced before returning."""
+    line = json.dumps(obj, separators=(",", ":"), allow_nan=True) + "\n"
+    with open(path, "ab") as handle:
+        handle.write(line.encode())
+        handle.flush()
+        os.fsync(handle.fileno())
+
+
+def read_json(path: Path) -> Any:
+    with open(path, encoding="utf-8") as handle:
+        return json.load(handle)
+
+
+class RunDirectory:
+    """Paths and reads/writes of one run directory (``RUN/`` in docs/architecture.md)."""
+
+    def __init__(self, root: Path):
+        self.root = Path(root)
+
+    # layout -------------------------------------------------------------------------------
+    @property
+    def config_path(self) -> Path:
+        return self.root / "config.json"
+
+    @property
+    def summary_path(self) -> Path:
+        return self.root / "summary.json"
+
+    @property
+    def transcript_path(self) -> Path:
+        return self.root / "transcript.jsonl"
+
+    @property
+    def best_path(self) -> Path:
+        return self.root / "best.json"
+
+    def stage_dir(self, stage: int) -> Path:
+        """``stages/stage_01`` for stage 1."""
+        return self.root / "stages" / f"stage_{stage:02d}"
+
+    def relative(self, path: Path) -> str:
+        """``path`` relative to the run root, with forward slashes."""
+        return path.relative_to(self.root).as_posix()
+
+    # creation -----------------------------------------------------------------------------
+    def prepare(self, config: RunConfig) -> bool:
+        """Make the directory ready for ``config``.
+
+        Returns:
+            True if the directory already holds this same run (the caller continues it).
+
+        Raises:
+            RunDirectoryError: the directory holds something else.
+        """
+        if self.root.exists() and not self.root.is_dir():
+            raise RunDirectoryError(f"{self.root} is a file; choose a directory for --out")
+        if self.root.is_dir() and any(self.root.iterdir()):
+            if not self.config_path.exists():
+                raise RunDirectoryError(
+                    f"{self.root} is not empty and holds no currigen run; choose a new directory"
+                )
+            existing = read_json(self.config_path)
+            if existing != config.to_json_dict():
+                raise RunDirectoryError(
+                    f"{self.root} holds a different run (its config.json differs); continue it "
+                    f"with `currigen resume {self.root}` or choose a new directory"
+                )
+            return True
+        self.root.mkdir(parents=True, exist_ok=True)
+        (self.root / "images").mkdir(exist_ok=True)
+        (self.root / "stages").mkdir(exist_ok=True)
+        atomic_write_json(self.config_path, config.to_json_dict())
+        return False
+
+    def load_config(self) -> RunConfig:
+        """Read ``config.json``; explain what is wrong if this is not a run directory."""
+        if not self.config_path.exists():
+            raise RunDirectoryError(
+                f"{self.root} holds no config.json, so it is not a currigen run directory; "
+                "start a run with `currigen run --out DIR`"
+            )
+        try:
+            return RunConfig.model_validate(read_json(self.config_path))
+        except (ValueError, json.JSONDecodeError) as exc:
+            raise RunDirectoryError(f"{self.config_path} is not a valid run config: {exc}") from exc
+
+    # images -------------------------------------------------------------------------------
+    def store_image(self, png: bytes) -> str:
+        """Store a PNG once by content; return its run-relative path ``images/<sha256>.png``."""
+        digest = hashlib.sha256(png).hexdigest()
+        path = self.root / "images" / f"{digest}.png"
+        if not path.exists():
+            atomic_write_bytes(path, png)
+        return self.relative(path)
+
+    # summary ------------------------------------------------------------------------------
+    def read_summary(self) -> RunSummary | None:
+        if not self.summary_path.exists():
+            return None
+        return RunSummary.model_validate(read_json(self.summary_path))
+
+    def write_summary(self, summary: RunSummary) -> None:
+        atomic_write_json(self.summary_path, summary.with_totals().model_dump(mode="json"))

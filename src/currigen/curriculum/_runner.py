@@ -1,0 +1,116 @@
+"""Public entry points: start a run, continue one.
+
+The domain and the teacher are looked up by the names in the configuration when a run starts,
+through ``importlib`` (like entry points), so this package holds no import of any domain or
+teacher module; callers and tests may also pass the parts directly.
+"""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+
+from currigen.curriculum._config import RunConfig
+from currigen.curriculum._loop import CurriculumLoop
+from currigen.curriculum._progress import ProgressSink
+from currigen.curriculum._protocols import DomainPlugin, Teacher, TeacherOptions
+from currigen.curriculum._records import RunSummary
+from currigen.curriculum._rundir import RunDirectory, RunDirectoryError
+from currigen.curriculum._seeding import teacher_seed
+
+# Where plug-ins and teachers are found by name; resolved only when a run needs them.
+_DOMAINS_MODULE = "currigen.domains"
+_TEACHERS_MODULE = "currigen.teachers"
+
+
+def resolve_plugin(config: RunConfig) -> DomainPlugin:
+    """The domain plug-in that ``config.domain`` names, with its held-out cases loaded."""
+    domains = importlib.import_module(_DOMAINS_MODULE)
+    return domains.make_plugin(config.domain, config.test_cases, config.optimizer)
+
+
+def resolve_teacher(config: RunConfig, run_dir: Path | None = None) -> Teacher:
+    """The teacher that ``config.teacher`` names."""
+    teachers = importlib.import_module(_TEACHERS_MODULE)
+    options = TeacherOptions(
+        feedback=config.feedback,
+        n_stages=config.stages,
+        seed=teacher_seed(config.seed),
+        provider=config.provider,
+        run_dir=run_dir,
+    )
+    teacher = teachers.make_teacher(config.teacher, options)
+    if config.administration == "batch" and getattr(teacher, "needs_feedback", False):
+        raise RunDirectoryError(
+            f"the {config.teacher!r} teacher adapts to stage feedback, so it cannot give a batch "
+            "curriculum; use expert, random, file:PATH, llm-static or replay:DIR"
+        )
+    return teacher
+
+
+def _loop(
+    config: RunConfig,
+    run_dir: RunDirectory,
+    plugin: DomainPlugin | None,
+    teacher: Teacher | None,
+    progress: ProgressSink | None,
+) -> CurriculumLoop:
+    return CurriculumLoop(
+        config=config,
+        run_dir=run_dir,
+        plugin=plugin or resolve_plugin(config),
+        teacher=teacher or resolve_teacher(config, run_dir.root),
+        progress=progress,
+    )
+
+
+def run_curriculum(
+    config: RunConfig,
+    out_dir: Path,
+    *,
+    progress: ProgressSink | None = None,
+    plugin: DomainPlugin | None = None,
+    teacher: Teacher | None = None,
+) -> RunSummary:
+    """Run a curriculum into ``out_dir`` and return its summary.
+
+    If ``out_dir`` already holds this same configuration, the run continues where it stopped
+    (a complete run is returned untouched).
+
+    Args:
+        config: The run configuration.
+        out_dir: Run directory; created if missing, refused if it holds another run.
+        progress: Optional sink for live progress.
+        plugin: The domain parts; default: the plug-in named by ``config.domain``.
+        teacher: A ready teacher; default: the one named by ``config.teacher``.
+
+    Raises:
+        RunDirectoryError: ``out_dir`` holds something else.
+    """
+    run_dir = RunDirectory(Path(out_dir))
+    existing = run_dir.prepare(config)
+    if existing:
+        summary = run_dir.read_summary()
+        if summary is not None and summary.status == "complete":
+            return summary
+    return _loop(config, run_dir, plugin, teacher, progress).run()
+
+
+def resume_run(
+    out_dir: Path,
+    *,
+    progress: ProgressSink | None = None,
+    plugin: DomainPlugin | None = None,
+    teacher: Teacher | None = None,
+) -> RunSummary:
+    """Continue the run in ``out_dir`` after its last completed stage.
+
+    Recorded teacher answers are reused, never asked again. Resuming a complete run returns
+    its summary and changes nothing.
+    """
+    run_dir = RunDirectory(Path(out_dir))
+    config = run_dir.load_config()
+    summary = run_dir.read_summary()
+    if summary is not None and summary.status == "complete":
+        return summary
+    return _loop(config, run_dir, plugin, teacher, progress).run()

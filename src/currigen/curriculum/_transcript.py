@@ -1,0 +1,100 @@
+"""The conversation log, ``transcript.jsonl``: one JSON object per message, in order.
+
+``stage`` in an entry is the number of the last completed stage when the message was sent: 0 for
+the contextualization and the first answer, k for the feedback after stage k and the answer to
+it (which is the case of stage k + 1).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable, Sequence
+
+from currigen.curriculum._protocols import MessageKind, Role, TranscriptEntry, Usage
+from currigen.curriculum._rundir import RunDirectory, append_jsonl, atomic_write_bytes
+
+
+def _entry_from_json(obj: dict) -> TranscriptEntry:
+    usage = obj.get("usage")
+    return TranscriptEntry(
+        seq=int(obj["seq"]),
+        stage=int(obj["stage"]),
+        role=obj["role"],
+        kind=obj["kind"],
+        text=obj["text"],
+        images=tuple(obj.get("images") or ()),
+        usage=None if usage is None else Usage(**usage),
+        attempt=int(obj.get("attempt", 1)),
+        time=float(obj.get("time", 0.0)),
+    )
+
+
+class Transcript:
+    """Appends messages to a run's transcript and stores their images once by sha256."""
+
+    def __init__(self, run_dir: RunDirectory):
+        self._dir = run_dir
+        self._path = run_dir.transcript_path
+        self._seq = len(self.entries())
+
+    def append(
+        self,
+        *,
+        stage: int,
+        role: Role,
+        kind: MessageKind,
+        text: str,
+        images: Sequence[bytes] = (),
+        usage: Usage | None = None,
+        attempt: int = 1,
+    ) -> None:
+        """Record one message (see :class:`currigen.curriculum.TranscriptLog`)."""
+        record = {
+            "seq": self._seq,
+            "stage": int(stage),
+            "role": role,
+            "kind": kind,
+            "text": text,
+            "images": [self._dir.store_image(png) for png in images],
+            "usage": None
+            if usage is None
+            else {
+                "input_tokens": usage.input_tokens,
+                "output_tokens": usage.output_tokens,
+                "cost_usd": usage.cost_usd,
+            },
+            "attempt": int(attempt),
+            "time": time.time(),
+        }
+        append_jsonl(self._path, record)
+        self._seq += 1
+
+    def entries(self) -> list[TranscriptEntry]:
+        """All recorded messages; a torn last line (a crash mid-write) is ignored."""
+        if not self._path.exists():
+            return []
+        entries = []
+        for line in self._path.read_text(encoding="utf-8").splitlines():
+            try:
+                entries.append(_entry_from_json(json.loads(line)))
+            except (json.JSONDecodeError, KeyError, TypeError):
+                break
+        return entries
+
+    def keep_only(self, keep: Callable[[TranscriptEntry], bool]) -> list[TranscriptEntry]:
+        """Drop entries of unfinished exchanges (on resume); returns the kept ones."""
+        if not self._path.exists():
+            return []
+        kept_lines, kept = [], []
+        for line in self._path.read_text(encoding="utf-8").splitlines():
+            try:
+                entry = _entry_from_json(json.loads(line))
+            except (json.JSONDecodeError, KeyError, TypeError):
+                break
+            if keep(entry):
+                kept.append(entry)
+                kept_lines.append(line + "\n")
+        atomic_write_bytes(self._path, "".join(kept_lines).encode())
+        self._seq = len(kept)
+        return kept

@@ -1,0 +1,57 @@
+"""The file teacher: a fixed curriculum read from a case file, served in order.
+
+The file is read by the domain (for navigation, an arena file: one ``name grid`` per line), so
+the teacher works for any domain. It must hold at least as many cases as the run has stages.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from currigen.curriculum import CaseProposal, TeacherContext, TeacherError, TeacherOptions
+from currigen.teachers._base import TeacherBase
+
+
+class FileTeacher(TeacherBase):
+    """Serves the cases of ``path`` one per stage."""
+
+    name = "file"
+
+    def __init__(self, path: Path, *, seed: int = 0):
+        super().__init__(seed=seed)
+        self.path = Path(path)
+        self._cases: list | None = None
+
+    def _load(self, context: TeacherContext) -> list:
+        if self._cases is None:
+            try:
+                cases = context.domain.load_cases(str(self.path))
+            except (OSError, ValueError) as exc:
+                raise TeacherError(f"file teacher: cannot read {self.path}: {exc}") from exc
+            if len(cases) < context.n_stages:
+                raise TeacherError(
+                    f"file teacher: {self.path} holds {len(cases)} cases but the run has "
+                    f"{context.n_stages} stages; add cases or run with --stages {len(cases)}"
+                )
+            self._cases = cases
+        return self._cases
+
+    def _propose(self, stage: int) -> CaseProposal:
+        assert self.context is not None
+        cases = self._load(self.context)
+        case = cases[stage - 1]
+        label = getattr(case, "name", "") or f"#{stage}"
+        return CaseProposal(
+            case_text=self.context.domain.case_text(case),
+            understood="A fixed curriculum does not read the feedback.",
+            reasoning=f"Case {stage} of the fixed curriculum in {self.path.name}: {label}.",
+            source=self.name,
+        )
+
+
+def make(argument: str | None, options: TeacherOptions) -> FileTeacher:
+    """Registry factory for ``file:PATH``; the file must exist."""
+    path = Path(argument or "")
+    if not path.is_file():
+        raise TeacherError(f"file teacher: no case file at {str(path)!r}; give file:PATH")
+    return FileTeacher(path, seed=options.seed)
