@@ -1,0 +1,85 @@
+"""The ``currigen arena`` command group, through click's CliRunner."""
+
+from click.testing import CliRunner
+
+from currigen.arena import dump_arenas, load_builtin, parse_grid
+from currigen.cli.arena import arena
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def run(*args: str):
+    return CliRunner().invoke(arena, list(args))
+
+
+def test_check_builtin_prints_one_ok_line_per_arena_and_exits_zero():
+    result = run("check", "builtin:expert")
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert len(lines) == 8 and all(line.startswith("OK builtin:expert: ") for line in lines)
+
+
+def test_check_bad_file_prints_every_problem_with_its_line_number_and_exits_one(tmp_path):
+    good = load_builtin("expert")[0]
+    path = tmp_path / "bad.txt"
+    path.write_text(dump_arenas([good]) + "# comment\nbroken eee|eee\n")
+    result = run("check", str(path))
+    assert result.exit_code == 1
+    assert f"{path}:3: arena 'broken' is invalid" in result.output
+    assert f"{path}:3:   - the grid has 2 rows" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_check_missing_file_reports_what_was_tried_without_a_traceback(tmp_path):
+    result = run("check", str(tmp_path / "none.txt"), "builtin:test")
+    assert result.exit_code == 1
+    assert "does not exist (tried" in result.output
+    assert "OK builtin:test: test_pillars" in result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit)
+
+
+def test_check_unknown_builtin_lists_the_valid_names():
+    result = run("check", "builtin:nope")
+    assert result.exit_code == 1
+    assert "choose one of expert, classic, test" in result.output
+
+
+def test_show_writes_a_png(tmp_path):
+    out = tmp_path / "classic.png"
+    result = run("show", "builtin:classic", "--out", str(out), "--ncols", "3", "--dpi", "40")
+    assert result.exit_code == 0, result.output
+    assert out.read_bytes().startswith(PNG_MAGIC)
+    assert "wrote 6 arenas" in result.output
+
+
+def test_show_bad_file_fails_with_a_message_and_no_png(tmp_path):
+    path = tmp_path / "bad.txt"
+    path.write_text("x eee\n")
+    out = tmp_path / "x.png"
+    result = run("show", str(path), "--out", str(out))
+    assert result.exit_code == 1 and "bad line" in result.output
+    assert not out.exists()
+
+
+def test_list_shows_every_builtin_set_and_its_arenas():
+    result = run("list")
+    assert result.exit_code == 0
+    for name in ("expert", "classic", "test"):
+        assert f"builtin:{name} (" in result.output
+    assert "  maze " in result.output and "  snake " in result.output
+
+
+def test_repair_prints_the_changes_and_a_valid_grid():
+    result = run("repair", "sWw|eEt", "--name", "fixed")
+    assert result.exit_code == 0
+    lines = result.output.splitlines()
+    assert lines[0] == "- converted the grid to lowercase"
+    name, grid = lines[-1].split()
+    assert name == "fixed" and parse_grid(grid).target_cell == (1, 2)
+
+
+def test_the_main_cli_dispatches_to_the_arena_group():
+    from currigen.cli.main import cli
+
+    result = CliRunner().invoke(cli, ["arena", "list"])
+    assert result.exit_code == 0 and "builtin:expert" in result.output
