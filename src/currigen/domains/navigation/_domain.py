@@ -1,0 +1,110 @@
+"""Arenas as the cases of the curriculum loop: text, checks, repair, generators, pictures."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from currigen.arena import (
+    Arena,
+    ArenaError,
+    minimal_repair,
+    mutate_arena,
+    parse_grid,
+    random_arena,
+    render_arenas,
+    resolve_arenas,
+)
+from currigen.curriculum import CaseError, CaseProblem, DomainDescription, QualityScale
+
+# The thresholds SPEC §1 gives the teacher: below 0.1 m is optimal, below 0.3 m is solid.
+QUALITY_SCALE = QualityScale(unit="metres", optimal_below=0.1, solid_below=0.3)
+
+_EXAMPLE = (
+    "eeeeeeeeeeeeeee|eeeeeeeeeeeeeee|eeeeeeeeeeteeee|eeeeeeeeeeeeeee|eeeeeeeeeeeeeee|"
+    "eeeeeeeeeeeeeee|eeeeeeeeeeeeeee|eeeewwwwwwwweee|eeeeeeeeeeeeeee|eeeeeeeeeeeeeee|"
+    "eeeeeeeeeeeeeee|eeeeeeeeeeeeeee|eeseeeeeeeeeeee|eeeeeeeeeeeeeee|eeeeeeeeeeeeeee"
+)
+
+_DESCRIPTION = DomainDescription(
+    name="navigation",
+    case_key="grid",
+    case_noun="arena",
+    task=(
+        "A small two-wheeled robot (a disc of radius 0.02 m) must drive from its start to a "
+        "target inside a 1 m x 1 m arena within 600 steps of 0.1 s, at most 0.01 m per step. "
+        "It senses five distance rays, the distance to the target and the angle to it, and its "
+        "policy is an evolved formula. It always starts facing right. The goal is a policy that "
+        "also reaches targets in arenas it never saw during training; those arenas are never "
+        "shown."
+    ),
+    quality=(
+        "Quality is the best policy's final distance to the target after 600 steps, in metres "
+        "(lower is better)."
+    ),
+    scale=QUALITY_SCALE,
+    case_format=(
+        "A grid of 15 rows by 15 columns written as one string, with the rows joined by '|' "
+        "and row 0 at the top. Each cell is one letter: 's' start, 't' target, 'w' wall, "
+        "'e' empty. Each cell is 1/15 m wide."
+    ),
+    constraints=(
+        "exactly 15 rows, each of exactly 15 cells",
+        "only the letters s, t, w and e",
+        "exactly one 's' and exactly one 't'",
+        "a path of non-wall cells, moving up, down, left or right, must join 's' to 't'; check "
+        "it with a 4-connected flood fill from 's' before answering",
+        "do not draw an outer frame of walls: the arena border is always a wall already",
+    ),
+    advice=(
+        "vary the positions of start and target from stage to stage",
+        "a run of 'w' cells in a row or column becomes one thin wall; a lone 'w' is a short wall",
+    ),
+    example=_EXAMPLE,
+)
+
+
+def _problem(p) -> CaseProblem:
+    if p.row is None:
+        location = None
+    elif p.col is None:
+        location = f"row {p.row}"
+    else:
+        location = f"row {p.row}, column {p.col}"
+    return CaseProblem(code=p.code, message=p.message, location=location)
+
+
+class NavigationDomain:
+    """The navigation case format for the loop (cases are :class:`currigen.arena.Arena`)."""
+
+    name = "navigation"
+    case_key = "grid"
+
+    def describe(self) -> DomainDescription:
+        return _DESCRIPTION
+
+    def parse_case(self, text: str, *, name: str) -> Arena:
+        try:
+            return parse_grid(text, name=name)
+        except ArenaError as exc:
+            raise CaseError([_problem(p) for p in exc.problems]) from exc
+
+    def case_text(self, case: Arena) -> str:
+        return case.grid
+
+    def repair_case(self, text: str, *, name: str) -> tuple[Arena, tuple[str, ...]]:
+        arena, changes = minimal_repair(text, name=name)
+        return arena, tuple(changes)
+
+    def random_case(self, rng: np.random.Generator, *, name: str) -> Arena:
+        return random_arena(rng, name=name)
+
+    def mutate_case(self, case: Arena, rng: np.random.Generator, *, name: str) -> Arena:
+        return mutate_arena(case, rng, name=name)
+
+    def load_cases(self, spec: str) -> list[Arena]:
+        return resolve_arenas(spec)
+
+    def render_cases(self, cases: Sequence[Arena], *, titles: Sequence[str] | None = None) -> bytes:
+        return render_arenas(list(cases), titles=list(titles) if titles else None)
