@@ -75,6 +75,7 @@ def render_arenas(
     fig = Figure(
         figsize=(panel_size * ncols, panel_size * nrows + 0.4), dpi=dpi, layout="constrained"
     )
+    fig.get_layout_engine().set(w_pad=0.06, h_pad=0.1)  # inches; keeps titles off the edge
     FigureCanvasAgg(fig)
     axes = fig.subplots(nrows, ncols, squeeze=False)
     any_path = False
