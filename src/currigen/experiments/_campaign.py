@@ -60,6 +60,8 @@ class MethodSpec(_Strict):
         model: Provider model name.
         base_url: OpenAI-compatible endpoint; a local endpoint needs no key.
         api_key_env: Environment variable holding the key; defaults to the provider's usual one.
+        provider_options: Further ``ProviderSettings`` fields (``thinking_budget``,
+            ``max_tokens``, ``temperature``, ``timeout_s``, ...).
         overrides: Any further ``RunConfig`` fields, passed through unchanged.
     """
 
@@ -71,6 +73,7 @@ class MethodSpec(_Strict):
     model: str | None = None
     base_url: str | None = None
     api_key_env: str | None = None
+    provider_options: dict[str, Any] = Field(default_factory=dict)
     overrides: dict[str, Any] = Field(default_factory=dict)
 
     @property
@@ -82,6 +85,18 @@ class MethodSpec(_Strict):
     def uses_llm(self) -> bool:
         """Whether the teacher calls a language model (and so may need a key)."""
         return self.teacher.split(":", 1)[0] in {"llm", "llm-static"}
+
+    def provider_settings(self) -> dict[str, Any] | None:
+        """``RunConfig.provider`` for an LLM teacher (provider defaults to anthropic), else None."""
+        if not self.uses_llm:
+            return None
+        settings = {
+            "provider": self.provider or "anthropic",
+            "model": self.model,
+            "base_url": self.base_url,
+            "api_key_env": self.api_key_env,
+        }
+        return {**{k: v for k, v in settings.items() if v is not None}, **self.provider_options}
 
     def missing_key(self, environ: dict[str, str] | None = None) -> str | None:
         """The environment variable this method needs but is unset, or None when it can run.
@@ -126,12 +141,12 @@ class BatchSpec(_Strict):
 
         Equal episodes: the progressive run spends ``sum_{i=1..n} evaluations * i`` episodes; a
         batch evaluation costs ``n`` episodes, hence ``evaluations * (n + 1) / 2`` (45,000 for
-        8 x 10,000), rounded to the nearest integer.
+        8 x 10,000), rounded half up.
         """
         if self.evaluations == "paper":
             return PAPER_BATCH_EVALUATIONS
         if self.evaluations == "equal-episodes":
-            return round(evaluations * (stages + 1) / 2)
+            return (evaluations * (stages + 1) + 1) // 2  # half up, as RunConfig rounds
         return int(self.evaluations)
 
 
@@ -146,7 +161,8 @@ class CampaignSettings(_Strict):
         seeds: Explicit per-repetition seeds instead of ``seed`` (length ``repetitions``).
         stages: Curriculum stages (paper: 8).
         evaluations: Fitness evaluations per stage (paper: 10,000).
-        test_arenas: Test-arena spec passed to every run (e.g. ``"builtin"`` or a file path).
+        test_arenas: Test-arena spec passed to every run as ``RunConfig.test_cases``
+            (``"builtin:test"`` or an arena file path); None keeps the run default.
     """
 
     name: str
@@ -156,7 +172,7 @@ class CampaignSettings(_Strict):
     seeds: list[int] | None = None
     stages: int = Field(8, ge=1)
     evaluations: int = Field(10_000, ge=1)
-    test_arenas: str | list[str] | None = None
+    test_arenas: str | None = None
 
     @model_validator(mode="after")
     def _one_seed_source(self) -> CampaignSettings:
@@ -219,23 +235,40 @@ class Campaign(_Strict):
     def run_config(self, method: MethodSpec, seed: int) -> dict[str, Any]:
         """The ``RunConfig`` fields of one progressive repetition, as a plain dict.
 
+        LLM settings become ``RunConfig.provider`` (``currigen.llm.ProviderSettings`` fields).
         Unset optional fields are left out, so ``RunConfig``'s own defaults apply.
         """
         s = self.campaign
         fields: dict[str, Any] = {
             "teacher": method.teacher,
             "feedback": method.feedback,
-            "provider": method.provider,
-            "model": method.model,
-            "base_url": method.base_url,
+            "provider": method.provider_settings(),
             "stages": s.stages,
             "evaluations": s.evaluations,
             "seed": seed,
-            "test_arenas": s.test_arenas,
+            "test_cases": s.test_arenas,
             "administration": "progressive",
         }
         config = {k: v for k, v in fields.items() if v is not None}
         return {**self.defaults, **config, **method.overrides}
+
+    def check_run_configs(self, source: str | Path = "<campaign>") -> None:
+        """Validate every method's run configuration with ``RunConfig`` now, not in a worker.
+
+        Raises:
+            CampaignError: naming ``source``, the method and the field.
+        """
+        from currigen.curriculum import RunConfig
+
+        seed = self.campaign.rep_seeds()[0]
+        for m in self.methods:
+            try:
+                RunConfig.model_validate(self.run_config(m, seed))
+            except ValidationError as error:
+                text = _format_errors(Path(source), error).replace(
+                    "invalid campaign file", f"method {m.name!r} gives an invalid run config"
+                )
+                raise CampaignError(text) from None
 
 
 def _format_errors(path: Path, error: ValidationError) -> str:
@@ -258,8 +291,13 @@ def parse_campaign(data: dict[str, Any], *, source: str | Path = "<campaign>") -
         raise CampaignError(_format_errors(Path(source), error)) from None
 
 
-def load_campaign(path: str | Path) -> Campaign:
+def load_campaign(path: str | Path, *, check_runs: bool = True) -> Campaign:
     """Read and validate a campaign TOML file.
+
+    Args:
+        path: The TOML file.
+        check_runs: Also validate every method's run configuration with ``RunConfig``, so a
+            typo fails here instead of in every worker.
 
     Raises:
         CampaignError: if the file is missing, is not TOML, or breaks the schema.
@@ -271,4 +309,7 @@ def load_campaign(path: str | Path) -> Campaign:
         raise CampaignError(f"{path}: campaign file not found") from None
     except tomllib.TOMLDecodeError as error:
         raise CampaignError(f"{path}: not valid TOML: {error}") from None
-    return parse_campaign(data, source=path)
+    campaign = parse_campaign(data, source=path)
+    if check_runs:
+        campaign.check_run_configs(path)
+    return campaign

@@ -79,16 +79,16 @@ def run_status(out_dir: str | Path) -> str:
         return "running"  # caught mid-write; the run will rewrite it
 
 
-def read_cases(run_dir: str | Path) -> list[str]:
-    """The case grid strings of a finished run, in stage order."""
+def read_cases(run_dir: str | Path) -> list[tuple[str, str]]:
+    """``(case_name, case)`` of every stage of a finished run, in stage order."""
     summary = json.loads((Path(run_dir) / "summary.json").read_text(encoding="utf-8"))
-    return [stage["case"] for stage in summary["stages"]]
+    return [(stage["case_name"], stage["case"]) for stage in summary["stages"]]
 
 
-def write_curriculum_file(cases: list[str], path: Path, *, source: str) -> Path:
-    """Write cases as an arena file: one grid string per line, ``#`` comments."""
+def write_curriculum_file(cases: list[tuple[str, str]], path: Path, *, source: str) -> Path:
+    """Write cases as an arena file (``currigen.arena``): ``name grid`` per line."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    lines = [f"# curriculum of {source}, one 15x15 grid per line (rows joined by '|')", *cases]
+    lines = [f"# curriculum of {source}", *(f"{name} {case}" for name, case in cases)]
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
 

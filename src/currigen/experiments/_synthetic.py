@@ -108,7 +108,7 @@ def _cases(config: dict[str, Any], rng: np.random.Generator) -> list[str]:
     teacher = str(config.get("teacher", "expert"))
     if teacher.startswith("file:"):
         lines = Path(teacher[5:]).read_text(encoding="utf-8").splitlines()
-        return [ln.strip() for ln in lines if ln.strip() and not ln.startswith("#")]
+        return [ln.split()[-1] for ln in lines if ln.strip() and not ln.startswith("#")]
     return [random_grid(rng) for _ in range(int(config.get("stages", 8)))]
 
 
@@ -193,8 +193,9 @@ def _continue(config: dict[str, Any], out: Path, *, hostile_text: bool) -> None:
             else "Add a wall between start and target to force a detour."
         )
         usage = {"input_tokens": 1200 * k, "output_tokens": 300, "cost_usd": 0.01 * k}
+        # A transcript entry's stage is the last completed one: case k is answered at k - 1.
         w.message(
-            k,
+            k - 1,
             "assistant",
             "response",
             json.dumps({"grid": bag[-1], "understood": understood, "reasoning": reasoning}),

@@ -1,0 +1,103 @@
+"""``currigen campaign``: run an experiment campaign from a TOML file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+_EXECUTORS = ("local", "ray", "serial")  # = currigen.experiments.EXECUTORS, kept light for --help
+
+
+@click.command("campaign")
+@click.argument("file", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option(
+    "--out",
+    "out_dir",
+    required=True,
+    type=click.Path(file_okay=False, path_type=Path),
+    help="Campaign directory (created; rerun the same command to resume).",
+)
+@click.option(
+    "--workers",
+    default=1,
+    show_default=True,
+    type=click.IntRange(min=1),
+    help="Runs in parallel (local pool size, or CPUs of a local ray instance).",
+)
+@click.option(
+    "--executor",
+    type=click.Choice(_EXECUTORS),
+    default="local",
+    show_default=True,
+    help='local: process pool; ray: ray tasks (pip install "currigen[ray]"); '
+    "serial: in this process, for debugging.",
+)
+@click.option(
+    "--address",
+    default=None,
+    help="Ray cluster address (e.g. auto, ray://host:10001); default: a local instance.",
+)
+@click.option(
+    "--methods",
+    default=None,
+    metavar="A,B",
+    help="Run only these methods (comma-separated names from the file).",
+)
+@click.option(
+    "--no-analysis", is_flag=True, help="Skip results.csv, stats/ and figures/ at the end."
+)
+@click.option(
+    "--backend",
+    default=None,
+    hidden=True,
+    help="Module that runs one curriculum (tests use a synthetic one).",
+)
+def campaign(
+    file: Path,
+    out_dir: Path,
+    workers: int,
+    executor: str,
+    address: str | None,
+    methods: str | None,
+    no_analysis: bool,
+    backend: str | None,
+) -> None:
+    """Run every repetition of every method in FILE into DIR/runs/<method>/rep_<k>/.
+
+    Finished runs are skipped and interrupted ones resumed, so the same command continues a
+    stopped campaign. A failed run is recorded in DIR/campaign_state.json and the others go on.
+    Methods whose LLM has no API key are skipped with a message. At the end DIR gets
+    results.csv/.parquet, stats/ (Mann-Whitney U, A12, Holm) and figures/; then run
+    `currigen report DIR`.
+
+    Example: currigen campaign campaigns/smoke.toml --out runs/smoke --workers 2
+    """
+    from currigen.experiments import CampaignError, load_campaign, run_campaign
+    from currigen.experiments._jobs import DEFAULT_BACKEND
+
+    try:
+        spec = load_campaign(file)
+    except CampaignError as error:
+        raise click.ClickException(str(error)) from None
+    selected = [m.strip() for m in methods.split(",") if m.strip()] if methods else None
+    try:
+        outcome = run_campaign(
+            spec,
+            out_dir,
+            workers=workers,
+            executor=executor,
+            address=address,
+            methods=selected,
+            backend=backend or DEFAULT_BACKEND,
+            analyse=not no_analysis,
+        )
+    except (ValueError, ImportError) as error:
+        raise click.ClickException(str(error)) from None
+    done = sum(r.status in ("complete", "skipped") for r in outcome.results.values())
+    click.echo(f"{done}/{len(outcome.results)} runs complete in {out_dir}")
+    if outcome.failed:
+        raise click.ClickException(
+            f"{len(outcome.failed)} run(s) failed: {', '.join(outcome.failed)}; errors are in "
+            f"{out_dir / 'campaign_state.json'}; rerun the same command to retry them"
+        )

@@ -1,0 +1,165 @@
+"""The report of a campaign: design, methods, run status, figures and statistics tables."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from currigen.report._html import esc, frame_table, img_file, status, table
+
+_METRIC_TITLES = {
+    "f_train": "f(s*; C_train): best policy on its training cases",
+    "f_test": "f(s*; C_test): best policy on the unseen test arenas",
+    "archive_best_test": "min over the archive of f(s; C_test)",
+}
+
+
+def _methods(campaign: dict) -> str:
+    rows = []
+    for m in campaign.get("methods", []):
+        llm = " ".join(str(m[k]) for k in ("provider", "model", "base_url") if m.get(k))
+        extra = {**m.get("provider_options", {}), **m.get("overrides", {})}
+        rows.append(
+            [
+                m["name"],
+                m.get("label") or m["name"],
+                m["teacher"],
+                m.get("feedback") or "-",
+                llm or "-",
+                json.dumps(extra) if extra else "-",
+            ]
+        )
+    return table(rows, ["name", "label", "teacher", "feedback", "LLM", "other options"])
+
+
+def _design(campaign: dict) -> str:
+    s = campaign["campaign"]
+    batch = campaign.get("batch", {})
+    seeds = campaign.get("rep_seeds", [])
+    budget = campaign.get("batch_budget")
+    batch_text = f"{budget} evaluations ({batch.get('evaluations')})" if budget else "off"
+    return table(
+        [
+            [
+                s.get("repetitions"),
+                s.get("stages"),
+                s.get("evaluations"),
+                s.get("test_arenas") or "run default",
+                batch_text,
+                ", ".join(map(str, seeds)),
+            ]
+        ],
+        [
+            "repetitions",
+            "stages",
+            "evaluations per stage",
+            "test arenas",
+            "batch variant",
+            "seeds per repetition",
+        ],
+    )
+
+
+def _runs(state: dict) -> str:
+    runs = state.get("runs", {})
+    counts: dict[str, int] = {}
+    for r in runs.values():
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    parts = [
+        "<p>"
+        + ", ".join(f"{n} {status(s)}" for s, n in sorted(counts.items()))
+        + f" of {len(runs)} runs.</p>"
+    ]
+    for name, reason in state.get("skipped_methods", {}).items():
+        parts.append(f"<p>Method <b>{esc(name)}</b> {status('skipped')}: {esc(reason)}</p>")
+    failed = [(k, r) for k, r in runs.items() if r["status"] == "failed"]
+    for key, r in failed:
+        parts.append(
+            f'<details><summary class="error">{esc(key)} failed</summary>'
+            f'<pre class="error">{esc(r.get("error"))}</pre></details>'
+        )
+    return "".join(parts)
+
+
+def _stats_tables(root: Path) -> str:
+    import pandas as pd
+
+    stats = root / "stats"
+    parts = []
+    path = stats / "summary.csv"
+    if path.exists():
+        parts.append("<h3>Final-stage medians and quartiles</h3>" + frame_table(pd.read_csv(path)))
+    for metric, title in _METRIC_TITLES.items():
+        matrix = stats / f"matrix_{metric}.csv"
+        if matrix.exists():
+            parts.append(
+                f"<h3>Significance matrix: {esc(title)}</h3>"
+                '<p class="note">Cell (row a, column b): Holm-corrected p of a two-sided '
+                "Mann-Whitney U test, and A12(a, b) = P(a &gt; b) + P(a = b)/2; lower is "
+                "better, so A12 &lt; 0.5 means a is better. * marks p &lt; 0.05.</p>"
+                + frame_table(pd.read_csv(matrix, keep_default_na=False))
+            )
+        pairs = stats / f"pairwise_{metric}.csv"
+        if pairs.exists():
+            parts.append(
+                f"<details><summary>All pairwise tests of {esc(metric)}</summary>"
+                + frame_table(pd.read_csv(pairs, keep_default_na=False))
+                + "</details>"
+            )
+    batch = stats / "batch_vs_progressive.csv"
+    if batch.exists():
+        parts.append(
+            "<h3>Progressive versus batch</h3>"
+            '<p class="note">A12(progressive, batch) &lt; 0.5: progressive is better. '
+            "Holm correction over the methods of each metric.</p>"
+            + frame_table(pd.read_csv(batch, keep_default_na=False))
+        )
+    return "".join(parts) or '<p class="note">no statistics yet</p>'
+
+
+def _figures(root: Path) -> str:
+    figs = root / "figures"
+    parts = []
+    for metric, title in _METRIC_TITLES.items():
+        pair = [
+            img_file(
+                figs / f"progression_{metric}.png",
+                f"progression of {metric}",
+                caption="median and interquartile range over repetitions",
+            ),
+            img_file(
+                figs / f"final_{metric}.png",
+                f"final distribution of {metric}",
+                caption="final stage; marks: Holm-significant differences (p < 0.05)",
+            ),
+        ]
+        parts.append(f'<h3>{esc(title)}</h3><div class="figures">{"".join(pair)}</div>')
+    batch = figs / "batch_vs_progressive.png"
+    if batch.exists():
+        parts.append(
+            "<h3>Progressive versus batch administration</h3>"
+            + img_file(
+                batch,
+                "progressive versus batch",
+                caption="filled: progressive; hatched: batch "
+                "(same cases, one stage); stars: Holm-significant difference",
+            )
+        )
+    return "".join(parts)
+
+
+def campaign_report(root: Path) -> tuple[str, str, str]:
+    """``(title, subtitle, body)`` of a campaign's report (after ``analyse_campaign``)."""
+    campaign = json.loads((root / "campaign.json").read_text(encoding="utf-8"))
+    state_path = root / "campaign_state.json"
+    state = json.loads(state_path.read_text(encoding="utf-8")) if state_path.exists() else {}
+    s = campaign["campaign"]
+    body = [
+        f"<p>{esc(s.get('description', ''))}</p>",
+        "<h2>Design</h2>" + _design(campaign),
+        "<h2>Methods</h2>" + _methods(campaign),
+        "<h2>Runs</h2>" + _runs(state),
+        "<h2>Figures</h2>" + _figures(root),
+        "<h2>Statistics</h2>" + _stats_tables(root),
+    ]
+    return f"Campaign {s['name']}", root.name, "\n".join(body)
