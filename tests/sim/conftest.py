@@ -21,10 +21,11 @@ from __future__ import annotations
 import pytest
 
 from currigen.sim._reference import observe, reference_episode, reference_tree_value
+from currigen.sim._single import kernel_episode, kernel_tree_value
 
-EPISODE_IMPLS = {"reference": reference_episode}
+EPISODE_IMPLS = {"reference": reference_episode, "numba": kernel_episode}
 SENSOR_IMPLS = {"reference": observe}
-TREE_IMPLS = {"reference": reference_tree_value}
+TREE_IMPLS = {"reference": reference_tree_value, "numba": kernel_tree_value}
 
 
 @pytest.fixture(params=sorted(EPISODE_IMPLS))

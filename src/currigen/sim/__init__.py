@@ -11,7 +11,19 @@ from currigen.sim._config import SimConfig
 from currigen.sim._evaluate import EpisodeBatch, Evaluator, EvaluatorStats, evaluate_trees
 from currigen.sim._geometry_pack import ArenaPack, pack_arenas, split_segments
 
+
+def __getattr__(name: str):
+    # The environment imports gymnasium, so it loads only when asked for.
+    if name in ("NavigationEnv", "register_env"):
+        from currigen.sim import _env
+
+        return _env.NavigationEnv if name == "NavigationEnv" else _env.register
+    raise AttributeError(f"module 'currigen.sim' has no attribute {name!r}")
+
+
 __all__ = [
+    "NavigationEnv",
+    "register_env",
     "ArenaPack",
     "EpisodeBatch",
     "Evaluator",

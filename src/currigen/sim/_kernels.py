@@ -198,6 +198,52 @@ def _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out):
     out[6] = _wrap(math.atan2(ddy, ddx) - th) / math.pi
 
 
+@numba.njit(cache=True, inline="always")
+def wheel_speeds(out, v_max):
+    """Tree output ``a'`` -> ``(left, right)`` wheel speeds in metres per step."""
+    if not math.isfinite(out):
+        out = 0.0  # a NaN or infinite tree output drives straight
+    return steering_speeds(math.tanh(out), v_max)
+
+
+@numba.njit(cache=True, inline="always")
+def steering_speeds(h, v_max):
+    """Steering ``h = tanh(a')`` in [-1, 1] -> ``(left, right)`` wheel speeds."""
+    return v_max * (1.0 + 2.0 * min(0.0, h)), v_max * (1.0 - 2.0 * max(0.0, h))
+
+
+@numba.njit(cache=True, inline="always")
+def drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius):
+    """Moves along the heading unless blocked, then turns.
+
+    Returns:
+        ``(x, y, heading, blocked)`` after the step.
+    """
+    s = (left + right) / 2.0
+    nx = x + s * math.cos(th)
+    ny = y + s * math.sin(th)
+    blocked = _collides(nx, ny, hseg, h0, h1, vseg, v0, v1, radius)
+    if blocked:
+        nx = x
+        ny = y
+    return nx, ny, th + (right - left) / (2.0 * radius), blocked
+
+
+@numba.njit(cache=True, inline="always")
+def move(x, y, th, out, hseg, h0, h1, vseg, v0, v1, radius, v_max):
+    """One actuation from the raw tree output: wheel speeds, then ``drive``."""
+    left, right = wheel_speeds(out, v_max)
+    return drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius)
+
+
+@numba.njit(cache=True)
+def observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap):
+    """The 7 normalized readings of one pose, ``(7,)``."""
+    out = np.empty(N_READINGS)
+    _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out)
+    return out
+
+
 @numba.njit(cache=True)
 def _simulate_tree(
     ops, vals, p_start, p_end, tasks_arena, t0, t1,
@@ -253,23 +299,15 @@ def _simulate_tree(
         eval_tree_vec(ops, vals, p_start, p_end, inputs, n, stack, act)
         for j in range(n):
             a = tasks_arena[t0 + j]
-            out = act[j]
-            if not math.isfinite(out):
-                out = 0.0
-            tq = math.tanh(out)
-            left = v_max * (1.0 + 2.0 * min(0.0, tq))
-            right = v_max * (1.0 - 2.0 * max(0.0, tq))
-            s = (left + right) / 2.0
-            nx = xs[j] + s * math.cos(ths[j])
-            ny = ys[j] + s * math.sin(ths[j])
-            if _collides(
-                nx, ny, hseg, h_ptr[a], h_ptr[a + 1], vseg, v_ptr[a], v_ptr[a + 1], radius
-            ):
+            h0, h1, v0, v1 = h_ptr[a], h_ptr[a + 1], v_ptr[a], v_ptr[a + 1]
+            nx, ny, nth, blocked = move(
+                xs[j], ys[j], ths[j], act[j], hseg, h0, h1, vseg, v0, v1, radius, v_max
+            )
+            xs[j] = nx
+            ys[j] = ny
+            ths[j] = nth
+            if blocked:
                 coll[j] += 1
-            else:
-                xs[j] = nx
-                ys[j] = ny
-            ths[j] += (right - left) / (2.0 * radius)
             ddx = xs[j] - targets[a, 0]
             ddy = ys[j] - targets[a, 1]
             d = math.sqrt(ddx * ddx + ddy * ddy)

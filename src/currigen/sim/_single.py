@@ -1,0 +1,73 @@
+"""One episode through the batch kernel, with the reference's signature (for tests and tools)."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from currigen.sim._config import SimConfig
+from currigen.sim._geometry_pack import split_segments
+from currigen.sim._kernels import MAX_STACK, eval_tree_vec, simulate_batch
+
+
+def kernel_episode(
+    ops,
+    vals,
+    segments,
+    start,
+    target,
+    *,
+    steps=600,
+    record_inputs=False,
+    radius=0.02,
+    v_max=0.01,
+    sensor_range=0.5,
+) -> SimpleNamespace:
+    """Runs one program on one layout with the numba kernel.
+
+    Returns an object with the attributes of ``ReferenceEpisode`` (``inputs`` is None: the
+    kernel does not record them).
+    """
+    h, v = split_segments(segments)
+    final, mean, mn = np.empty(1), np.empty(1), np.empty(1)
+    coll, pos = np.empty(1, np.int64), np.empty((1, 2))
+    traj = np.empty((1, steps + 1, 3))
+    simulate_batch(
+        np.asarray(ops, np.int8), np.asarray(vals, np.float64),
+        np.array([0, len(ops)]), np.array([0, 1]), np.array([0]),
+        h, np.array([0, len(h)]), v, np.array([0, len(v)]),
+        np.asarray([start], np.float64), np.asarray([target], np.float64),
+        steps, radius, v_max, sensor_range, final, mean, mn, coll, pos, True, traj,
+    )  # fmt: skip
+    poses = traj[0]
+    distances = np.hypot(poses[1:, 0] - target[0], poses[1:, 1] - target[1])
+    w = SimConfig().final_weight
+    return SimpleNamespace(
+        poses=poses,
+        distances=distances,
+        final_distance=float(final[0]),
+        mean_distance=float(mean[0]),
+        min_distance=float(mn[0]),
+        collisions=int(coll[0]),
+        reached=bool(final[0] < SimConfig().reach_threshold),
+        fitness=w * float(final[0]) + (1 - w) * float(mean[0]),
+        inputs=None,
+    )
+
+
+def kernel_tree_value(ops, vals, inputs) -> float:
+    """Evaluates a prefix program on one ``(21,)`` input row with the kernel interpreter."""
+    out = np.empty(1)
+    ops = np.asarray(ops, np.int8)
+    eval_tree_vec(
+        ops,
+        np.asarray(vals, np.float64),
+        0,
+        len(ops),
+        np.asarray(inputs, np.float64).reshape(1, -1),
+        1,
+        np.empty((MAX_STACK, 1)),
+        out,
+    )
+    return float(out[0])
