@@ -16,7 +16,6 @@ def _leaf(v: float) -> Tree:
 
 
 def _insert(archive, trees, fitness, descriptors):
-    n = len(trees)
     f = np.asarray(fitness, float)
     return archive.insert(trees, f, np.asarray(descriptors, float), f[:, None], f[:, None])
 

@@ -39,7 +39,8 @@ __all__ = [
     "ADD", "ARITY", "CONST", "DIV", "GT", "IF", "INPUT_NAMES", "LOG", "LT", "MAX", "MIN", "MUL",
     "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
     "MutationConfig", "POLICY_FORMAT", "PolicyFile", "Tree", "TreeFormatError", "TreeShape",
-    "apply_op", "constant_mutation", "load_policy", "save_policy", "full_tree", "grow_tree", "mutate", "node_depths",
+    "apply_op", "constant_mutation", "full_tree", "grow_tree", "load_policy", "mutate",
+    "node_depths", "save_policy",
     "ramped_half_and_half", "simplified_formula", "simplify_program", "subtree", "subtree_end",
     "subtree_mutation", "to_infix", "to_latex", "to_python", "to_sympy", "tree_height",
 ]  # fmt: skip

@@ -2,7 +2,8 @@
 
 Observations are the 21 controller inputs (7 normalized readings, their trends, their means),
 so an RL agent sees exactly what an evolved tree sees. The action is the steering
-``h = tanh(a')`` in ``[-1, 1]``: 0 drives straight, -1 spins left, +1 spins right. The per-step reward is chosen so that an episode's return is ``-f_single``:
+``h = tanh(a')`` in ``[-1, 1]``: 0 drives straight, -1 spins left, +1 spins right. The
+per-step reward is chosen so that an episode's return is ``-f_single``:
 ``-(1 - w) d(k) / T`` every step, plus ``-w d(T)`` at the last step.
 """
 
