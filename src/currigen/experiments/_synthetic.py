@@ -25,7 +25,7 @@ import numpy as np
 TEST_ARENAS = ("open", "wall", "u_trap", "corridor", "maze", "rooms")
 _QUALITY = {"expert": 0.14, "procedural": 0.16, "random": 0.34, "llm-static": 0.24}
 _FEEDBACK_QUALITY = {"n": 0.26, "np": 0.2, "npb": 0.19, None: 0.22}
-_FIELDS = ("teacher", "feedback", "stages", "evaluations", "seed", "administration")
+_FIELDS = ("feedback", "stages", "evaluations", "seed", "administration")
 
 
 def png_bytes(rgb: np.ndarray) -> bytes:
@@ -169,7 +169,9 @@ def _continue(config: dict[str, Any], out: Path, *, hostile_text: bool) -> None:
     if config.get("synthetic_error"):
         raise RuntimeError(str(config["synthetic_error"]))
     seed = int(config.get("seed", 0))
-    key = json.dumps([config.get(f) for f in _FIELDS], default=str).encode()
+    # The teacher's name, not its argument: a file: path differs between campaign directories.
+    teacher = str(config.get("teacher", "")).split(":", 1)[0]
+    key = json.dumps([teacher, *(config.get(f) for f in _FIELDS)], default=str).encode()
     rng = np.random.default_rng([seed, zlib.crc32(key)])
     batch = config.get("administration") == "batch"
     cases = _cases(config, rng)

@@ -1,0 +1,84 @@
+import json
+
+import pytest
+from PIL import Image
+
+from currigen.experiments import METRICS
+from currigen.experiments.figures import (
+    archive_heatmap,
+    arena_sheet,
+    method_colors,
+    png_bytes,
+    run_progression_figure,
+)
+
+
+def test_campaign_figures_exist_as_png_and_pdf(analysed_campaign):
+    figures = analysed_campaign / "figures"
+    stems = [f"progression_{m}" for m in METRICS] + [f"final_{m}" for m in METRICS]
+    for stem in [*stems, "batch_vs_progressive"]:
+        assert (figures / f"{stem}.pdf").stat().st_size > 1000
+        with Image.open(figures / f"{stem}.png") as image:
+            assert image.size[0] > 300 and image.size[1] > 200
+
+
+def test_statistics_files_exist_in_three_formats(analysed_campaign):
+    stats = analysed_campaign / "stats"
+    for stem in [
+        "summary",
+        "batch_vs_progressive",
+        *[f"matrix_{m}" for m in METRICS],
+        *[f"pairwise_{m}" for m in METRICS],
+    ]:
+        for ext in ("csv", "md", "tex"):
+            assert (stats / f"{stem}.{ext}").exists(), f"{stem}.{ext}"
+    assert "\\begin{tabular}" in (stats / "matrix_f_test.tex").read_text()
+    assert "| method |" in (stats / "matrix_f_test.md").read_text()
+
+
+def test_method_colours_are_fixed_by_campaign_order():
+    a = method_colors(["n", "np", "expert"])
+    assert a == {**method_colors(["n", "np"]), "expert": a["expert"]}
+    assert len(set(a.values())) == 3
+
+
+@pytest.fixture
+def run_dir(analysed_campaign):
+    return analysed_campaign / "runs" / "expert" / "rep_01"
+
+
+def test_per_run_views_render(run_dir):
+    for fig in (
+        run_progression_figure(run_dir),
+        arena_sheet(run_dir),
+        archive_heatmap(run_dir / "stages/stage_03/archive.json"),
+    ):
+        assert png_bytes(fig).startswith(b"\x89PNG")
+
+
+def test_archive_heatmap_reads_the_archive_snapshot_format(tmp_path):
+    snapshot = {
+        "format": "currigen-archive/1",
+        "bins": 10,
+        "descriptor_range": [-0.5, 0.5],
+        "case_names": ["s0"],
+        "elites": [
+            {"descriptors": [0.45, -0.45], "fitness": 0.2},
+            {"descriptors": [0.46, -0.41], "fitness": 0.1},  # same cell: keep 0.1
+            {"descriptors": [9.0, 9.0], "fitness": 0.3},
+        ],
+    }  # clipped into the edge bin
+    path = tmp_path / "archive.json"
+    path.write_text(json.dumps(snapshot))
+    fig = archive_heatmap(path)
+    mesh = fig.axes[0].collections[0]
+    values = mesh.get_array().reshape(10, 10)
+    assert values[0, 9] == pytest.approx(0.1) and values[9, 9] == pytest.approx(0.3)
+    assert values.mask.sum() == 98
+    png_bytes(fig)
+
+
+def test_archive_without_elites_is_a_clear_error(tmp_path):
+    (tmp_path / "archive.json").write_text("{}")
+    with pytest.raises(ValueError, match="no 'elites' list"):
+        archive_heatmap(tmp_path / "archive.json")
