@@ -172,8 +172,8 @@ class NumberOptimizer:
         prog = json.loads((folder / "progression.json").read_text())
         return NumberState(elites, prog, ())
 
-    def best_json(self, state: NumberState) -> dict:
-        return {"x": state.elites[0]}
+    def save_best(self, state: NumberState, path: Path) -> None:
+        path.write_text(json.dumps({"x": state.elites[0]}))
 
     def render_progression(self, state: NumberState, case_names) -> bytes:
         return tiny_png(json.dumps([state.progression, list(case_names)]).encode())

@@ -232,7 +232,7 @@ class CurriculumLoop:
             test_rel = self.rd.relative(folder / "test.png")
         metrics = StageMetrics.model_validate(dict(assessment.metrics))
         atomic_write_json(folder / "metrics.json", metrics.model_dump(mode="json"))
-        atomic_write_json(self.rd.best_path, dict(opt.best_json(state)))
+        opt.save_best(state, self.rd.best_path)
         newest = known[-1]
         batch = self.config.administration == "batch"
         usage = sum((r.usage.to_usage() for r in known), start=Usage())

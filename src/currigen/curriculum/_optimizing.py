@@ -110,8 +110,8 @@ class Optimizer(Protocol):
         """Read back what :meth:`save_state` wrote; the loop warm-starts only from this."""
         ...
 
-    def best_json(self, state: Any) -> Mapping[str, Any]:
-        """The stage's best policy as a JSON-ready mapping (the run's ``best.json``)."""
+    def save_best(self, state: Any, path: Path) -> None:
+        """Write the stage's best policy to ``path`` (the run's ``best.json``), atomically."""
         ...
 
     def render_progression(self, state: Any, case_names: Sequence[str]) -> bytes:

@@ -23,11 +23,22 @@ class RunDirectoryError(RuntimeError):
     """The directory cannot be used for this run; the message says what to do instead."""
 
 
+def _file_mode() -> int:
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+# mkstemp creates files readable by the owner only; run files should get the usual mode.
+_FILE_MODE = _file_mode()
+
+
 def atomic_write_bytes(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` so that readers see the old file or the new one."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.fchmod(fd, _FILE_MODE)
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
             handle.flush()
@@ -94,11 +105,12 @@ class RunDirectory:
         return path.relative_to(self.root).as_posix()
 
     # creation -----------------------------------------------------------------------------
-    def prepare(self, config: RunConfig) -> bool:
-        """Make the directory ready for ``config``.
+    def check(self, config: RunConfig) -> bool:
+        """Whether ``config`` can run here, without changing anything.
 
         Returns:
-            True if the directory already holds this same run (the caller continues it).
+            True if the directory already holds this same run (the caller continues it),
+            False if it is missing or empty.
 
         Raises:
             RunDirectoryError: the directory holds something else.
@@ -116,6 +128,12 @@ class RunDirectory:
                     f"{self.root} holds a different run (its config.json differs); continue it "
                     f"with `currigen resume {self.root}` or choose a new directory"
                 )
+            return True
+        return False
+
+    def prepare(self, config: RunConfig) -> bool:
+        """Make the directory ready for ``config``; returns :meth:`check`'s answer."""
+        if self.check(config):
             return True
         self.root.mkdir(parents=True, exist_ok=True)
         (self.root / "images").mkdir(exist_ok=True)

@@ -88,11 +88,14 @@ def run_curriculum(
         RunDirectoryError: ``out_dir`` holds something else.
     """
     run_dir = RunDirectory(Path(out_dir))
-    existing = run_dir.prepare(config)
-    if existing:
+    if run_dir.check(config):
         summary = run_dir.read_summary()
         if summary is not None and summary.status == "complete":
             return summary
+    # Build the parts first: a teacher or plug-in that cannot start leaves no directory behind.
+    plugin = plugin or resolve_plugin(config)
+    teacher = teacher or resolve_teacher(config, run_dir.root)
+    run_dir.prepare(config)
     return _loop(config, run_dir, plugin, teacher, progress).run()
 
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from currigen.arena import Arena
 from currigen.curriculum import CaseProbe, OnProgress, ProbeResult, Progression, StageOutcome
-from currigen.gp import PolicyFile
+from currigen.gp import save_policy
 from currigen.qd import ArchiveSnapshot, MapElitesConfig, StageResult, atomic_write_text, run_stage
 from currigen.qd import Progression as QdProgression
 from currigen.sim import Evaluator
@@ -105,7 +105,7 @@ class NavigationOptimizer:
                        **result.progression.to_dict()}  # fmt: skip
         atomic_write_text(folder / "progression.json", json.dumps(progression))
         state = NavigationState(result.archive, result.progression, int(result.evaluations))
-        atomic_write_text(folder / "best.json", json.dumps(self.best_json(state), indent=1))
+        self.save_best(state, folder / "best.json")
 
     def load_state(self, folder: Path) -> NavigationState:
         archive = ArchiveSnapshot.load(folder / "archive.json")
@@ -114,7 +114,8 @@ class NavigationOptimizer:
         evaluations = int(progression.evaluations[-1]) if len(progression.evaluations) else 0
         return NavigationState(archive, progression, evaluations)
 
-    def best_json(self, state: NavigationState) -> dict[str, Any]:
+    def save_best(self, state: NavigationState, path: Path) -> None:
+        """s* as a policy file, written by :func:`currigen.gp.save_policy` like ``train``."""
         best = state.archive.best()
         meta = {
             "fitness": best.fitness,
@@ -125,7 +126,7 @@ class NavigationOptimizer:
             "evaluations": state.evaluations,
             "source": "currigen run",
         }
-        return PolicyFile(best.tree, meta).to_dict()
+        save_policy(path, best.tree, **meta)
 
     def render_progression(self, state: NavigationState, case_names: Sequence[str]) -> bytes:
         from currigen.domains.navigation._plots import progression_png

@@ -1,0 +1,205 @@
+"""``currigen run`` and ``currigen resume``: a curriculum run with live progress.
+
+Every expected failure (a bad flag, an unusable directory, a teacher that cannot start) ends
+with a one-line message and a non-zero exit code, never a traceback. An interrupted run keeps
+every finished stage; ``currigen resume DIR`` continues it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+from pydantic import ValidationError
+
+from currigen.cli._run_progress import RichProgress, summary_table
+from currigen.curriculum import (
+    CurriculumStopped,
+    RunConfig,
+    RunDirectoryError,
+    TeacherError,
+    resume_run,
+    run_curriculum,
+)
+from currigen.curriculum._rundir import RunDirectory
+
+
+def _config_error(exc: ValidationError) -> click.ClickException:
+    parts = []
+    for err in exc.errors():
+        field = ".".join(str(p) for p in err["loc"]) or "config"
+        parts.append(f"{field}: {err['msg']}")
+    return click.ClickException("invalid run settings: " + "; ".join(parts))
+
+
+def _provider(provider, model, base_url, api_key_env) -> dict | None:
+    if provider is None:
+        if model or base_url or api_key_env:
+            raise click.UsageError("--model, --base-url and --api-key-env need --provider")
+        return None
+    if not model:
+        raise click.UsageError(f"--provider {provider} needs --model NAME")
+    settings = {"provider": provider, "model": model}
+    if base_url:
+        settings["base_url"] = base_url
+    if api_key_env:
+        settings["api_key_env"] = api_key_env
+    return settings
+
+
+def _teacher_spec(teacher: str | None, provider: dict | None) -> str:
+    if teacher is None:
+        return "llm" if provider else "procedural"
+    from currigen.teachers import check_spec, split_spec
+
+    check_spec(teacher)
+    name, arg = split_spec(teacher)
+    if name == "file" and arg:
+        # Absolute, so that `currigen resume` works from any directory.
+        return f"file:{Path(arg).expanduser().resolve()}"
+    if name == "replay" and arg:
+        return f"replay:{Path(arg).expanduser().resolve()}"
+    return teacher
+
+
+def _execute(action, out_dir: Path, progress: RichProgress) -> None:
+    try:
+        summary = action()
+    except (RunDirectoryError, TeacherError, CurriculumStopped) as exc:
+        raise click.ClickException(str(exc)) from None
+    except KeyboardInterrupt:
+        progress.stop()
+        click.echo(f"\ninterrupted; continue with: currigen resume {out_dir}", err=True)
+        raise SystemExit(130) from None
+    except (OSError, ValueError) as exc:
+        hint = ""
+        if (out_dir / "summary.json").exists():
+            hint = f"\nfinished stages are kept; continue with: currigen resume {out_dir}"
+        raise click.ClickException(f"{exc}{hint}") from None
+    finally:
+        progress.stop()
+    progress.console.print(summary_table(summary))
+    click.echo(str(out_dir))
+
+
+@click.command()
+@click.option(
+    "--teacher",
+    "-t",
+    default=None,
+    metavar="SPEC",
+    help="procedural (default offline), expert, random, file:PATH, llm, llm-static, "
+    "manual, replay:DIR. Default: llm if --provider is given, else procedural.",
+)
+@click.option(
+    "--feedback",
+    type=click.Choice(["n", "np", "npb"]),
+    default="npb",
+    show_default=True,
+    help="n numeric, np + progression plot, npb + behaviour image.",
+)
+@click.option(
+    "--provider",
+    type=click.Choice(["anthropic", "openai"]),
+    default=None,
+    help="LLM provider (openai covers any OpenAI-compatible endpoint).",
+)
+@click.option("--model", default=None, help="Model name for --provider.")
+@click.option("--base-url", default=None, help="Endpoint URL (e.g. Ollama, vLLM).")
+@click.option(
+    "--api-key-env",
+    default=None,
+    metavar="VAR",
+    help="Environment variable that holds the API key.",
+)
+@click.option("--stages", default=8, show_default=True, type=int, help="Stages (= cases).")
+@click.option(
+    "--evals", default=10_000, show_default=True, type=int, help="Fitness evaluations per stage."
+)
+@click.option("--seed", default=0, show_default=True, type=int, help="Run seed.")
+@click.option(
+    "--test-arenas",
+    default="builtin:test",
+    show_default=True,
+    metavar="FILE",
+    help="Held-out arenas for the test metrics (never shown to the teacher).",
+)
+@click.option(
+    "--administration",
+    type=click.Choice(["progressive", "batch"]),
+    default="progressive",
+    show_default=True,
+    help="batch: one stage on the whole (fixed) curriculum.",
+)
+@click.option(
+    "--batch-evals",
+    default=None,
+    type=int,
+    help="Budget of the batch stage (default: as many episodes as progressive).",
+)
+@click.option(
+    "--repair-tries",
+    default=2,
+    show_default=True,
+    type=int,
+    help="Times an invalid case goes back to the teacher.",
+)
+@click.option(
+    "--on-invalid",
+    type=click.Choice(["repair", "stop"]),
+    default="repair",
+    show_default=True,
+    help="After the tries: repair the case minimally, or stop.",
+)
+@click.option(
+    "--out",
+    "-o",
+    "out_dir",
+    required=True,
+    type=click.Path(path_type=Path),
+    help="Run directory (new or empty).",
+)
+@click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
+def run(teacher, feedback, provider, model, base_url, api_key_env, stages, evals, seed,
+        test_arenas, administration, batch_evals, repair_tries, on_invalid, out_dir,
+        quiet) -> None:  # fmt: skip
+    """Run a curriculum: a teacher proposes arenas, MAP-Elites trains on them stage by stage.
+
+    With only --out it runs the offline procedural teacher. The run directory gets the
+    transcript, one folder per stage, summary.json and best.json.
+    """
+    settings = _provider(provider, model, base_url, api_key_env)
+    try:
+        spec = _teacher_spec(teacher, settings)
+        config = RunConfig(
+            teacher=spec,
+            feedback=feedback,
+            provider=settings,
+            stages=stages,
+            evaluations=evals,
+            seed=seed,
+            test_cases=test_arenas,
+            administration=administration,
+            batch_evaluations=batch_evals,
+            repair_tries=repair_tries,
+            repair_fallback=on_invalid,
+        )
+        RunDirectory(out_dir).check(config)
+    except ValidationError as exc:
+        raise _config_error(exc) from None
+    except (TeacherError, RunDirectoryError) as exc:
+        raise click.ClickException(str(exc)) from None
+    progress = RichProgress(quiet=quiet)
+    _execute(lambda: run_curriculum(config, out_dir, progress=progress), out_dir, progress)
+
+
+@click.command()
+@click.argument("run_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
+@click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
+def resume(run_dir: Path, quiet: bool) -> None:
+    """Continue the run in RUN_DIR after its last completed stage.
+
+    Recorded teacher answers are reused; a complete run is left untouched.
+    """
+    progress = RichProgress(quiet=quiet)
+    _execute(lambda: resume_run(run_dir, progress=progress), run_dir, progress)

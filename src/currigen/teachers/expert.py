@@ -1,0 +1,80 @@
+"""The expert teacher: the built-in hand-designed navigation curriculum, in order.
+
+It serves ``currigen.arena.load_builtin("expert")``: open field, single barrier, offset
+barriers, U-trap, corridor, zigzag, hidden room, maze. Each adds one navigation skill; the
+reasoning of each proposal says which. The order is fixed; the feedback is only read back in
+``understood``.
+"""
+
+from __future__ import annotations
+
+from currigen.curriculum import CaseProposal, TeacherError, TeacherOptions
+from currigen.teachers._base import TeacherBase
+
+# Why each arena comes where it does (keyed by the arena names in arena/data/expert.txt).
+_WHY: dict[str, str] = {
+    "open_field": "No walls: the policy first has to learn to turn toward the target and drive "
+    "to it, the skill every later arena builds on.",
+    "single_barrier": "One wall between start and target, open at both ends: the direct line "
+    "is blocked, so the policy must learn to go around an obstacle.",
+    "offset_barriers": "Two walls with gaps on opposite sides: going around once is not enough, "
+    "the policy must alternate sides, left then right.",
+    "u_trap": "A cup whose mouth faces the start with the target behind it: heading straight at "
+    "the target leads into a dead end, so the policy must learn to back out and detour.",
+    "corridor": "The target sits at the end of a one-cell corridor entered from the side: the "
+    "policy must line up with a narrow opening and drive through without touching the walls.",
+    "zigzag": "Four alternating barriers: a chain of U-turns, so the detour skill must repeat "
+    "with the target far behind several walls.",
+    "hidden_room": "The target is in a room whose only door faces away from the start: the "
+    "policy must circle the room and enter from the far side.",
+    "maze": "Several turns and a deceptive dead end near the target: it combines everything "
+    "before it, and rewards policies that follow walls instead of the straight line.",
+}
+
+
+class ExpertTeacher(TeacherBase):
+    """Serves the expert arenas in their fixed order."""
+
+    name = "expert"
+
+    def __init__(self, *, seed: int = 0):
+        super().__init__(seed=seed)
+        from currigen.arena import load_builtin  # the expert curriculum is navigation-only
+
+        self._arenas = load_builtin("expert")
+
+    def _propose(self, stage: int) -> CaseProposal:
+        assert self.context is not None
+        if self.context.domain.name != "navigation":
+            raise TeacherError(
+                f"the expert curriculum is made of arenas; the run's domain is "
+                f"{self.context.domain.name!r}. Use file:PATH for a fixed curriculum there"
+            )
+        if self.context.n_stages > len(self._arenas):
+            raise TeacherError(
+                f"the expert curriculum has {len(self._arenas)} arenas but the run has "
+                f"{self.context.n_stages} stages; run with --stages {len(self._arenas)} or fewer"
+            )
+        arena = self._arenas[stage - 1]
+        why = _WHY.get(arena.name, f"Arena {arena.name} of the expert curriculum.")
+        return CaseProposal(
+            case_text=arena.grid,
+            understood=self._understood(),
+            reasoning=f"Stage {stage} ({arena.name}). {why}",
+            source=self.name,
+        )
+
+    def _understood(self) -> str:
+        fb = self.feedback
+        if fb is None:
+            return "No stage has run yet; the curriculum starts with the easiest arena."
+        return (
+            f"After stage {fb.stage} the best policy ends {fb.quality_mean:.3f} m from the target "
+            f"on average and {fb.newest_quality:.3f} m on the newest arena; the fixed order "
+            "continues regardless."
+        )
+
+
+def make(argument: str | None, options: TeacherOptions) -> ExpertTeacher:
+    """Registry factory for ``expert``."""
+    return ExpertTeacher(seed=options.seed)
