@@ -16,6 +16,7 @@ import numba
 import numpy as np
 
 from currigen.gp import Tree, simplify_program
+from currigen.sim._compile import compile_program, pack_programs
 from currigen.sim._config import SimConfig
 from currigen.sim._geometry_pack import pack_arenas
 from currigen.sim._kernels import simulate_batch
@@ -59,7 +60,7 @@ class EvaluatorStats:
     episodes_requested: int = 0
     episodes_simulated: int = 0
     steps_simulated: int = 0
-    nodes_interpreted: int = 0  # simplified nodes x steps x arenas
+    nodes_interpreted: int = 0  # register instructions (operators) x steps x arenas
 
     @property
     def cache_hit_rate(self) -> float:
@@ -92,14 +93,15 @@ class Evaluator:
 
     def __post_init__(self) -> None:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
-        self._programs: dict[bytes, tuple[bytes, np.ndarray, np.ndarray]] = {}
+        self._programs: dict[bytes, tuple[bytes, tuple]] = {}
 
-    def _program(self, tree: Tree) -> tuple[bytes, np.ndarray, np.ndarray]:
+    def _program(self, tree: Tree) -> tuple[bytes, tuple]:
+        """The digest of the simplified program and its compiled register code."""
         hit = self._programs.get(tree.key)
         if hit is None:
             ops, vals = simplify_program(tree.ops, tree.vals)
             digest = hashlib.sha1(ops.tobytes() + vals.tobytes()).digest()
-            hit = (digest, ops, vals)
+            hit = (digest, compile_program(ops, vals))
             if len(self._programs) > 200_000:
                 self._programs.clear()
             self._programs[tree.key] = hit
@@ -122,19 +124,19 @@ class Evaluator:
         use_cache = self.cache_size > 0 and not trajectories
 
         # Group the missing (program, arena) pairs by program, deduplicated.
-        pending: dict[bytes, tuple[np.ndarray, np.ndarray, list[int], list[tuple[int, int]]]] = {}
+        pending: dict[bytes, tuple[tuple, list[int], list[tuple[int, int]]]] = {}
         for i, tree in enumerate(trees):
-            digest, ops, vals = self._program(tree)
+            digest, compiled = self._program(tree)
             for c in range(n_c):
                 rec = self._records.get((digest, akeys[c])) if use_cache else None
                 if rec is not None:
                     self._records.move_to_end((digest, akeys[c]))
                     records[i, c] = rec
                     continue
-                entry = pending.setdefault(digest, (ops, vals, [], []))
-                if c not in entry[2]:
-                    entry[2].append(c)
-                entry[3].append((i, c))
+                entry = pending.setdefault(digest, (compiled, [], []))
+                if c not in entry[1]:
+                    entry[1].append(c)
+                entry[2].append((i, c))
         self.stats.episodes_requested += n_p * n_c
 
         traj = None
@@ -142,7 +144,7 @@ class Evaluator:
             traj = np.empty((n_p, n_c, cfg.steps + 1, 3))
         if pending:
             out, out_traj, task_list = self._simulate(pending, arenas, trajectories)
-            for digest, (_, _, cs, targets) in pending.items():
+            for digest, (_, cs, targets) in pending.items():
                 slots = task_list[digest]
                 for i, c in targets:
                     t = slots[cs.index(c)]
@@ -161,22 +163,18 @@ class Evaluator:
         cfg = self.config
         pack = pack_arenas(arenas)
         # Longest programs first, so the dynamic schedule ends with the short ones.
-        order = sorted(pending, key=lambda d: -len(pending[d][0]) * len(pending[d][2]))
-        prog_ptr = [0]
+        order = sorted(pending, key=lambda d: -len(pending[d][0][0]) * len(pending[d][1]))
         task_ptr = [0]
         tasks_arena: list[int] = []
         task_list: dict[bytes, list[int]] = {}
-        ops_parts, vals_parts = [], []
         for digest in order:
-            ops, vals, cs, _ = pending[digest]
-            ops_parts.append(ops)
-            vals_parts.append(vals)
-            prog_ptr.append(prog_ptr[-1] + len(ops))
+            compiled, cs, _ = pending[digest]
             base = len(tasks_arena)
             tasks_arena.extend(cs)
             task_ptr.append(len(tasks_arena))
             task_list[digest] = [base + k for k in range(len(cs))]
-            self.stats.nodes_interpreted += len(ops) * len(cs) * cfg.steps
+            self.stats.nodes_interpreted += len(compiled[0]) * len(cs) * cfg.steps
+        programs = pack_programs([pending[d][0] for d in order])
         n_t = len(tasks_arena)
         out_final = np.empty(n_t)
         out_mean = np.empty(n_t)
@@ -186,8 +184,7 @@ class Evaluator:
         out_traj = np.empty((n_t if record_traj else 0, cfg.steps + 1, 3))
         with numba.parallel_chunksize(1):
             simulate_batch(
-                np.concatenate(ops_parts), np.concatenate(vals_parts),
-                np.array(prog_ptr, dtype=np.int64), np.array(task_ptr, dtype=np.int64),
+                *programs, np.array(task_ptr, dtype=np.int64),
                 np.array(tasks_arena, dtype=np.int64),
                 pack.hseg, pack.h_ptr, pack.vseg, pack.v_ptr, pack.starts, pack.targets,
                 cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,

@@ -132,6 +132,66 @@ def eval_tree_vec(ops, vals, start, end, inputs, n, stack, out):
         out[j] = stack[0, j]
 
 
+@numba.njit(cache=True)
+def run_code(code, c0, c1, reg, n):
+    """Executes register instructions ``code[c0:c1]`` on the ``(rows, C)`` file ``reg``.
+
+    Each instruction reads its operands at column j before writing column j, so a result may
+    overwrite an operand's temporary in place.
+    """
+    for i in range(c0, c1):
+        op = code[i, 0]
+        d = code[i, 1]
+        a = code[i, 2]
+        b = code[i, 3]
+        if op == ADD:
+            for j in range(n):
+                reg[d, j] = reg[a, j] + reg[b, j]
+        elif op == SUB:
+            for j in range(n):
+                reg[d, j] = reg[a, j] - reg[b, j]
+        elif op == MUL:
+            for j in range(n):
+                reg[d, j] = reg[a, j] * reg[b, j]
+        elif op == DIV:
+            for j in range(n):
+                y = reg[b, j]
+                reg[d, j] = 1.0 if y == 0.0 else reg[a, j] / y
+        elif op == TANH:
+            for j in range(n):
+                reg[d, j] = math.tanh(reg[a, j])
+        elif op == LOG:
+            for j in range(n):
+                x = reg[a, j]
+                reg[d, j] = math.log(x) if x > 0.0 else 0.0
+        elif op == MAX:
+            for j in range(n):
+                x = reg[a, j]
+                y = reg[b, j]
+                if x != x or y != y:
+                    reg[d, j] = np.nan
+                else:
+                    reg[d, j] = x if x >= y else y
+        elif op == MIN:
+            for j in range(n):
+                x = reg[a, j]
+                y = reg[b, j]
+                if x != x or y != y:
+                    reg[d, j] = np.nan
+                else:
+                    reg[d, j] = x if x <= y else y
+        elif op == GT:
+            for j in range(n):
+                reg[d, j] = _sign(reg[a, j] - reg[b, j])
+        elif op == LT:
+            for j in range(n):
+                reg[d, j] = _sign(reg[b, j] - reg[a, j])
+        else:  # IF
+            c = code[i, 4]
+            for j in range(n):
+                reg[d, j] = reg[b, j] if reg[a, j] > 0.0 else reg[c, j]
+
+
 @numba.njit(cache=True, inline="always")
 def _cast(px, py, dx, dy, hseg, h0, h1, vseg, v0, v1, cap):
     """Distance along the unit ray (dx, dy) from (px, py) to the nearest segment, capped."""
@@ -246,7 +306,7 @@ def observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap):
 
 @numba.njit(cache=True)
 def _simulate_tree(
-    ops, vals, p_start, p_end, tasks_arena, t0, t1,
+    code, c0, c1, consts, k0, k1, out_row, n_rows, tasks_arena, t0, t1,
     hseg, h_ptr, vseg, v_ptr, starts, targets,
     steps, radius, v_max, cap,
     out_final, out_mean, out_min, out_coll, out_pos, record, out_traj,
@@ -256,9 +316,10 @@ def _simulate_tree(
     ys = np.empty(n)
     ths = np.zeros(n)
     hist = np.empty((n, HISTORY, N_READINGS))
-    inputs = np.empty((n, 3 * N_READINGS))
-    stack = np.empty((MAX_STACK, n))
-    act = np.empty(n)
+    reg = np.empty((n_rows, n))
+    for k in range(k0, k1):
+        for j in range(n):
+            reg[3 * N_READINGS + k - k0, j] = consts[k]
     sum_d = np.zeros(n)
     min_d = np.full(n, np.inf)
     last_d = np.zeros(n)
@@ -289,19 +350,19 @@ def _simulate_tree(
                 for i in range(N_READINGS):
                     hist[j, slot, i] = obs[i]
             for i in range(N_READINGS):
-                inputs[j, i] = obs[i]
-                inputs[j, N_READINGS + i] = obs[i] - hist[j, old, i]
+                reg[i, j] = obs[i]
+                reg[N_READINGS + i, j] = obs[i] - hist[j, old, i]
                 # Oldest first, as the reference sums: o(k-4) + ... + o(k).
                 acc = hist[j, old, i]
                 for h in range(1, HISTORY):
                     acc += hist[j, (old + h) % HISTORY, i]
-                inputs[j, 2 * N_READINGS + i] = acc / HISTORY
-        eval_tree_vec(ops, vals, p_start, p_end, inputs, n, stack, act)
+                reg[2 * N_READINGS + i, j] = acc / HISTORY
+        run_code(code, c0, c1, reg, n)
         for j in range(n):
             a = tasks_arena[t0 + j]
             h0, h1, v0, v1 = h_ptr[a], h_ptr[a + 1], v_ptr[a], v_ptr[a + 1]
             nx, ny, nth, blocked = move(
-                xs[j], ys[j], ths[j], act[j], hseg, h0, h1, vseg, v0, v1, radius, v_max
+                xs[j], ys[j], ths[j], reg[out_row, j], hseg, h0, h1, vseg, v0, v1, radius, v_max
             )
             xs[j] = nx
             ys[j] = ny
@@ -331,15 +392,18 @@ def _simulate_tree(
 
 @numba.njit(cache=True, parallel=True)
 def simulate_batch(
-    ops, vals, prog_ptr, task_ptr, tasks_arena,
+    code, code_ptr, consts, const_ptr, out_rows, n_rows, task_ptr, tasks_arena,
     hseg, h_ptr, vseg, v_ptr, starts, targets,
     steps, radius, v_max, cap,
     out_final, out_mean, out_min, out_coll, out_pos, record, out_traj,
 ):  # fmt: skip
-    """Simulates every program on its arenas; one parallel item per program.
+    """Simulates every compiled program on its arenas; one parallel item per program.
 
     Args:
-        ops, vals: concatenated prefix programs; program p is ``prog_ptr[p]:prog_ptr[p+1]``.
+        code: ``(M, 5)`` concatenated register instructions (see ``_compile``); program p is
+            ``code[code_ptr[p]:code_ptr[p+1]]`` with constants
+            ``consts[const_ptr[p]:const_ptr[p+1]]``, result row ``out_rows[p]`` and a
+            register file of ``n_rows[p]`` rows.
         task_ptr: ``(P+1,)``; program p runs on tasks ``task_ptr[p]:task_ptr[p+1]``.
         tasks_arena: ``(T,)`` arena index of each task.
         hseg, vseg: ``(H, 3)``/``(V, 3)`` horizontal ``(y, x_lo, x_hi)`` and vertical
@@ -349,13 +413,14 @@ def simulate_batch(
         out_*: ``(T,)`` outputs (final, mean and min distance in metres, collisions) and
             ``(T, 2)`` final positions; ``out_traj`` is ``(T, steps+1, 3)`` when ``record``.
     """
-    n_prog = prog_ptr.shape[0] - 1
+    n_prog = code_ptr.shape[0] - 1
     for p in numba.prange(n_prog):
         t0 = task_ptr[p]
         t1 = task_ptr[p + 1]
         if t1 > t0:
             _simulate_tree(
-                ops, vals, prog_ptr[p], prog_ptr[p + 1], tasks_arena, t0, t1,
+                code, code_ptr[p], code_ptr[p + 1], consts, const_ptr[p], const_ptr[p + 1],
+                out_rows[p], n_rows[p], tasks_arena, t0, t1,
                 hseg, h_ptr, vseg, v_ptr, starts, targets, steps, radius, v_max, cap,
                 out_final, out_mean, out_min, out_coll, out_pos, record, out_traj,
             )  # fmt: skip

@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from currigen.sim._compile import compile_program, pack_programs
 from currigen.sim._config import SimConfig
 from currigen.sim._geometry_pack import split_segments
 from currigen.sim._kernels import MAX_STACK, eval_tree_vec, simulate_batch
@@ -33,9 +34,9 @@ def kernel_episode(
     final, mean, mn = np.empty(1), np.empty(1), np.empty(1)
     coll, pos = np.empty(1, np.int64), np.empty((1, 2))
     traj = np.empty((1, steps + 1, 3))
+    compiled = compile_program(np.asarray(ops, np.int8), np.asarray(vals, np.float64))
     simulate_batch(
-        np.asarray(ops, np.int8), np.asarray(vals, np.float64),
-        np.array([0, len(ops)]), np.array([0, 1]), np.array([0]),
+        *pack_programs([compiled]), np.array([0, 1]), np.array([0]),
         h, np.array([0, len(h)]), v, np.array([0, len(v)]),
         np.asarray([start], np.float64), np.asarray([target], np.float64),
         steps, radius, v_max, sensor_range, final, mean, mn, coll, pos, True, traj,
