@@ -33,11 +33,12 @@ def test_batch_run_trains_once_on_all_cases_of_its_progressive_run(tmp_path):
 
 def test_rerunning_a_finished_campaign_skips_every_run(tmp_path):
     campaign = make_campaign(reps=1)
-    run_synthetic(campaign, tmp_path)
-    before = (tmp_path / "results.csv").read_text()
-    again = run_synthetic(campaign, tmp_path)
+    run_synthetic(campaign, tmp_path, analyse=False)
+    summary = tmp_path / "runs/expert/rep_01/summary.json"
+    before = summary.stat().st_mtime_ns
+    again = run_synthetic(campaign, tmp_path, analyse=False)
     assert {r.status for r in again.results.values()} == {"skipped"}
-    assert (tmp_path / "results.csv").read_text() == before
+    assert summary.stat().st_mtime_ns == before
 
 
 def test_a_failed_run_is_recorded_and_the_others_go_on(tmp_path):

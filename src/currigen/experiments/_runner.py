@@ -16,7 +16,6 @@ are resumed, missing ones are started.
 from __future__ import annotations
 
 import concurrent.futures as cf
-import datetime as dt
 import json
 import os
 from collections.abc import Mapping
@@ -36,6 +35,7 @@ from rich.progress import (
 from currigen.experiments._campaign import Campaign
 from currigen.experiments._executors import make_executor
 from currigen.experiments._jobs import DEFAULT_BACKEND, JobResult, RunJob, execute_job, run_status
+from currigen.experiments._state import CampaignState, write_json
 
 _POLL_S = 0.5
 
@@ -151,46 +151,6 @@ def _done_work(job: RunJob, campaign: Campaign) -> float:
     return sum(_stage_work(campaign.campaign.evaluations, i) for i in range(1, n + 1))
 
 
-def _write_json(path: Path, data: object) -> None:
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(data, indent=2, default=str), encoding="utf-8")
-    tmp.replace(path)  # atomic, so a reader never sees half a file
-
-
-class _State:
-    """``campaign_state.json``: one record per run, rewritten after every change."""
-
-    def __init__(self, out_dir: Path, campaign: Campaign, skipped: dict[str, str]) -> None:
-        self.path = out_dir / "campaign_state.json"
-        old = json.loads(self.path.read_text(encoding="utf-8")) if self.path.exists() else {}
-        self.data = {
-            "campaign": campaign.campaign.name,
-            "runs": old.get("runs", {}),
-            "skipped_methods": skipped,
-            "batch": {"mode": campaign.batch.evaluations, "evaluations": campaign.batch_budget()},
-        }
-
-    def record(
-        self, job: RunJob, status: str, error: str | None = None, wall_time_s: float | None = None
-    ) -> None:
-        rec = self.data["runs"].setdefault(job.key, {})
-        rec.update(
-            method=job.method,
-            variant=job.variant,
-            rep=job.rep,
-            seed=job.seed,
-            path=os.path.relpath(job.out_dir, self.path.parent),
-            status=status,
-            error=error,
-            updated=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
-        )
-        if job.batch_budget is not None:
-            rec["batch_budget"] = job.batch_budget
-        if wall_time_s is not None:
-            rec["wall_time_s"] = round(wall_time_s, 3)
-        _write_json(self.path, self.data)
-
-
 def run_campaign(
     campaign: Campaign,
     out_dir: str | Path,
@@ -227,7 +187,7 @@ def run_campaign(
     progressive, batch, skipped = plan_jobs(campaign, out, methods=methods)
     for name, reason in skipped.items():
         console.print(f"[yellow]skipping method {name!r}: {reason}[/yellow]")
-    _write_json(
+    write_json(
         out / "campaign.json",
         {
             **campaign.model_dump(mode="json"),
@@ -235,7 +195,7 @@ def run_campaign(
             "batch_budget": campaign.batch_budget(),
         },
     )
-    state = _State(out, campaign, skipped)
+    state = CampaignState(out, campaign, skipped)
     outcome = CampaignOutcome(skipped_methods=skipped)
     batch_of = {j.source_dir: j for j in batch}
     pool = make_executor(executor, workers=workers, address=address)

@@ -130,7 +130,8 @@ def _figures(root: Path) -> str:
             img_file(
                 figs / f"final_{metric}.png",
                 f"final distribution of {metric}",
-                caption="final stage; marks: Holm-significant differences (p < 0.05)",
+                caption="final stage; brackets, or stars coloured like the other method, mark "
+                "Holm-significant differences (p < 0.05)",
             ),
         ]
         parts.append(f'<h3>{esc(title)}</h3><div class="figures">{"".join(pair)}</div>')
