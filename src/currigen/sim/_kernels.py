@@ -35,6 +35,9 @@ from currigen.gp._opcodes import (
 
 #: Ray directions relative to the heading, in radians.
 RAY_ANGLES = np.array([-math.pi / 2, -math.pi / 4, 0.0, math.pi / 4, math.pi / 2])
+# Rays are the heading direction rotated by each offset (one sin/cos per step, not per ray).
+RAY_COS = np.array([math.cos(a) for a in RAY_ANGLES])
+RAY_SIN = np.array([math.sin(a) for a in RAY_ANGLES])
 
 N_READINGS = 7
 HISTORY = 5  # o(k-4) .. o(k)
@@ -247,9 +250,12 @@ def _wrap(a):
 @numba.njit(cache=True)
 def _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out):
     """Writes the 7 normalized readings of one pose into ``out`` (7,)."""
+    c = math.cos(th)
+    s = math.sin(th)
     for k in range(5):
-        a = th + RAY_ANGLES[k]
-        d = _cast(x, y, math.cos(a), math.sin(a), hseg, h0, h1, vseg, v0, v1, cap)
+        dx = c * RAY_COS[k] - s * RAY_SIN[k]
+        dy = s * RAY_COS[k] + c * RAY_SIN[k]
+        d = _cast(x, y, dx, dy, hseg, h0, h1, vseg, v0, v1, cap)
         out[k] = d / (cap / 2.0) - 1.0
     ddx = tx - x
     ddy = ty - y

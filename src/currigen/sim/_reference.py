@@ -234,8 +234,9 @@ def ray_distances(
 ) -> np.ndarray:
     """Distances (metres) along rays from the robot centre to the nearest segment, capped.
 
-    Ray ``j`` has the unit direction ``(cos(heading + angles[j]), sin(heading + angles[j]))``
-    (the offset is added to the heading before the cosine); see
+    Ray ``j`` has the direction of the heading rotated by ``angles[j]``:
+    ``dx = c cos(a) - s sin(a)``, ``dy = s cos(a) + c sin(a)`` with ``c, s = cos, sin(heading)``
+    (one sine and cosine per step instead of one per ray; the kernels do the same); see
     :func:`ray_segment_distance` for the hit rules.
 
     Args:
@@ -250,9 +251,10 @@ def ray_distances(
     """
     px, py = float(pos[0]), float(pos[1])
     out = np.empty(len(angles))
+    c, s = math.cos(heading), math.sin(heading)
     for j, offset in enumerate(angles):
-        angle = heading + float(offset)
-        dx, dy = math.cos(angle), math.sin(angle)
+        ca, sa = math.cos(float(offset)), math.sin(float(offset))
+        dx, dy = c * ca - s * sa, s * ca + c * sa
         best = cap
         for seg in segments:
             best = min(best, ray_segment_distance(px, py, dx, dy, seg))
