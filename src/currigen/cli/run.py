@@ -7,6 +7,7 @@ every finished stage; ``currigen resume DIR`` continues it.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import click
@@ -71,11 +72,15 @@ def _execute(action, out_dir: Path, progress: RichProgress) -> None:
         progress.stop()
         click.echo(f"\ninterrupted; continue with: currigen resume {out_dir}", err=True)
         raise SystemExit(130) from None
-    except (OSError, ValueError) as exc:
+    except Exception as exc:
+        if os.environ.get("CURRIGEN_DEBUG"):
+            raise
         hint = ""
         if (out_dir / "summary.json").exists():
             hint = f"\nfinished stages are kept; continue with: currigen resume {out_dir}"
-        raise click.ClickException(f"{exc}{hint}") from None
+        kind = "" if isinstance(exc, (OSError, ValueError)) else f"{type(exc).__name__}: "
+        more = "" if kind == "" else "\n(set CURRIGEN_DEBUG=1 to see the traceback)"
+        raise click.ClickException(f"{kind}{exc}{hint}{more}") from None
     finally:
         progress.stop()
     progress.console.print(summary_table(summary))

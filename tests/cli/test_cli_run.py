@@ -1,0 +1,63 @@
+"""``currigen run`` and ``currigen resume``: clear errors, never a traceback."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from click.testing import CliRunner
+
+from currigen.cli.main import cli
+
+
+def _invoke(*args):
+    return CliRunner().invoke(cli, list(args))
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--stages", "0"], "stages: Input should be greater than or equal to 1"),
+        (["--teacher", "oracle"], "unknown teacher 'oracle'"),
+        (["--teacher", "file"], "'file:VALUE'"),
+        (["--teacher", "file:/no/such.txt"], "no case file"),
+        (["--model", "gpt"], "--model, --base-url and --api-key-env need --provider"),
+        (["--provider", "openai"], "needs --model"),
+        (["--feedback", "x"], "Invalid value for '--feedback'"),
+        (["--test-arenas", "/no/such/arenas.txt"], "does not exist"),
+    ],
+)
+def test_bad_flags_get_a_one_line_reason_and_no_traceback(tmp_path, args, message):
+    result = _invoke("run", *args, "--out", str(tmp_path / "r"))
+    assert result.exit_code != 0
+    assert message in result.output
+    assert "Traceback" not in result.output
+    assert not (tmp_path / "r").exists()
+
+
+def test_run_refuses_a_directory_that_holds_something_else(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    result = _invoke("run", "--out", str(tmp_path))
+    assert result.exit_code != 0
+    assert "choose a new directory" in result.output
+
+
+def test_resume_of_a_directory_that_is_not_a_run_explains_how_to_start_one(tmp_path):
+    result = _invoke("resume", str(tmp_path))
+    assert result.exit_code != 0
+    assert "currigen run --out DIR" in result.output
+
+
+def test_a_tiny_run_prints_the_table_and_the_run_path_and_resume_is_a_no_op(tmp_path):
+    out = tmp_path / "run"
+    args = ["run", "--teacher", "random", "--stages", "2", "--evals", "100", "--quiet"]
+    result = _invoke(*args, "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert result.output.strip().endswith(str(out))
+    assert "f test" in result.output
+    before = (out / "summary.json").read_bytes()
+    assert _invoke("resume", str(out), "--quiet").exit_code == 0
+    assert (out / "summary.json").read_bytes() == before
+    assert json.loads(before)["status"] == "complete"
+    different = _invoke(*args, "--seed", "9", "--out", str(out))
+    assert "currigen resume" in different.output

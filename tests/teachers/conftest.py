@@ -1,0 +1,8 @@
+"""Teacher tests reuse the toy number domain of the loop tests."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parents[1] / "curriculum"))
