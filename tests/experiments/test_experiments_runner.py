@@ -26,7 +26,7 @@ def test_batch_run_trains_once_on_all_cases_of_its_progressive_run(tmp_path):
     assert batch["config"]["administration"] == "batch"
     assert batch["config"]["batch_evaluations"] == 200  # equal episodes: 100 * (3 + 1) / 2
     assert batch["config"]["teacher"].startswith("file:")
-    lines = (tmp_path / "runs/expert/rep_01_batch/curriculum.txt").read_text().splitlines()
+    lines = (tmp_path / "runs/expert/rep_01_batch.curriculum.txt").read_text().splitlines()
     assert [ln.split()[1] for ln in lines[1:]] == [s["case"] for s in prog["stages"]]
     assert _state(tmp_path)["expert/rep_01_batch"]["batch_budget"] == 200
 

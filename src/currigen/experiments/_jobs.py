@@ -93,13 +93,18 @@ def write_curriculum_file(cases: list[tuple[str, str]], path: Path, *, source: s
     return path
 
 
+def curriculum_path(batch_dir: str | Path) -> Path:
+    """Where a batch run's curriculum file goes: beside the run directory, not inside it,
+    because ``run_curriculum`` refuses a non-empty directory that holds no run."""
+    batch_dir = Path(batch_dir)
+    return batch_dir.with_name(batch_dir.name + ".curriculum.txt")
+
+
 def batch_config(job: RunJob) -> dict[str, Any]:
     """The full ``RunConfig`` fields of a batch job, writing its curriculum file first."""
     assert job.source_dir is not None and job.batch_budget is not None
     cases = read_cases(job.source_dir)
-    curriculum = write_curriculum_file(
-        cases, Path(job.out_dir) / "curriculum.txt", source=job.source_dir
-    )
+    curriculum = write_curriculum_file(cases, curriculum_path(job.out_dir), source=job.source_dir)
     return {
         **job.config,
         "teacher": f"file:{curriculum}",
@@ -132,7 +137,7 @@ def execute_job(
     try:
         module = importlib.import_module(backend)
         if status == "absent":
-            Path(job.out_dir).mkdir(parents=True, exist_ok=True)
+            Path(job.out_dir).parent.mkdir(parents=True, exist_ok=True)
             config = batch_config(job) if job.variant == "batch" else dict(job.config)
             module.start(config, Path(job.out_dir))
         else:
