@@ -15,7 +15,7 @@ STAGE_FILES = {"case.json", "archive.json", "best.json", "progression.json", "pr
                "behaviour.png", "test.png", "metrics.json"}  # fmt: skip
 TRANSCRIPT_KEYS = {"seq", "stage", "role", "kind", "text", "images", "usage", "attempt", "time"}
 STAGE_KEYS = {"stage", "case_name", "case", "understood", "reasoning", "source", "metrics",
-              "evaluations", "wall_time_s", "usage", "images", "curriculum"}  # fmt: skip
+              "evaluations", "wall_time_s", "usage", "images"}  # fmt: skip
 METRIC_KEYS = {"f_train", "f_test", "archive_best_test", "quality_mean", "train", "test"}
 
 

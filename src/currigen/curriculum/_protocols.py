@@ -223,6 +223,12 @@ class StageFeedback:
     behaviour_png: bytes | None = field(default=None, repr=False)
     probe: CaseProbe | None = field(default=None, repr=False, compare=False)
 
+    def images(self) -> tuple[bytes, ...]:
+        """The images the modality sends: none (n), the plot (np), plot and behaviour (npb)."""
+        wanted = {"n": (), "np": (self.progression_png,),
+                  "npb": (self.progression_png, self.behaviour_png)}[self.feedback]  # fmt: skip
+        return tuple(png for png in wanted if png is not None)
+
 
 @dataclass(frozen=True)
 class CaseRejection:

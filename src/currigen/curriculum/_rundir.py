@@ -169,4 +169,9 @@ class RunDirectory:
         return RunSummary.model_validate(read_json(self.summary_path))
 
     def write_summary(self, summary: RunSummary) -> None:
-        atomic_write_json(self.summary_path, summary.with_totals().model_dump(mode="json"))
+        data = summary.with_totals().model_dump(mode="json")
+        for stage in data["stages"]:
+            # Only batch runs list their curriculum; progressive entries keep the documented keys.
+            if stage.get("curriculum") is None:
+                stage.pop("curriculum", None)
+        atomic_write_json(self.summary_path, data)
