@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import re
-import warnings
 import shlex
+import warnings
 from pathlib import Path
 
 import click
