@@ -83,10 +83,10 @@ def _arena_file_message(exc: Any, spec: str) -> str:
     detail = f"line {first.line}: {first.message}"
     if first.problems:
         detail += f" ({first.problems[0].message})"
-    more = len(exc.errors) - 1
-    tail = f" and {more} more bad line{'s' * (more != 1)}" if more else ""
+    n = len(exc.errors)
+    count = f"{n} bad lines, the first is " if n > 1 else ""
     return (
-        f"bad arena file {exc.source}: {detail}{tail}; fix the file "
+        f"bad arena file {exc.source} ({count}{detail}); fix the file "
         f"(run `currigen arena check {spec}` to list every problem)"
     )
 

@@ -1,0 +1,78 @@
+"""``currigen evaluate``: run a saved policy on arenas and report how it does on each.
+
+Per arena: ``f_single`` (the fitness, ``0.9 d(600) + 0.1 mean_k d(k)``), the final distance
+``d(600)`` in metres, and whether it reached the target (``d(600) < 0.05``); then the means.
+``--json`` prints one JSON object and nothing else on stdout, for scripts.
+"""
+
+from __future__ import annotations
+
+import json
+
+import click
+
+from currigen.cli._common import console, friendly_errors, load_bag, load_policy_file
+
+
+@click.command()
+@click.argument("policy", metavar="POLICY.json")
+@click.option(
+    "--arenas",
+    "arenas_spec",
+    required=True,
+    metavar="FILE",
+    help="Arena file, or builtin:NAME (builtin:expert, builtin:classic, builtin:test).",
+)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of a table.")
+@friendly_errors
+def evaluate(policy: str, arenas_spec: str, as_json: bool) -> None:
+    """Evaluate the policy in POLICY.json (e.g. a best.json) on the arenas in FILE.
+
+    \b
+    Example:
+      currigen evaluate runs/train1/best.json --arenas builtin:test
+    """
+    from currigen.sim import evaluate_trees
+
+    tree = load_policy_file(policy).tree
+    arenas = load_bag(arenas_spec)
+    batch = evaluate_trees([tree], arenas)
+    rows = [
+        {
+            "name": a.name or f"arena_{c}",
+            "fitness": float(batch.fitness[0, c]),
+            "final_distance": float(batch.final_distance[0, c]),
+            "reached": bool(batch.reached[0, c]),
+        }
+        for c, a in enumerate(arenas)
+    ]
+    report = {
+        "arenas": rows,
+        "mean_fitness": float(batch.fitness[0].mean()),
+        "mean_final_distance": float(batch.final_distance[0].mean()),
+        "reached_fraction": float(batch.reached[0].mean()),
+    }
+    if as_json:
+        click.echo(json.dumps(report))
+        return
+    _print_table(policy, arenas_spec, report)
+
+
+def _print_table(policy: str, arenas_spec: str, report: dict) -> None:
+    from rich.table import Table
+    from rich.text import Text
+
+    table = Table(title=Text(f"{policy} on {arenas_spec}"))  # Text: no markup in paths
+    table.add_column("arena")
+    table.add_column("f_single", justify="right")
+    table.add_column("final distance (m)", justify="right")
+    table.add_column("reached", justify="center")
+    for r in report["arenas"]:
+        table.add_row(r["name"], f"{r['fitness']:.4f}", f"{r['final_distance']:.4f}",
+                      "yes" if r["reached"] else "no")  # fmt: skip
+    n = len(report["arenas"])
+    reached = round(report["reached_fraction"] * n)
+    table.add_section()
+    table.add_row("mean", f"{report['mean_fitness']:.4f}", f"{report['mean_final_distance']:.4f}",
+                  f"{reached}/{n}", style="bold")  # fmt: skip
+    console().print(table)

@@ -1,0 +1,120 @@
+"""`currigen evaluate`: a saved policy's per-arena results, as a table or as one JSON object."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from currigen.arena import load_builtin
+from currigen.cli.main import cli
+from currigen.gp import ADD, CONST, MUL, TANH, VAR, Tree, save_policy
+from currigen.sim import evaluate_trees
+
+# tanh(ray_0 * 2 + angle): a small tree that steers towards the target.
+TREE = Tree(
+    np.array([ADD, MUL, VAR, CONST, TANH, VAR], dtype=np.int8),
+    np.array([0, 0, 2, 2.0, 0, 6], dtype=np.float64),
+)
+
+
+@pytest.fixture
+def policy_file(tmp_path):
+    path = tmp_path / "best.json"
+    save_policy(path, TREE, fitness=0.5, source="test")
+    return path
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args])
+
+
+def assert_one_line_error(result, *fragments: str) -> None:
+    assert result.exit_code == 2, result.output
+    assert "Traceback" not in result.output
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("Error: "), result.stderr
+    for fragment in fragments:
+        assert fragment in lines[0]
+
+
+def test_json_output_is_one_object_matching_the_simulator(policy_file):
+    result = run("evaluate", policy_file, "--arenas", "builtin:test", "--json")
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)  # nothing but the object on stdout
+    arenas = load_builtin("test")
+    batch = evaluate_trees([TREE], arenas)
+    assert set(report) == {"arenas", "mean_fitness", "mean_final_distance", "reached_fraction"}
+    assert [r["name"] for r in report["arenas"]] == [a.name for a in arenas]
+    assert [r["fitness"] for r in report["arenas"]] == batch.fitness[0].tolist()
+    assert [r["final_distance"] for r in report["arenas"]] == batch.final_distance[0].tolist()
+    assert [r["reached"] for r in report["arenas"]] == batch.reached[0].tolist()
+    assert report["mean_fitness"] == pytest.approx(batch.fitness[0].mean())
+    assert report["mean_final_distance"] == pytest.approx(batch.final_distance[0].mean())
+    assert report["reached_fraction"] == pytest.approx(batch.reached[0].mean())
+
+
+def test_the_table_lists_every_arena_and_the_means(policy_file):
+    result = run("evaluate", policy_file, "--arenas", "builtin:expert")
+    assert result.exit_code == 0, result.output
+    for arena in load_builtin("expert"):
+        assert arena.name in result.stdout
+    assert "mean" in result.stdout and "f_single" in result.stdout
+    assert "final distance" in result.stdout and "reached" in result.stdout
+
+
+def test_a_policy_trained_by_train_can_be_evaluated(tmp_path):
+    out = tmp_path / "t"
+    assert run("train", "--arenas", "builtin:expert", "--evals", 100, "--out", out).exit_code == 0
+    result = run("evaluate", out / "best.json", "--arenas", "builtin:expert", "--json")
+    assert result.exit_code == 0
+    trained = json.loads((out / "result.json").read_text())
+    assert json.loads(result.stdout)["arenas"] == trained["arenas"]
+
+
+def test_a_missing_policy_file_is_a_one_line_error(tmp_path):
+    result = run("evaluate", tmp_path / "none.json", "--arenas", "builtin:test")
+    assert_one_line_error(result, "none.json", "best.json")
+
+
+@pytest.mark.parametrize(
+    "content, fragment",
+    [
+        ("{oops", "not a JSON policy file"),
+        ('{"tree": {"prefix": [["frobnicate"]]}}', "frobnicate"),
+        ("[1, 2]", "not a policy object"),
+        ('{"tree": {"prefix": [["add"], ["var", 1]]}}', ""),
+    ],
+)
+def test_a_bad_policy_file_is_a_one_line_error_naming_the_file(tmp_path, content, fragment):
+    bad = tmp_path / "bad.json"
+    bad.write_text(content)
+    result = run("evaluate", bad, "--arenas", "builtin:test")
+    assert_one_line_error(result, "bad.json", fragment)
+
+
+def test_a_folder_given_as_the_policy_points_at_the_file_inside(tmp_path):
+    result = run("evaluate", tmp_path, "--arenas", "builtin:test")
+    assert_one_line_error(result, "is a folder", "best.json")
+
+
+def test_a_missing_arena_file_is_a_one_line_error(policy_file, tmp_path):
+    result = run("evaluate", policy_file, "--arenas", tmp_path / "missing.txt", "--json")
+    assert_one_line_error(result, "missing.txt", "does not exist")
+    assert result.stdout == ""
+
+
+def test_an_invalid_arena_grid_is_a_one_line_error_with_its_line(policy_file, tmp_path):
+    bad = tmp_path / "arenas.txt"
+    bad.write_text("# header\nshort eeee|ssss\n")
+    result = run("evaluate", policy_file, "--arenas", bad)
+    assert_one_line_error(result, "line 2", "short", "currigen arena check")
+
+
+def test_an_arena_file_with_only_comments_is_a_one_line_error(policy_file, tmp_path):
+    empty = tmp_path / "empty.txt"
+    empty.write_text("# nothing here\n\n")
+    result = run("evaluate", policy_file, "--arenas", empty)
+    assert_one_line_error(result, "holds no arenas")
