@@ -98,3 +98,20 @@ def test_a_missing_policy_file_is_a_one_line_error(tmp_path):
     result = run("policy", "show", tmp_path / "gone.json")
     assert result.exit_code == 2
     assert "gone.json" in result.stderr and "Traceback" not in result.output
+
+
+def test_a_slow_simplification_is_cut_off_at_the_time_limit(tmp_path, monkeypatch):
+    import time
+
+    import currigen.gp
+
+    def stuck(tree, names=None):
+        time.sleep(30)
+
+    monkeypatch.setattr(currigen.gp, "simplified_formula", stuck)
+    started = time.monotonic()
+    result = run("policy", "show", write(tmp_path, SMALL), "--simplify-timeout", 0.2)
+    assert result.exit_code == 0, result.output
+    assert time.monotonic() - started < 5
+    assert "SymPy gave up after 0.2 s" in result.stdout
+    assert "ray_m90 + 6" in result.stdout  # the unsimplified form is still shown
