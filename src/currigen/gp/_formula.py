@@ -48,7 +48,7 @@ def _end(tree: Tree, i: int) -> int:
 
 
 def _fmt_const(v: float) -> str:
-    return f"{v:.4g}"
+    return f"({v:.4g})" if v < 0 else f"{v:.4g}"
 
 
 def to_infix(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> str:
