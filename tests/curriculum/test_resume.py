@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from conftest import ScriptedTeacher
+from loop_helpers import ScriptedTeacher
 
 from currigen.curriculum import NullProgress, resume_run, run_curriculum
 

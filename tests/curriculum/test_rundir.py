@@ -5,7 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 
-from conftest import ScriptedTeacher
+from loop_helpers import ScriptedTeacher
 
 from currigen.curriculum import run_curriculum
 from currigen.curriculum._rundir import RunDirectory
