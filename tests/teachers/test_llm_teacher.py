@@ -260,3 +260,24 @@ def test_the_llm_teacher_refuses_batch_administration(fake_llm):
 
     with pytest.raises(RunDirectoryError, match="llm-static"):
         resolve_teacher(cfg)
+
+
+@pytest.mark.parametrize("feedback", ["n", "np", "npb"])
+def test_every_template_fills_completely_for_every_modality(feedback):
+    from currigen.curriculum import CaseProblem, CaseProposal, CaseRejection, StageFeedback
+    from currigen.domains.navigation import NavigationDomain
+    from currigen.teachers._prompts import PromptBook
+
+    book = PromptBook(NavigationDomain().describe(), n_stages=8, feedback=feedback)
+    png = b"\x89PNG\r\n\x1a\n"
+    fb = StageFeedback(2, 8, feedback, ("s0", "s1"), ("a", "b"), (0.0, 0.41234), (0, 0), 0.2,
+                       0.20617, 0.41234, progression_png=png, behaviour_png=png)  # fmt: skip
+    text, images = book.feedback(fb)
+    rejection = CaseRejection(
+        1, CaseProposal("ee|ee", "", "", "llm"), (CaseProblem("x", "bad", "row 1"),), 1, 1
+    )
+    messages = [book.system(), book.context(), book.static(), text, book.repair(rejection)]
+    assert all("${" not in m and "$" not in m for m in messages)
+    assert "| s1 | 0.412 |" in text and "mean over the training set: 0.206" in text
+    assert len(images) == {"n": 0, "np": 1, "npb": 2}[feedback]
+    assert "- row 1: bad" in messages[-1]

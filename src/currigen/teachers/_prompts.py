@@ -133,7 +133,7 @@ class PromptBook:
         explained = "\n".join(
             fill(part, **self._common) for part in _MODALITY_PARTS[self.feedback_mode]
         ).strip()
-        images_too = "" if self.feedback_mode == "n" else ", numbers and images"
+        images_too = "" if self.feedback_mode == "n" else " (numbers and images)"
         return fill(
             "context",
             **self._common,
