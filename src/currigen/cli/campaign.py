@@ -68,8 +68,7 @@ def campaign(
     Finished runs are skipped and interrupted ones resumed, so the same command continues a
     stopped campaign. A failed run is recorded in DIR/campaign_state.json and the others go on.
     Methods whose LLM has no API key are skipped with a message. At the end DIR gets
-    results.csv/.parquet, stats/ (Mann-Whitney U, A12, Holm) and figures/; then run
-    `currigen report DIR`.
+    results.csv/.parquet, stats/ (Mann-Whitney U, A12, Holm), figures/ and report.html.
 
     Example: currigen campaign campaigns/smoke.toml --out runs/smoke --workers 2
     """
@@ -96,6 +95,14 @@ def campaign(
         raise click.ClickException(str(error)) from None
     done = sum(r.status in ("complete", "skipped") for r in outcome.results.values())
     click.echo(f"{done}/{len(outcome.results)} runs complete in {out_dir}")
+    if not no_analysis:
+        from currigen.report import ReportError, write_report
+
+        try:
+            # The analysis just ran; the report reuses its tables and figures.
+            click.echo(f"report: {write_report(out_dir, analyse=False)}")
+        except ReportError as error:
+            click.echo(f"no report: {error}", err=True)
     if outcome.failed:
         raise click.ClickException(
             f"{len(outcome.failed)} run(s) failed: {', '.join(outcome.failed)}; errors are in "
