@@ -72,12 +72,22 @@ def render_arenas(
     ncols = max(1, min(ncols or min(n, 4), n))
     nrows = math.ceil(n / ncols)
 
-    fig = Figure(
-        figsize=(panel_size * ncols, panel_size * nrows + 0.4), dpi=dpi, layout="constrained"
-    )
-    fig.get_layout_engine().set(w_pad=0.06, h_pad=0.1)  # inches; keeps titles off the edge
+    # Fixed margins instead of a layout engine: constrained layout measured every tick label and
+    # took most of the drawing time, and these sheets are drawn several times per stage.
+    legend_h = 0.45  # inches at the bottom for the shared legend
+    fig_w = panel_size * ncols
+    fig_h = panel_size * nrows + legend_h
+    fig = Figure(figsize=(fig_w, fig_h), dpi=dpi)
     FigureCanvasAgg(fig)
-    axes = fig.subplots(nrows, ncols, squeeze=False)
+    left, right, top, bottom = 0.32, 0.08, 0.32, 0.22  # inches around each panel's square
+    side = min(panel_size - left - right, panel_size - top - bottom)
+    axes = []
+    for k in range(nrows * ncols):
+        r, c = divmod(k, ncols)
+        x0 = (c * panel_size + left) / fig_w
+        y0 = (fig_h - (r + 1) * panel_size + bottom) / fig_h
+        axes.append(fig.add_axes((x0, y0, side / fig_w, side / fig_h)))
+    axes = np.array(axes, dtype=object).reshape(nrows, ncols)
     any_path = False
     for i, ax in enumerate(axes.flat):
         if i >= n:
@@ -102,7 +112,12 @@ def render_arenas(
     if any_path:
         handles.append(Line2D([], [], color=_PATH_COLOR, marker="X", label="trajectory (X = end)"))
     fig.legend(
-        handles=handles, loc="outside lower center", ncol=len(handles), frameon=False, fontsize=9
+        handles=handles,
+        loc="lower center",
+        bbox_to_anchor=(0.5, 0.0),
+        ncol=len(handles),
+        frameon=False,
+        fontsize=9,
     )
 
     buf = io.BytesIO()
