@@ -55,6 +55,8 @@ def test_a_tiny_run_prints_the_table_and_the_run_path_and_resume_is_a_no_op(tmp_
     assert result.exit_code == 0, result.output
     assert result.output.strip().endswith(str(out))
     assert "f test" in result.output
+    report = (out / "report.html").read_text()
+    assert "<img" in report and "Stage 2" in report
     before = (out / "summary.json").read_bytes()
     assert _invoke("resume", str(out), "--quiet").exit_code == 0
     assert (out / "summary.json").read_bytes() == before

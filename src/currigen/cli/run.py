@@ -63,7 +63,7 @@ def _teacher_spec(teacher: str | None, provider: dict | None) -> str:
     return teacher
 
 
-def _execute(action, out_dir: Path, progress: RichProgress) -> None:
+def _execute(action, out_dir: Path, progress: RichProgress, report: bool = True) -> None:
     try:
         summary = action()
     except (RunDirectoryError, TeacherError, CurriculumStopped) as exc:
@@ -84,7 +84,19 @@ def _execute(action, out_dir: Path, progress: RichProgress) -> None:
     finally:
         progress.stop()
     progress.console.print(summary_table(summary))
+    if report:
+        _write_report(out_dir)
     click.echo(str(out_dir))
+
+
+def _write_report(out_dir: Path) -> None:
+    """Writes ``report.html``; a failure here must not hide the finished run."""
+    try:
+        from currigen.report import write_report
+
+        click.echo(f"report: {write_report(out_dir)}")
+    except Exception as exc:  # the run itself is complete and safe on disk
+        click.echo(f"no report ({exc}); try: currigen report {out_dir}", err=True)
 
 
 @click.command()
@@ -165,13 +177,14 @@ def _execute(action, out_dir: Path, progress: RichProgress) -> None:
     help="Run directory (new or empty).",
 )
 @click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
+@click.option("--no-report", is_flag=True, help="Do not write DIR/report.html at the end.")
 def run(teacher, feedback, provider, model, base_url, api_key_env, stages, evals, seed,
         test_arenas, administration, batch_evals, repair_tries, on_invalid, out_dir,
-        quiet) -> None:  # fmt: skip
+        quiet, no_report) -> None:  # fmt: skip
     """Run a curriculum: a teacher proposes arenas, MAP-Elites trains on them stage by stage.
 
     With only --out it runs the offline procedural teacher. The run directory gets the
-    transcript, one folder per stage, summary.json and best.json.
+    transcript, one folder per stage, summary.json, best.json and report.html.
     """
     settings = _provider(provider, model, base_url, api_key_env)
     try:
@@ -195,16 +208,19 @@ def run(teacher, feedback, provider, model, base_url, api_key_env, stages, evals
     except (TeacherError, RunDirectoryError) as exc:
         raise click.ClickException(str(exc)) from None
     progress = RichProgress(quiet=quiet)
-    _execute(lambda: run_curriculum(config, out_dir, progress=progress), out_dir, progress)
+    _execute(
+        lambda: run_curriculum(config, out_dir, progress=progress), out_dir, progress, not no_report
+    )
 
 
 @click.command()
 @click.argument("run_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
 @click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
-def resume(run_dir: Path, quiet: bool) -> None:
+@click.option("--no-report", is_flag=True, help="Do not write RUN_DIR/report.html at the end.")
+def resume(run_dir: Path, quiet: bool, no_report: bool) -> None:
     """Continue the run in RUN_DIR after its last completed stage.
 
     Recorded teacher answers are reused; a complete run is left untouched.
     """
     progress = RichProgress(quiet=quiet)
-    _execute(lambda: resume_run(run_dir, progress=progress), run_dir, progress)
+    _execute(lambda: resume_run(run_dir, progress=progress), run_dir, progress, not no_report)
