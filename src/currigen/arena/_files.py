@@ -16,11 +16,11 @@ digits wide (``expert_03``).
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from currigen._atomic import atomic_write_text
 from currigen.arena._arena import Arena, parse_grid
 from currigen.arena._grid import SEPARATOR, ArenaError, GridProblem
 
@@ -150,13 +150,4 @@ def save_arenas(
         path: Destination; its folder must exist.
         header: Optional comment text for the top of the file.
     """
-    path = Path(path)
-    text = dump_arenas(arenas, header=header)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write_text(Path(path), dump_arenas(arenas, header=header))

@@ -7,15 +7,13 @@
 * :func:`console`: a rich console bound to the *current* stdout or stderr (click's test
   runner swaps the streams, so a console made at import time would write to the wrong place).
 * :func:`stage_progress`: a rich progress bar fed by ``run_stage``'s ``on_iteration``.
-* :func:`atomic_write_bytes`: temp file + ``os.replace``, for PNGs.
+* :func:`atomic_write_bytes`: temp file + ``os.replace``, for PNGs (from ``currigen._atomic``).
 """
 
 from __future__ import annotations
 
 import functools
-import os
 import sys
-import tempfile
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -23,6 +21,8 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import click
 from rich.console import Console
+
+from currigen._atomic import atomic_write_bytes  # noqa: F401  (re-exported for the commands)
 
 if TYPE_CHECKING:
     from currigen.arena import Arena
@@ -147,26 +147,6 @@ def load_archive(folder: str) -> ArchiveSnapshot:
     if not snapshot.elites:
         raise CliError(f"--init-from {folder}: {path} holds no elites; train that folder again")
     return snapshot
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Writes ``data`` to ``path`` through a temporary file and ``os.replace``."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual file mode
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 @contextmanager

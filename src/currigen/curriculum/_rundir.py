@@ -11,52 +11,16 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
+from currigen._atomic import atomic_write_bytes, atomic_write_json
 from currigen.curriculum._config import RunConfig
 from currigen.curriculum._records import RunSummary
 
 
 class RunDirectoryError(RuntimeError):
     """The directory cannot be used for this run; the message says what to do instead."""
-
-
-def _file_mode() -> int:
-    umask = os.umask(0)
-    os.umask(umask)
-    return 0o666 & ~umask
-
-
-# mkstemp creates files readable by the owner only; run files should get the usual mode.
-_FILE_MODE = _file_mode()
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` so that readers see the old file or the new one."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        os.fchmod(fd, _FILE_MODE)
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def to_json_text(obj: Any) -> str:
-    """Stable JSON text (floats as Python writes them, which round-trips exactly)."""
-    return json.dumps(obj, indent=2, allow_nan=True) + "\n"
-
-
-def atomic_write_json(path: Path, obj: Any) -> None:
-    """Atomically write ``obj`` as indented JSON."""
-    atomic_write_bytes(path, to_json_text(obj).encode())
 
 
 def append_jsonl(path: Path, obj: Any) -> None:

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from currigen._atomic import atomic_write_text
 from currigen.gp._formula import to_infix
 from currigen.gp._tree import Tree, TreeFormatError
 
@@ -43,8 +44,6 @@ class PolicyFile:
 
 def save_policy(path: str | Path, tree: Tree, **meta: Any) -> None:
     """Writes a policy file atomically."""
-    from currigen.qd._archive import atomic_write_text  # keeps gp free of qd at import
-
     atomic_write_text(Path(path), json.dumps(PolicyFile(tree, meta).to_dict(), indent=1))
 
 
