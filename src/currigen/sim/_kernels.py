@@ -19,10 +19,8 @@ import numpy as np
 
 from currigen.gp._opcodes import (
     ADD,
-    CONST,
     DIV,
     GT,
-    IF,
     LOG,
     LT,
     MAX,
@@ -30,8 +28,8 @@ from currigen.gp._opcodes import (
     MUL,
     SUB,
     TANH,
-    VAR,
 )
+from currigen.gp._scalar import sign as _sign
 
 #: Ray directions relative to the heading, in radians.
 RAY_ANGLES = np.array([-math.pi / 2, -math.pi / 4, 0.0, math.pi / 4, math.pi / 2])
@@ -41,98 +39,6 @@ RAY_SIN = np.array([math.sin(a) for a in RAY_ANGLES])
 
 N_READINGS = 7
 HISTORY = 5  # o(k-4) .. o(k)
-MAX_STACK = 64  # a height-10 tree of arity <= 3 needs at most 2 * 9 + 1 slots
-
-
-@numba.njit(cache=True, inline="always")
-def _sign(x):
-    if x > 0.0:
-        return 1.0
-    if x < 0.0:
-        return -1.0
-    if x == 0.0:
-        return 0.0
-    return x
-
-
-@numba.njit(cache=True)
-def eval_tree_vec(ops, vals, start, end, inputs, n, stack, out):
-    """Evaluates the prefix program ``ops[start:end]`` for ``n`` input rows at once.
-
-    Args:
-        ops, vals: flat program arrays; the program is the slice ``start:end``.
-        inputs: ``(C, 21)`` float64 controller inputs, one row per arena.
-        n: number of rows of ``inputs`` in use.
-        stack: ``(MAX_STACK, C)`` float64 scratch.
-        out: ``(C,)`` float64 output; non-finite values are returned as they are.
-    """
-    sp = 0
-    for i in range(end - 1, start - 1, -1):
-        op = ops[i]
-        if op == CONST:
-            v = vals[i]
-            for j in range(n):
-                stack[sp, j] = v
-            sp += 1
-        elif op == VAR:
-            k = int(vals[i])
-            for j in range(n):
-                stack[sp, j] = inputs[j, k]
-            sp += 1
-        elif op == TANH:
-            for j in range(n):
-                stack[sp - 1, j] = math.tanh(stack[sp - 1, j])
-        elif op == LOG:
-            for j in range(n):
-                x = stack[sp - 1, j]
-                stack[sp - 1, j] = math.log(x) if x > 0.0 else 0.0
-        elif op == IF:
-            for j in range(n):
-                x = stack[sp - 1, j]
-                stack[sp - 3, j] = stack[sp - 2, j] if x > 0.0 else stack[sp - 3, j]
-            sp -= 2
-        else:
-            # Binary: first child x on top, second child y below it; result replaces y.
-            a = sp - 1
-            b = sp - 2
-            if op == ADD:
-                for j in range(n):
-                    stack[b, j] = stack[a, j] + stack[b, j]
-            elif op == SUB:
-                for j in range(n):
-                    stack[b, j] = stack[a, j] - stack[b, j]
-            elif op == MUL:
-                for j in range(n):
-                    stack[b, j] = stack[a, j] * stack[b, j]
-            elif op == DIV:
-                for j in range(n):
-                    y = stack[b, j]
-                    stack[b, j] = 1.0 if y == 0.0 else stack[a, j] / y
-            elif op == MAX:
-                for j in range(n):
-                    x = stack[a, j]
-                    y = stack[b, j]
-                    if x != x or y != y:
-                        stack[b, j] = np.nan
-                    else:
-                        stack[b, j] = x if x >= y else y
-            elif op == MIN:
-                for j in range(n):
-                    x = stack[a, j]
-                    y = stack[b, j]
-                    if x != x or y != y:
-                        stack[b, j] = np.nan
-                    else:
-                        stack[b, j] = x if x <= y else y
-            elif op == GT:
-                for j in range(n):
-                    stack[b, j] = _sign(stack[a, j] - stack[b, j])
-            elif op == LT:
-                for j in range(n):
-                    stack[b, j] = _sign(stack[b, j] - stack[a, j])
-            sp -= 1
-    for j in range(n):
-        out[j] = stack[0, j]
 
 
 @numba.njit(cache=True)

@@ -9,7 +9,7 @@ import numpy as np
 from currigen.sim._compile import compile_program, pack_programs
 from currigen.sim._config import SimConfig
 from currigen.sim._geometry_pack import split_segments
-from currigen.sim._kernels import MAX_STACK, eval_tree_vec, simulate_batch
+from currigen.sim._kernels import run_code, simulate_batch
 
 
 def kernel_episode(
@@ -58,17 +58,12 @@ def kernel_episode(
 
 
 def kernel_tree_value(ops, vals, inputs) -> float:
-    """Evaluates a prefix program on one ``(21,)`` input row with the kernel interpreter."""
-    out = np.empty(1)
-    ops = np.asarray(ops, np.int8)
-    eval_tree_vec(
-        ops,
-        np.asarray(vals, np.float64),
-        0,
-        len(ops),
-        np.asarray(inputs, np.float64).reshape(1, -1),
-        1,
-        np.empty((MAX_STACK, 1)),
-        out,
+    """Evaluates a prefix program on one ``(21,)`` input row with the kernel's interpreter."""
+    code, consts, out_row, n_rows = compile_program(
+        np.asarray(ops, np.int8), np.asarray(vals, np.float64)
     )
-    return float(out[0])
+    reg = np.zeros((n_rows, 1))
+    reg[: len(inputs), 0] = inputs
+    reg[len(inputs) : len(inputs) + len(consts), 0] = consts
+    run_code(code, 0, len(code), reg, 1)
+    return float(reg[out_row, 0])
