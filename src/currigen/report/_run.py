@@ -42,6 +42,15 @@ def _read_transcript(run_dir: Path) -> list[dict]:
     return sorted(entries, key=lambda e: e.get("seq", 0))
 
 
+def _clock(stamp) -> str:
+    """A transcript time (Unix seconds) as UTC wall-clock text."""
+    if not isinstance(stamp, (int, float)):
+        return str(stamp or "")
+    import datetime as dt
+
+    return dt.datetime.fromtimestamp(stamp, dt.UTC).strftime("%Y-%m-%d %H:%M:%S UTC")
+
+
 def _message(run_dir: Path, entry: dict) -> str:
     role = str(entry.get("role", "?"))
     usage = entry.get("usage") or {}
@@ -49,7 +58,7 @@ def _message(run_dir: Path, entry: dict) -> str:
         role,
         str(entry.get("kind", "")),
         f"attempt {entry['attempt']}" if entry.get("attempt") else "",
-        str(entry.get("time", "")),
+        _clock(entry.get("time")),
         f"{usage.get('input_tokens', 0)} in / {usage.get('output_tokens', 0)} out tokens"
         if usage
         else "",

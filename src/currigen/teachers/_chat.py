@@ -19,13 +19,13 @@ from currigen.curriculum import (
     CaseProblem,
     CaseProposal,
     CaseRejection,
+    MessageKind,
     StageFeedback,
     TeacherContext,
     TeacherError,
     TeacherHistory,
     Usage,
 )
-from currigen.curriculum._protocols import MessageKind
 from currigen.llm import ImagePart, Message
 from currigen.teachers._parse import ParsedResponse, parse_response
 from currigen.teachers._prompts import PromptBook, row_separator
