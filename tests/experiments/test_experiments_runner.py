@@ -85,8 +85,9 @@ def test_local_process_pool_gives_the_same_results_as_serial(tmp_path):
     )
 
 
-def test_execute_job_never_raises_and_sets_single_thread_numba(tmp_path, monkeypatch):
-    monkeypatch.delenv("NUMBA_NUM_THREADS", raising=False)
+def test_execute_job_never_raises_and_sets_single_thread_numba(tmp_path):
+    import numba
+
     job = RunJob(
         "m/rep_01",
         "m",
@@ -96,10 +97,12 @@ def test_execute_job_never_raises_and_sets_single_thread_numba(tmp_path, monkeyp
         str(tmp_path / "r"),
         {"teacher": "expert", "stages": 1, "synthetic_error": "nope"},
     )
-    result = execute_job(job, SYNTHETIC, True)
-    assert result.status == "failed" and "nope" in result.error
-    import os
-
-    assert os.environ["NUMBA_NUM_THREADS"] == "1"
+    before = numba.get_num_threads()
+    try:
+        result = execute_job(job, SYNTHETIC, True)
+        assert result.status == "failed" and "nope" in result.error
+        assert numba.get_num_threads() == 1
+    finally:
+        numba.set_num_threads(before)
     missing = execute_job(job, "currigen.no_such_backend")
     assert missing.status == "failed" and "ModuleNotFoundError" in missing.error

@@ -10,6 +10,7 @@ from __future__ import annotations
 import importlib
 import json
 import os
+import sys
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -114,6 +115,18 @@ def batch_config(job: RunJob) -> dict[str, Any]:
     }
 
 
+def _use_one_numba_thread() -> None:
+    # Before numba loads, the environment variable sizes its pool. Once numba is loaded the
+    # variable must not change (numba refuses a different value after its threads start), so
+    # limit this thread at run time instead.
+    if "numba" in sys.modules:
+        import numba
+
+        numba.set_num_threads(1)
+    else:
+        os.environ["NUMBA_NUM_THREADS"] = "1"
+
+
 def execute_job(
     job: RunJob, backend: str = DEFAULT_BACKEND, single_thread: bool = False
 ) -> JobResult:
@@ -122,14 +135,14 @@ def execute_job(
     Args:
         job: The job.
         backend: Module path of the backend (see ``DEFAULT_BACKEND``).
-        single_thread: Set ``NUMBA_NUM_THREADS=1`` first, so parallel workers do not each
-            start one thread per core (it only takes effect before numba is imported).
+        single_thread: Run numba on one thread, so parallel workers do not each start one
+            thread per core.
 
     Returns:
         The outcome; exceptions are caught and returned as ``failed`` with the traceback.
     """
     if single_thread:
-        os.environ["NUMBA_NUM_THREADS"] = "1"
+        _use_one_numba_thread()
     t0 = time.perf_counter()
     status = run_status(job.out_dir)
     if status == "complete":

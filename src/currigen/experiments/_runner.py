@@ -199,7 +199,7 @@ def run_campaign(
     outcome = CampaignOutcome(skipped_methods=skipped)
     batch_of = {j.source_dir: j for j in batch}
     pool = make_executor(executor, workers=workers, address=address)
-    single = workers > 1
+    single = workers > 1 and executor != "serial"  # serial runs in this very process
     columns = (
         TextColumn("{task.description}"),
         BarColumn(),
