@@ -37,15 +37,7 @@ def evaluate(policy: str, arenas_spec: str, as_json: bool) -> None:
     tree = load_policy_file(policy).tree
     arenas = load_bag(arenas_spec)
     batch = evaluate_trees([tree], arenas)
-    rows = [
-        {
-            "name": a.name or f"arena_{c}",
-            "fitness": float(batch.fitness[0, c]),
-            "final_distance": float(batch.final_distance[0, c]),
-            "reached": bool(batch.reached[0, c]),
-        }
-        for c, a in enumerate(arenas)
-    ]
+    rows = batch.case_records([a.name or f"arena_{c}" for c, a in enumerate(arenas)])
     report = {
         "arenas": rows,
         "mean_fitness": float(batch.fitness[0].mean()),

@@ -83,15 +83,7 @@ def train(
 
     # Re-simulate s* once for the trajectories and "reached" (the stage keeps neither).
     batch = evaluate_trees([result.best], arenas, trajectories=True)
-    per_arena = [
-        {
-            "name": name,
-            "fitness": float(batch.fitness[0, c]),
-            "final_distance": float(batch.final_distance[0, c]),
-            "reached": bool(batch.reached[0, c]),
-        }
-        for c, name in enumerate(names)
-    ]
+    per_arena = batch.case_records(names)
     summary = {
         "arenas_spec": arenas_spec,
         "arena_names": names,

@@ -52,6 +52,19 @@ class EpisodeBatch:
     def shape(self) -> tuple[int, int]:
         return self.fitness.shape  # type: ignore[return-value]
 
+    def case_records(self, names: Sequence[str], row: int = 0) -> list[dict]:
+        """Tree ``row``'s result on each arena: ``{"name", "fitness", "final_distance",
+        "reached"}``, the per-case record of policy files, run metrics and ``--json`` output."""
+        return [
+            {
+                "name": name,
+                "fitness": float(self.fitness[row, c]),
+                "final_distance": float(self.final_distance[row, c]),
+                "reached": bool(self.reached[row, c]),
+            }
+            for c, name in enumerate(names)
+        ]
+
 
 @dataclass
 class EvaluatorStats:

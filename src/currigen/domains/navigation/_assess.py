@@ -13,19 +13,7 @@ import numpy as np
 from currigen.arena import Arena
 from currigen.curriculum import Assessment
 from currigen.domains.navigation._optimizer import NavigationState
-from currigen.sim import EpisodeBatch, Evaluator, SimConfig
-
-
-def _rows(names: Sequence[str], batch: EpisodeBatch, row: int = 0) -> list[dict]:
-    return [
-        {
-            "name": name,
-            "fitness": float(batch.fitness[row, c]),
-            "final_distance": float(batch.final_distance[row, c]),
-            "reached": bool(batch.reached[row, c]),
-        }
-        for c, name in enumerate(names)
-    ]
+from currigen.sim import Evaluator, SimConfig
 
 
 class NavigationAssessor:
@@ -60,7 +48,7 @@ class NavigationAssessor:
             "f_test": None,
             "archive_best_test": None,
             "quality_mean": float(train.final_distance[0].mean()),
-            "train": _rows(case_names, train),
+            "train": train.case_records(case_names),
             "test": [],
         }
         if not self._test:
@@ -73,5 +61,5 @@ class NavigationAssessor:
         names = [a.name for a in self._test]
         metrics["f_test"] = float(test.fitness[0].mean())
         metrics["archive_best_test"] = float(np.min(archive.fitness.mean(axis=1)))
-        metrics["test"] = _rows(names, test)
+        metrics["test"] = test.case_records(names)
         return Assessment(metrics=metrics, test_png=behaviour_png(self._test, test, names))
