@@ -237,6 +237,8 @@ def _simulate_tree(
     last_d = np.zeros(n)
     coll = np.zeros(n, dtype=np.int64)
     obs = np.empty(N_READINGS)
+    # A trajectory array wider than the pose also receives the 21 inputs used at each step.
+    record_inputs = record and out_traj.shape[2] >= 3 + 3 * N_READINGS
     for j in range(n):
         a = tasks_arena[t0 + j]
         xs[j] = starts[a, 0]
@@ -269,6 +271,9 @@ def _simulate_tree(
                 for h in range(1, HISTORY):
                     acc += hist[j, (old + h) % HISTORY, i]
                 reg[2 * N_READINGS + i, j] = acc / HISTORY
+            if record_inputs:
+                for i in range(3 * N_READINGS):
+                    out_traj[t0 + j, k, 3 + i] = reg[i, j]
         run_code(code, c0, c1, reg, n)
         for j in range(n):
             a = tasks_arena[t0 + j]
@@ -323,7 +328,9 @@ def simulate_batch(
         starts, targets: ``(A, 2)`` positions in metres.
         steps: episode length; radius (m), v_max (m/step), cap (m, sensor range).
         out_*: ``(T,)`` outputs (final, mean and min distance in metres, collisions) and
-            ``(T, 2)`` final positions; ``out_traj`` is ``(T, steps+1, 3)`` when ``record``.
+            ``(T, 2)`` final positions; ``out_traj`` is ``(T, steps+1, 3)`` poses when
+            ``record``, or ``(T, steps+1, 24)`` to also get the inputs of each step in
+            columns 3..23 (the last row's inputs are left untouched).
     """
     n_prog = code_ptr.shape[0] - 1
     for p in numba.prange(n_prog):

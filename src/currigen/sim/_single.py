@@ -27,13 +27,13 @@ def kernel_episode(
 ) -> SimpleNamespace:
     """Runs one program on one layout with the numba kernel.
 
-    Returns an object with the attributes of ``ReferenceEpisode`` (``inputs`` is None: the
-    kernel does not record them).
+    Returns an object with the attributes of ``ReferenceEpisode``; ``inputs`` is the
+    ``(steps, 21)`` array of controller inputs when ``record_inputs``.
     """
     h, v = split_segments(segments)
     final, mean, mn = np.empty(1), np.empty(1), np.empty(1)
     coll, pos = np.empty(1, np.int64), np.empty((1, 2))
-    traj = np.empty((1, steps + 1, 3))
+    traj = np.zeros((1, steps + 1, 24 if record_inputs else 3))
     compiled = compile_program(np.asarray(ops, np.int8), np.asarray(vals, np.float64))
     simulate_batch(
         *pack_programs([compiled]), np.array([0, 1]), np.array([0]),
@@ -41,7 +41,7 @@ def kernel_episode(
         np.asarray([start], np.float64), np.asarray([target], np.float64),
         steps, radius, v_max, sensor_range, final, mean, mn, coll, pos, True, traj,
     )  # fmt: skip
-    poses = traj[0]
+    poses = traj[0, :, :3].copy()
     distances = np.hypot(poses[1:, 0] - target[0], poses[1:, 1] - target[1])
     w = SimConfig().final_weight
     return SimpleNamespace(
@@ -53,7 +53,7 @@ def kernel_episode(
         collisions=int(coll[0]),
         reached=bool(final[0] < SimConfig().reach_threshold),
         fitness=w * float(final[0]) + (1 - w) * float(mean[0]),
-        inputs=None,
+        inputs=traj[0, :steps, 3:].copy() if record_inputs else None,
     )
 
 
