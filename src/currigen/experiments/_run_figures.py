@@ -111,25 +111,35 @@ def load_elites(path: str | Path) -> tuple[np.ndarray, np.ndarray, int, tuple[fl
 def archive_heatmap(
     path: str | Path, *, ax: plt.Axes | None = None, title: str | None = None
 ) -> plt.Figure:
-    """Best (lowest) fitness per descriptor cell of an ``archive.json``; empty cells blank.
+    """Fitness of the elite in each descriptor cell of an ``archive.json`` (``ribs.visualize``).
 
     Descriptors are the final ``x_robot - x_target`` and ``y_robot - y_target`` averaged over the
     bag (metres). Values outside the range fall into the edge bins, as in the archive.
     """
+    from ribs.archives import GridArchive
+    from ribs.visualize import grid_archive_heatmap
+
     desc, fit, bins, (lo, hi) = load_elites(path)
-    grid = np.full((bins, bins), np.nan)
+    # pyribs maximizes, so the elites go in with objective -f (the lowest f wins a cell) and the
+    # heatmap is drawn from a data frame whose objective is f again, so colours read as f.
+    archive = GridArchive(
+        solution_dim=(), dims=[bins, bins], ranges=[(lo, hi), (lo, hi)], solution_dtype=object
+    )
     if len(fit):
-        idx = np.clip(((desc - lo) / (hi - lo) * bins).astype(int), 0, bins - 1)
-        for (ix, iy), f in zip(idx, fit, strict=True):
-            if np.isnan(grid[iy, ix]) or f < grid[iy, ix]:
-                grid[iy, ix] = f
+        archive.add(np.arange(len(fit)).astype(object), -fit, desc)
+    df = archive.data(return_type="pandas")
+    df["objective"] = -df["objective"]
     fig = ax.figure if ax is not None else plt.figure(figsize=(4.0, 3.4), layout="constrained")
     ax = ax or fig.add_subplot()
-    edges = np.linspace(lo, hi, bins + 1)
-    mesh = ax.pcolormesh(
-        edges, edges, np.ma.masked_invalid(grid), cmap="viridis_r", edgecolors="0.85", linewidth=0.3
+    grid_archive_heatmap(
+        archive,
+        ax=ax,
+        df=df,
+        cmap="viridis_r",
+        aspect="equal",
+        cbar_kwargs={"label": "f (lower is better)"},
+        pcm_kwargs={"edgecolors": "0.85", "linewidth": 0.3},
     )
-    fig.colorbar(mesh, ax=ax, label="f (lower is better)")
-    ax.set(xlabel=r"$\Delta x$ at the end (m)", ylabel=r"$\Delta y$ at the end (m)", aspect="equal")
+    ax.set(xlabel=r"$\Delta x$ at the end (m)", ylabel=r"$\Delta y$ at the end (m)")
     ax.set_title(title or f"archive: {len(fit)} elites", fontsize=9)
     return fig
