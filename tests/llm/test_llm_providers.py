@@ -115,6 +115,18 @@ def test_a_text_reply_comes_back_with_usage_and_finish_reason(
     assert done.latency_s > 0
 
 
+def test_openai_reasoning_models_get_the_limit_as_max_completion_tokens(
+    fake_llm: FakeLLMServer, secret_key: str
+) -> None:
+    fake_llm.script(Reply("ok"))
+    provider = provider_for(
+        fake_llm, "openai", max_tokens=555, token_limit_field="max_completion_tokens"
+    )
+    provider.complete("SYSTEM TEXT", HELLO)
+    (req,) = fake_llm.requests
+    assert req.body["max_completion_tokens"] == 555 and "max_tokens" not in req.body
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_the_system_prompt_and_max_tokens_are_sent_in_the_wire_format(
     fake_llm: FakeLLMServer, secret_key: str, name: str

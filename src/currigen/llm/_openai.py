@@ -2,8 +2,9 @@
 
 One class serves OpenAI itself and local or third-party servers that speak the same API (Ollama,
 vLLM, llama.cpp server, LM Studio, OpenRouter) via ``base_url``. For that reason it sticks to the
-oldest, most widely implemented fields: ``max_tokens`` (not ``max_completion_tokens``), plain
-string content for text-only turns, and ``image_url`` parts with ``data:`` URLs for images.
+oldest, most widely implemented fields: ``max_tokens`` (``token_limit_field`` switches to
+``max_completion_tokens`` for OpenAI's reasoning models), plain string content for text-only
+turns, and ``image_url`` parts with ``data:`` URLs for images.
 """
 
 from __future__ import annotations
@@ -40,7 +41,11 @@ class OpenAIProvider(BaseProvider):
         s = self.settings
         wire: list[dict[str, Any]] = [{"role": "system", "content": system}] if system else []
         wire.extend(_turn(m) for m in messages)
-        kwargs: dict[str, Any] = {"model": s.model, "messages": wire, "max_tokens": s.max_tokens}
+        kwargs: dict[str, Any] = {
+            "model": s.model,
+            "messages": wire,
+            s.token_limit_field: s.max_tokens,
+        }
         if s.temperature is not None:
             kwargs["temperature"] = s.temperature
         return kwargs

@@ -46,6 +46,9 @@ class ProviderSettings(BaseModel):
         backoff_base_s: First backoff delay in seconds; it doubles on each retry.
         backoff_max_s: Cap on any single wait in seconds, ``Retry-After`` included.
         max_tokens: Output token limit per answer (thinking included for Anthropic).
+        token_limit_field: OpenAI only: the request field that carries ``max_tokens``.
+            ``"max_tokens"`` works with every OpenAI-compatible server; OpenAI's reasoning
+            models (o-series, gpt-5) accept only ``"max_completion_tokens"``.
         thinking_budget: Anthropic extended-thinking budget in tokens (>= 1024, < max_tokens);
             ``None`` disables thinking.
         temperature: Sampling temperature; ``None`` leaves the server default.
@@ -64,6 +67,7 @@ class ProviderSettings(BaseModel):
     backoff_base_s: float = Field(default=1.0, ge=0)
     backoff_max_s: float = Field(default=60.0, ge=0)
     max_tokens: int = Field(default=4096, ge=1)
+    token_limit_field: Literal["max_tokens", "max_completion_tokens"] = "max_tokens"
     thinking_budget: int | None = None
     temperature: float | None = Field(default=None, ge=0, le=2)
     max_response_chars: int = Field(default=200_000, ge=1)
