@@ -45,8 +45,6 @@ def test_episode_matches_every_hand_worked_field(episode_impl, case: EpisodeCase
     assert record.distances.shape == (case.steps,)
     for field in ARRAY_FIELDS:
         expected = getattr(case, field)
-        if field == "inputs" and expected is not None and record.inputs is None:
-            pytest.skip("this implementation does not record inputs")
         if expected is not None:
             np.testing.assert_allclose(
                 getattr(record, field), expected, rtol=0, atol=ABS_TOL, err_msg=field

@@ -37,8 +37,7 @@ def test_first_inputs_of_an_episode_are_the_normalized_readings_at_the_start(
         ops, vals, case.segments, np.array(case.pose[:2]), np.array(case.target), steps=1,
         record_inputs=True,
     )  # fmt: skip
-    if record.inputs is None:
-        pytest.skip("this implementation does not record inputs")
+    assert record.inputs is not None, "every registered implementation records inputs"
     expected = np.array(case.expected) / 0.25 - 1.0
     expected[6] = case.expected[6] / math.pi
     np.testing.assert_allclose(record.inputs[0, :7], expected, rtol=0, atol=ABS_TOL)
