@@ -8,7 +8,8 @@ An episode implementation is any callable with the signature of
 
 where ``record`` has the attributes of ``ReferenceEpisode`` (``poses``, ``distances``,
 ``final_distance``, ``mean_distance``, ``min_distance``, ``collisions``, ``reached``,
-``fitness`` and, when ``record_inputs`` is true, the ``(steps, 21)`` ``inputs``). Cases use the default ``radius``, ``v_max`` and ``sensor_range``.
+``fitness`` and, when ``record_inputs`` is true, the ``(steps, 21)`` ``inputs``). Cases use
+the default ``radius``, ``v_max`` and ``sensor_range``.
 
 A sensor implementation maps ``(pose (3,), segments (n, 4), target (2,))`` to the 7 raw
 readings, and a tree implementation maps ``(ops, vals, inputs (21,))`` to a float.
