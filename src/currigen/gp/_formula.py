@@ -1,12 +1,14 @@
 """Readable forms of a tree: infix text, SymPy expressions, LaTeX and a Python function.
 
+Every form is one fold over the prefix array (:func:`_fold`) with a per-operator template.
 The Python export is generated source text for people to read and reuse; currigen itself
 never evaluates generated text.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 from currigen.gp._opcodes import (
     ADD,
@@ -14,6 +16,7 @@ from currigen.gp._opcodes import (
     CONST,
     DIV,
     GT,
+    IF,
     INPUT_NAMES,
     LOG,
     LT,
@@ -26,25 +29,37 @@ from currigen.gp._opcodes import (
 )
 from currigen.gp._tree import Tree
 
-_INFIX = {ADD: "+", SUB: "-", MUL: "*"}
+T = TypeVar("T")
+
+# Operator templates; {0}, {1}, {2} are the children in order.
+_INFIX = {
+    ADD: "({0} + {1})", SUB: "({0} - {1})", MUL: "({0} * {1})", DIV: "pdiv({0}, {1})",
+    LOG: "plog({0})", TANH: "tanh({0})", MAX: "max({0}, {1})", MIN: "min({0}, {1})",
+    GT: "sign({0} - {1})", LT: "sign({1} - {0})", IF: "({1} if {0} > 0 else {2})",
+}  # fmt: skip
+_PYTHON = {
+    ADD: "{0} + {1}", SUB: "{0} - {1}", MUL: "{0} * {1}", DIV: "_pdiv({0}, {1})",
+    LOG: "_plog({0})", TANH: "math.tanh({0})", MAX: "_max({0}, {1})", MIN: "_min({0}, {1})",
+    GT: "_sign({0} - {1})", LT: "_sign({1} - {0})", IF: "{1} if {0} > 0 else {2}",
+}  # fmt: skip
 
 
-def _children(tree: Tree, i: int) -> tuple[list[int], int]:
-    """Returns the child root indices of node i and the end of its subtree."""
-    kids = []
-    j = i + 1
-    need_end = j
-    for _ in range(ARITY[tree.ops[i]]):
-        kids.append(j)
-        j = _end(tree, j)
-        need_end = j
-    return kids, need_end
+def _fold(tree: Tree, leaf: Callable[[int, float], T], node: Callable[[int, list[T]], T]) -> T:
+    """Folds the tree bottom-up: ``leaf(op, val)`` for leaves, ``node(op, children)`` for
+    operators, visiting children left to right."""
 
+    def rec(i: int) -> tuple[T, int]:
+        op = int(tree.ops[i])
+        if op in (CONST, VAR):
+            return leaf(op, float(tree.vals[i])), i + 1
+        kids = []
+        j = i + 1
+        for _ in range(ARITY[op]):
+            value, j = rec(j)
+            kids.append(value)
+        return node(op, kids), j
 
-def _end(tree: Tree, i: int) -> int:
-    from currigen.gp._structure import subtree_end
-
-    return int(subtree_end(tree.ops, i))
+    return rec(0)[0]
 
 
 def _fmt_const(v: float) -> str:
@@ -53,34 +68,11 @@ def _fmt_const(v: float) -> str:
 
 def to_infix(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> str:
     """Returns the tree as a fully parenthesized infix formula (no simplification)."""
-
-    def rec(i: int) -> str:
-        op = int(tree.ops[i])
-        if op == CONST:
-            return _fmt_const(float(tree.vals[i]))
-        if op == VAR:
-            return names[int(tree.vals[i])]
-        kids, _ = _children(tree, i)
-        a = [rec(k) for k in kids]
-        if op in _INFIX:
-            return f"({a[0]} {_INFIX[op]} {a[1]})"
-        if op == DIV:
-            return f"pdiv({a[0]}, {a[1]})"
-        if op == LOG:
-            return f"plog({a[0]})"
-        if op == TANH:
-            return f"tanh({a[0]})"
-        if op == MAX:
-            return f"max({a[0]}, {a[1]})"
-        if op == MIN:
-            return f"min({a[0]}, {a[1]})"
-        if op == GT:
-            return f"sign({a[0]} - {a[1]})"
-        if op == LT:
-            return f"sign({a[1]} - {a[0]})"
-        return f"({a[1]} if {a[0]} > 0 else {a[2]})"
-
-    return rec(0)
+    return _fold(
+        tree,
+        lambda op, v: _fmt_const(v) if op == CONST else names[int(v)],
+        lambda op, a: _INFIX[op].format(*a),
+    )
 
 
 def to_sympy(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
@@ -91,39 +83,25 @@ def to_sympy(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
     """
     import sympy as sp
 
-    symbols = {i: sp.Symbol(n, real=True) for i, n in enumerate(names)}
-
-    def rec(i: int):
-        op = int(tree.ops[i])
-        if op == CONST:
-            return sp.Float(float(tree.vals[i]), 6)
-        if op == VAR:
-            return symbols[int(tree.vals[i])]
-        kids, _ = _children(tree, i)
-        a = [rec(k) for k in kids]
-        if op == ADD:
-            return a[0] + a[1]
-        if op == SUB:
-            return a[0] - a[1]
-        if op == MUL:
-            return a[0] * a[1]
-        if op == DIV:
-            return sp.Piecewise((sp.Integer(1), sp.Eq(a[1], 0)), (a[0] / a[1], True))
-        if op == LOG:
-            return sp.Piecewise((sp.log(a[0]), a[0] > 0), (sp.Integer(0), True))
-        if op == TANH:
-            return sp.tanh(a[0])
-        if op == MAX:
-            return sp.Max(a[0], a[1])
-        if op == MIN:
-            return sp.Min(a[0], a[1])
-        if op == GT:
-            return sp.sign(a[0] - a[1])
-        if op == LT:
-            return sp.sign(a[1] - a[0])
-        return sp.Piecewise((a[1], a[0] > 0), (a[2], True))
-
-    return rec(0)
+    symbols = [sp.Symbol(n, real=True) for n in names]
+    ops = {
+        ADD: lambda a: a[0] + a[1],
+        SUB: lambda a: a[0] - a[1],
+        MUL: lambda a: a[0] * a[1],
+        DIV: lambda a: sp.Piecewise((sp.Integer(1), sp.Eq(a[1], 0)), (a[0] / a[1], True)),
+        LOG: lambda a: sp.Piecewise((sp.log(a[0]), a[0] > 0), (sp.Integer(0), True)),
+        TANH: lambda a: sp.tanh(a[0]),
+        MAX: lambda a: sp.Max(a[0], a[1]),
+        MIN: lambda a: sp.Min(a[0], a[1]),
+        GT: lambda a: sp.sign(a[0] - a[1]),
+        LT: lambda a: sp.sign(a[1] - a[0]),
+        IF: lambda a: sp.Piecewise((a[1], a[0] > 0), (a[2], True)),
+    }
+    return _fold(
+        tree,
+        lambda op, v: sp.Float(v, 6) if op == CONST else symbols[int(v)],
+        lambda op, a: ops[op](a),
+    )
 
 
 def simplified_formula(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
@@ -181,41 +159,14 @@ def to_python(tree: Tree, name: str = "policy") -> str:
         f"def {name}(inputs):",
         '    """GP policy exported by currigen: 21 controller inputs -> raw output a\'."""',
     ]
-    counter = [0]
     body: list[str] = []
 
-    def rec(i: int) -> str:
-        op = int(tree.ops[i])
-        if op == CONST:
-            return repr(float(tree.vals[i]))
-        if op == VAR:
-            return f"inputs[{int(tree.vals[i])}]"
-        kids, _ = _children(tree, i)
-        a = [rec(k) for k in kids]
-        counter[0] += 1
-        v = f"v{counter[0]}"
-        if op in _INFIX:
-            expr = f"{a[0]} {_INFIX[op]} {a[1]}"
-        elif op == DIV:
-            expr = f"_pdiv({a[0]}, {a[1]})"
-        elif op == LOG:
-            expr = f"_plog({a[0]})"
-        elif op == TANH:
-            expr = f"math.tanh({a[0]})"
-        elif op == MAX:
-            expr = f"_max({a[0]}, {a[1]})"
-        elif op == MIN:
-            expr = f"_min({a[0]}, {a[1]})"
-        elif op == GT:
-            expr = f"_sign({a[0]} - {a[1]})"
-        elif op == LT:
-            expr = f"_sign({a[1]} - {a[0]})"
-        else:
-            expr = f"{a[1]} if {a[0]} > 0 else {a[2]}"
-        body.append(f"    {v} = {expr}")
-        return v
+    def node(op: int, a: list[str]) -> str:
+        var = f"v{len(body) + 1}"
+        body.append(f"    {var} = {_PYTHON[op].format(*a)}")
+        return var
 
-    result = rec(0)
+    result = _fold(tree, lambda op, v: repr(v) if op == CONST else f"inputs[{int(v)}]", node)
     lines.extend(body)
     lines.append(f"    return {result}")
     return "\n".join(lines) + "\n"
