@@ -115,3 +115,25 @@ def test_a_slow_simplification_is_cut_off_at_the_time_limit(tmp_path, monkeypatc
     assert time.monotonic() - started < 5
     assert "SymPy gave up after 0.2 s" in result.stdout
     assert "ray_m90 + 6" in result.stdout  # the unsimplified form is still shown
+
+
+def test_a_policy_sympy_cannot_represent_still_shows_its_formula_and_latex_fails_cleanly(
+    tmp_path,
+):
+    from currigen.gp import FormulaError, simplify_program, to_sympy
+
+    for tree in ramped_half_and_half(np.random.default_rng(3), 20):
+        folded = Tree(*simplify_program(tree.ops, tree.vals))
+        try:
+            to_sympy(folded)
+        except FormulaError:
+            break
+    else:
+        pytest.fail("the sample should hold a tree SymPy cannot represent")
+    path = write(tmp_path, tree)
+    result = run("policy", "show", path, "--simplify-timeout", "5")
+    assert result.exit_code == 0, result.output
+    assert "formula: " in result.stdout and "simplified: not available" in result.stdout
+    latex = run("policy", "show", path, "--latex")
+    assert latex.exit_code == 2 and "use --python" in latex.output
+    assert "Traceback" not in latex.output

@@ -79,7 +79,15 @@ def show(policy_path: str, latex: bool, as_python: bool, simplify_timeout: float
     The formula's variables are the 21 controller inputs: the 7 current readings, their trends
     and their means (see `docs/architecture.md`).
     """
-    from currigen.gp import Tree, simplify_program, to_infix, to_latex, to_python, to_sympy
+    from currigen.gp import (
+        FormulaError,
+        Tree,
+        simplify_program,
+        to_infix,
+        to_latex,
+        to_python,
+        to_sympy,
+    )
 
     if latex and as_python:
         raise CliError("--latex and --python exclude each other; pass one of them")
@@ -90,20 +98,32 @@ def show(policy_path: str, latex: bool, as_python: bool, simplify_timeout: float
         click.echo(to_python(tree), nl=False)
         return
     if latex:
-        text = _within(simplify_timeout, lambda: to_latex(tree))
-        click.echo(text if text is not None else to_latex(tree, simplify=False))
+        try:
+            text = _within(simplify_timeout, lambda: to_latex(tree))
+            click.echo(text if text is not None else to_latex(tree, simplify=False))
+        except FormulaError as exc:
+            raise CliError(f"no LaTeX for {policy_path}: {exc}; use --python instead") from None
         return
 
     from currigen.gp import simplified_formula
 
-    simplified = _within(simplify_timeout, lambda: simplified_formula(tree))
     out = console()
     out.print(f"size: {original.size} nodes, height {original.height}", markup=False)
     if tree.size != original.size:
         out.print(f"after exact folding: {tree.size} nodes, height {tree.height}", markup=False)
     out.print(f"formula: {to_infix(tree)}", markup=False)
-    if simplified is None:
-        note = "skipped" if simplify_timeout <= 0 else f"SymPy gave up after {simplify_timeout:g} s"
-        out.print(f"simplified ({note}; unsimplified SymPy form): {to_sympy(tree)}", markup=False)
-    else:
-        out.print(f"simplified: {simplified}", markup=False)
+    try:
+        simplified = _within(simplify_timeout, lambda: simplified_formula(tree))
+        if simplified is None:
+            note = (
+                "skipped"
+                if simplify_timeout <= 0
+                else f"SymPy gave up after {simplify_timeout:g} s"
+            )
+            out.print(
+                f"simplified ({note}; unsimplified SymPy form): {to_sympy(tree)}", markup=False
+            )
+        else:
+            out.print(f"simplified: {simplified}", markup=False)
+    except FormulaError as exc:
+        out.print(f"simplified: not available ({exc})", markup=False)

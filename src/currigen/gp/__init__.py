@@ -8,7 +8,14 @@ formulas (SymPy, LaTeX, standalone Python). Generated text is never evaluated.
 """
 
 from currigen.gp._builders import TreeShape, full_tree, grow_tree, ramped_half_and_half
-from currigen.gp._formula import simplified_formula, to_infix, to_latex, to_python, to_sympy
+from currigen.gp._formula import (
+    FormulaError,
+    simplified_formula,
+    to_infix,
+    to_latex,
+    to_python,
+    to_sympy,
+)
 from currigen.gp._mutation import MutationConfig, constant_mutation, mutate, subtree_mutation
 from currigen.gp._opcodes import (
     ADD,
@@ -38,7 +45,8 @@ from currigen.gp._tree import Tree, TreeFormatError, subtree
 __all__ = [
     "ADD", "ARITY", "CONST", "DIV", "GT", "IF", "INPUT_NAMES", "LOG", "LT", "MAX", "MIN", "MUL",
     "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
-    "MutationConfig", "POLICY_FORMAT", "PolicyFile", "Tree", "TreeFormatError", "TreeShape",
+    "FormulaError", "MutationConfig", "POLICY_FORMAT", "PolicyFile", "Tree", "TreeFormatError",
+    "TreeShape",
     "apply_op", "constant_mutation", "full_tree", "grow_tree", "load_policy", "mutate",
     "node_depths", "save_policy",
     "ramped_half_and_half", "simplified_formula", "simplify_program", "subtree", "subtree_end",

@@ -31,6 +31,11 @@ from currigen.gp._tree import Tree
 
 T = TypeVar("T")
 
+
+class FormulaError(ValueError):
+    """SymPy cannot build or simplify this tree (the infix and Python forms always work)."""
+
+
 # Operator templates; {0}, {1}, {2} are the children in order.
 _INFIX = {
     ADD: "({0} + {1})", SUB: "({0} - {1})", MUL: "({0} * {1})", DIV: "pdiv({0}, {1})",
@@ -97,11 +102,19 @@ def to_sympy(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
         LT: lambda a: sp.sign(a[1] - a[0]),
         IF: lambda a: sp.Piecewise((a[1], a[0] > 0), (a[2], True)),
     }
-    return _fold(
-        tree,
-        lambda op, v: sp.Float(v, 6) if op == CONST else symbols[int(v)],
-        lambda op, a: ops[op](a),
-    )
+    try:
+        return _fold(
+            tree,
+            lambda op, v: sp.Float(v, 6) if op == CONST else symbols[int(v)],
+            lambda op, a: ops[op](a),
+        )
+    except (ArithmeticError, KeyError, RecursionError, TypeError, ValueError) as exc:
+        # SymPy evaluates while it builds: a protected operator on a value it turns into zoo
+        # or nan (1/0 inside an unused Piecewise branch, say) makes Max or a comparison refuse.
+        raise FormulaError(
+            f"SymPy cannot represent this tree ({type(exc).__name__}: {exc}); the infix "
+            "formula and the Python export are exact"
+        ) from None
 
 
 def simplified_formula(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
@@ -111,8 +124,8 @@ def simplified_formula(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
     expr = to_sympy(tree, names)
     try:
         return sp.simplify(expr)
-    except (RecursionError, TypeError, ValueError):  # simplify can give up on huge inputs
-        return expr
+    except (ArithmeticError, KeyError, RecursionError, TypeError, ValueError):
+        return expr  # simplify can give up on huge or awkward inputs
 
 
 def to_latex(tree: Tree, names: tuple[str, ...] = INPUT_NAMES, simplify: bool = True) -> str:
