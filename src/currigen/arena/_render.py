@@ -1,8 +1,15 @@
 """Draw arenas (and optional trajectories) as one PNG figure with a panel per arena.
 
-matplotlib is imported inside :func:`render_arenas`, so importing ``currigen.arena`` stays light.
+matplotlib is imported inside the drawing functions, so importing ``currigen.arena`` stays light.
 The figure is built on a bare ``Figure`` with the Agg canvas, never through ``pyplot``: no global
 state, no GUI backend, and the same input gives the same bytes.
+
+These sheets are what a language model reads after every stage, so they are laid out for
+legibility at the size sent: fonts are fixed in pixels at the reference 100 dpi (tick labels
+10 px, titles and legend 13 px), a size limit shrinks the panels but never the text, the legend
+is measured and wrapped until it fits the sheet, and the start and target are drawn above the
+trajectory. :data:`SYMBOLS` is the one description of the symbols: the legend is drawn from it
+and :func:`picture_key` writes it out in words for the prompts.
 """
 
 from __future__ import annotations
@@ -11,6 +18,7 @@ import io
 import math
 import os
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -21,10 +29,79 @@ from currigen.arena._grid import SIZE
 Trajectory = np.ndarray
 """``(T, 2)`` or ``(T, k >= 2)`` array of positions in metres; columns beyond x, y are ignored."""
 
-_START_COLOR = "#1a9641"
-_TARGET_COLOR = "#d7191c"
-_PATH_COLOR = "#2c7bb6"
 _GRID_COLOR = "#d9d9d9"
+
+#: Font sizes in pixels at 100 dpi (they scale with ``dpi``). 10 px keeps every tick label
+#: readable for a model after the provider's own resizing; 9 px is the floor tests hold.
+TICK_PX = 10.0
+TITLE_PX = 13.0
+LEGEND_PX = 13.0
+
+#: Space around each panel's square, in inches: tick labels left and below, title above.
+_LEFT, _RIGHT, _TOP, _BOTTOM = 0.30, 0.06, 0.28, 0.22
+_MIN_PANEL_IN = 1.6  # below this the 15 labels of a side no longer fit even every other one
+
+
+@dataclass(frozen=True)
+class Symbol:
+    """One kind of mark on a sheet: how it is drawn and how the prompt names it.
+
+    Attributes:
+        label: Legend label.
+        words: The mark in words, as the prompts describe it (``"green disc"``).
+        color: Face or line colour.
+        marker: matplotlib marker, or ``""`` for a line.
+        size: Marker size in points (0 for a line).
+        linewidth: Line width in points (0 for a marker).
+        zorder: Drawing order; higher is drawn on top.
+    """
+
+    label: str
+    words: str
+    color: str
+    marker: str = ""
+    size: float = 0.0
+    linewidth: float = 0.0
+    zorder: float = 2.0
+
+
+#: The marks of a sheet, in legend order. Start and target sit above the trajectory (zorder 5,
+#: 6 > 3, 4) so a path that runs over them never hides them.
+SYMBOLS: dict[str, Symbol] = {
+    "start": Symbol("start", "green disc", "#1a9641", "o", 8.0, zorder=5),
+    "target": Symbol("target", "red star", "#d7191c", "*", 13.0, zorder=6),
+    "wall": Symbol("wall", "black line", "black", linewidth=2.0, zorder=2),
+    "trajectory": Symbol("trajectory", "blue line", "#2c7bb6", linewidth=1.2, zorder=3),
+    "end": Symbol("end of trajectory", "blue cross", "#2c7bb6", "X", 8.0, zorder=4),
+}
+
+
+def legend_labels(*, with_trajectories: bool) -> list[str]:
+    """The legend entries of a sheet, in order."""
+    keys = ["start", "target", "wall"] + (["trajectory", "end"] if with_trajectories else [])
+    return [SYMBOLS[k].label for k in keys]
+
+
+def picture_key(*, with_trajectories: bool = True) -> str:
+    """The symbols of a sheet in words, for a prompt (what :func:`render_arenas` draws)."""
+    s = SYMBOLS
+    marks = [
+        f"the start is a {s['start'].words}",
+        f"the target a {s['target'].words}",
+        f"walls are {s['wall'].words}s (the square border is the arena's outer wall)",
+    ]
+    if with_trajectories:
+        marks += [
+            f"the robot's trajectory is a {s['trajectory'].words}",
+            f"a {s['end'].words} marks where it ended",
+        ]
+    return (
+        "In each panel " + ", ".join(marks[:-1]) + f" and {marks[-1]}. "
+        f"Thin grey lines divide the {SIZE} x {SIZE} cells of the grid; the numbers on the left "
+        "are the row numbers, from 0 at the top, and those along the bottom the column numbers, "
+        "from 0 at the left. Each panel's title names the arena"
+        + (" and gives the final distance d of the policy on it." if with_trajectories else ".")
+    )
 
 
 def render_arenas(
@@ -36,12 +113,14 @@ def render_arenas(
     ncols: int | None = None,
     dpi: int = 100,
     panel_size: float = 3.0,
+    max_side_px: int | None = None,
 ) -> bytes:
     """Draw arenas side by side, optionally with robot trajectories.
 
-    Each panel shows the frame and walls (black), the start (green disc), the target (red star),
-    a light grid of the 15 x 15 cells with row and column numbers (row 0 on top, as in the text),
-    and, when given, each trajectory as a blue line with its end marked by a cross.
+    Each panel shows the frame and walls, the start, the target, a light grid of the 15 x 15
+    cells with row and column numbers (row 0 on top, as in the text), and, when given, each
+    trajectory with its end marked; :data:`SYMBOLS` says how each is drawn. A legend below the
+    panels names every symbol on the sheet.
 
     Args:
         arenas: Arenas to draw, one panel each, left to right then top to bottom.
@@ -50,76 +129,26 @@ def render_arenas(
             heading are ignored), or a list of such arrays.
         titles: One title per arena; defaults to the arena names.
         ncols: Panels per row; defaults to at most 4.
-        dpi: Resolution, dots per inch.
-        panel_size: Side of one panel in inches.
+        dpi: Resolution, dots per inch (fonts scale with it).
+        panel_size: Side of one panel in inches, before ``max_side_px``.
+        max_side_px: Longest side of the image in pixels; panels shrink to fit, text does not.
 
     Returns:
         The PNG file contents.
 
     Raises:
-        ValueError: If ``arenas`` is empty or ``trajectories``/``titles`` have the wrong length.
+        ValueError: If ``arenas`` is empty, ``trajectories``/``titles`` have the wrong length,
+            or ``max_side_px`` is too small for the panels.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-    from matplotlib.lines import Line2D
-
-    arenas = list(arenas)
-    n = len(arenas)
-    if n == 0:
-        raise ValueError("render_arenas needs at least one arena")
-    trajectories = _per_arena(trajectories, n, "trajectories")
-    titles = _per_arena(titles, n, "titles")
-    ncols = max(1, min(ncols or min(n, 4), n))
-    nrows = math.ceil(n / ncols)
-
-    # Fixed margins instead of a layout engine: constrained layout measured every tick label and
-    # took most of the drawing time, and these sheets are drawn several times per stage.
-    legend_h = 0.45  # inches at the bottom for the shared legend
-    fig_w = panel_size * ncols
-    fig_h = panel_size * nrows + legend_h
-    fig = Figure(figsize=(fig_w, fig_h), dpi=dpi)
-    FigureCanvasAgg(fig)
-    left, right, top, bottom = 0.32, 0.08, 0.32, 0.22  # inches around each panel's square
-    side = min(panel_size - left - right, panel_size - top - bottom)
-    axes = []
-    for k in range(nrows * ncols):
-        r, c = divmod(k, ncols)
-        x0 = (c * panel_size + left) / fig_w
-        y0 = (fig_h - (r + 1) * panel_size + bottom) / fig_h
-        axes.append(fig.add_axes((x0, y0, side / fig_w, side / fig_h)))
-    axes = np.array(axes, dtype=object).reshape(nrows, ncols)
-    any_path = False
-    for i, ax in enumerate(axes.flat):
-        if i >= n:
-            ax.set_axis_off()
-            continue
-        arena = arenas[i]
-        _draw_arena(ax, arena)
-        title = titles[i] if titles[i] is not None else arena.name
-        ax.set_title(title or f"arena {i}", fontsize=10)
-        for traj in _as_list(trajectories[i]):
-            any_path = True
-            ax.plot(traj[:, 0], traj[:, 1], color=_PATH_COLOR, linewidth=1.2, zorder=3)
-            ax.plot(*traj[-1, :2], marker="X", color=_PATH_COLOR, markersize=7, zorder=5)
-
-    handles = [
-        Line2D([], [], color="none", marker="o", markerfacecolor=_START_COLOR,
-               markeredgecolor="black", markersize=8, label="start"),
-        Line2D([], [], color="none", marker="*", markerfacecolor=_TARGET_COLOR,
-               markeredgecolor="black", markersize=11, label="target"),
-        Line2D([], [], color="black", linewidth=2, label="wall"),
-    ]  # fmt: skip
-    if any_path:
-        handles.append(Line2D([], [], color=_PATH_COLOR, marker="X", label="trajectory (X = end)"))
-    fig.legend(
-        handles=handles,
-        loc="lower center",
-        bbox_to_anchor=(0.5, 0.0),
-        ncol=len(handles),
-        frameon=False,
-        fontsize=9,
+    fig = sheet_figure(
+        arenas,
+        trajectories=trajectories,
+        titles=titles,
+        ncols=ncols,
+        dpi=dpi,
+        panel_size=panel_size,
+        max_side_px=max_side_px,
     )
-
     buf = io.BytesIO()
     # No "Software" entry: PNG metadata must not vary between matplotlib versions or runs.
     fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
@@ -129,21 +158,169 @@ def render_arenas(
     return data
 
 
-def _draw_arena(ax, arena: Arena) -> None:
+def sheet_figure(
+    arenas: Sequence[Arena],
+    *,
+    trajectories=None,
+    titles: Sequence[str] | None = None,
+    ncols: int | None = None,
+    dpi: int = 100,
+    panel_size: float = 3.0,
+    max_side_px: int | None = None,
+):
+    """The matplotlib ``Figure`` that :func:`render_arenas` saves (for tests and callers)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    arenas = list(arenas)
+    n = len(arenas)
+    if n == 0:
+        raise ValueError("render_arenas needs at least one arena")
+    trajectories = [_as_list(t) for t in _per_arena(trajectories, n, "trajectories")]
+    titles = _per_arena(titles, n, "titles")
+    ncols = max(1, min(ncols or min(n, 4), n))
+    nrows = math.ceil(n / ncols)
+    with_paths = any(trajectories)
+    points = 72.0 / 100.0  # pixels at 100 dpi -> points
+
+    # Fixed margins instead of a layout engine: constrained layout measured every tick label and
+    # took most of the drawing time, and these sheets are drawn several times per stage.
+    fig = Figure(dpi=dpi)
+    FigureCanvasAgg(fig)
+    panel, legend_cols, legend_h = _fit(fig, panel_size, ncols, nrows, with_paths, max_side_px)
+    fig_w, fig_h = panel * ncols, panel * nrows + legend_h
+    fig.set_size_inches(fig_w, fig_h)
+
+    side = min(panel - _LEFT - _RIGHT, panel - _TOP - _BOTTOM)
+    label_every = 1 if side * dpi / SIZE >= 1.25 * TICK_PX * dpi / 100 else 2
+    for k in range(nrows * ncols):
+        r, c = divmod(k, ncols)
+        x0 = (c * panel + _LEFT) / fig_w
+        y0 = (fig_h - (r + 1) * panel + _BOTTOM) / fig_h
+        ax = fig.add_axes((x0, y0, side / fig_w, side / fig_h))
+        if k >= n:
+            ax.set_axis_off()
+            continue
+        _draw_arena(ax, arenas[k], TICK_PX * points, label_every)
+        title = titles[k] if titles[k] is not None else arenas[k].name
+        ax.set_title(title or f"arena {k}", fontsize=TITLE_PX * points, pad=3)
+        for traj in trajectories[k]:
+            _plot_trajectory(ax, traj)
+
+    fig.legend(
+        handles=_legend_handles(with_paths),
+        loc="lower center",
+        bbox_to_anchor=(0.5, 0.0),
+        ncol=legend_cols,
+        frameon=False,
+        fontsize=LEGEND_PX * points,
+        handlelength=1.6,
+        columnspacing=1.2,
+    )
+    return fig
+
+
+def _fit(fig, panel_size, ncols, nrows, with_paths, max_side_px) -> tuple[float, int, float]:
+    """Panel side (inches) and legend columns and height (inches) within ``max_side_px``."""
+    dpi = fig.dpi
+    panel = panel_size if max_side_px is None else min(panel_size, max_side_px / dpi / ncols)
+    for _ in range(4):  # a narrower sheet may wrap the legend onto one more row; then refit
+        if max_side_px is not None and panel < _MIN_PANEL_IN:
+            raise ValueError(_too_small(max_side_px, ncols * nrows, dpi))
+        fig.set_size_inches(panel * ncols, panel * nrows)
+        cols, legend_h = _legend_layout(fig, with_paths, LEGEND_PX * 72.0 / 100.0)
+        height = panel * nrows + legend_h
+        if max_side_px is None or height * dpi <= max_side_px:
+            return panel, cols, legend_h
+        panel = min(panel, (max_side_px / dpi - legend_h) / nrows)
+    raise ValueError(_too_small(max_side_px, ncols * nrows, dpi))
+
+
+def _too_small(max_side_px: int, n: int, dpi: int) -> str:
+    need = math.ceil((_MIN_PANEL_IN * 4 + 0.5) * dpi)
+    return (
+        f"an image of at most {max_side_px} px cannot show {n} arenas with readable labels; "
+        f"allow at least {need} px (--image-size)"
+    )
+
+
+def _legend_layout(fig, with_paths: bool, fontsize: float) -> tuple[int, float]:
+    """Columns and height (inches) of the widest legend that fits the figure's width."""
+    width_px = fig.get_size_inches()[0] * fig.dpi
+    renderer = fig.canvas.get_renderer()
+    handles = _legend_handles(with_paths)
+    for cols in range(len(handles), 0, -1):
+        legend = fig.legend(
+            handles=handles,
+            ncol=cols,
+            frameon=False,
+            fontsize=fontsize,
+            handlelength=1.6,
+            columnspacing=1.2,
+        )
+        box = legend.get_window_extent(renderer)
+        legend.remove()
+        if box.width <= width_px - 4 or cols == 1:
+            return cols, box.height / fig.dpi + 0.06
+    raise AssertionError("unreachable")
+
+
+def _legend_handles(with_paths: bool) -> list:
+    from matplotlib.lines import Line2D
+
+    def handle(key: str) -> Line2D:
+        s = SYMBOLS[key]
+        if s.marker:
+            return Line2D([], [], color="none", marker=s.marker, markerfacecolor=s.color,
+                          markeredgecolor=_edge(key), markersize=s.size, label=s.label)  # fmt: skip
+        return Line2D([], [], color=s.color, linewidth=max(s.linewidth, 1.6), label=s.label)
+
+    keys = ["start", "target", "wall"] + (["trajectory", "end"] if with_paths else [])
+    return [handle(k) for k in keys]
+
+
+def _edge(key: str) -> str:
+    # Start and target get a black outline so they stand out on the blue path; the end cross
+    # gets a dark blue one so it reads as a cross even where the line runs under it.
+    return "#08306b" if key == "end" else "black"
+
+
+def _plot_trajectory(ax, traj: np.ndarray) -> None:
+    line, end = SYMBOLS["trajectory"], SYMBOLS["end"]
+    ax.plot(traj[:, 0], traj[:, 1], color=line.color, linewidth=line.linewidth,
+            zorder=line.zorder)  # fmt: skip
+    ax.plot(*traj[-1, :2], marker=end.marker, color=end.color, markersize=end.size,
+            markeredgecolor=_edge("end"), markeredgewidth=0.6, zorder=end.zorder)  # fmt: skip
+
+
+def _draw_arena(ax, arena: Arena, tick_points: float, label_every: int) -> None:
+    from matplotlib.collections import LineCollection
+
     centres = (np.arange(SIZE) + 0.5) / SIZE
-    for k in range(1, SIZE):
-        ax.axhline(k / SIZE, color=_GRID_COLOR, linewidth=0.5, zorder=0)
-        ax.axvline(k / SIZE, color=_GRID_COLOR, linewidth=0.5, zorder=0)
-    for x1, y1, x2, y2 in arena.segments:
-        ax.plot([x1, x2], [y1, y2], color="black", linewidth=2, solid_capstyle="butt", zorder=2)
-    ax.plot(*arena.start, marker="o", color=_START_COLOR, markeredgecolor="black",
-            markersize=8, zorder=4)  # fmt: skip
-    ax.plot(*arena.target, marker="*", color=_TARGET_COLOR, markeredgecolor="black",
-            markersize=12, zorder=4)  # fmt: skip
-    # Label cells by row and column so a reader can match the picture to the grid text.
-    ax.set_xticks(centres, [str(c) for c in range(SIZE)], fontsize=5)
-    ax.set_yticks(1.0 - centres, [str(r) for r in range(SIZE)], fontsize=5)
-    ax.tick_params(length=0, pad=1)
+    # One collection per kind of line: a Line2D each made the grid the costliest part to draw.
+    inner = np.arange(1, SIZE) / SIZE
+    cells = [((0, v), (1, v)) for v in inner] + [((v, 0), (v, 1)) for v in inner]
+    ax.add_collection(LineCollection(cells, colors=_GRID_COLOR, linewidths=0.5, zorder=0))
+    wall = SYMBOLS["wall"]
+    walls = [((x1, y1), (x2, y2)) for x1, y1, x2, y2 in arena.segments]
+    ax.add_collection(LineCollection(walls, colors=wall.color, linewidths=wall.linewidth,
+                                     capstyle="butt", zorder=wall.zorder))  # fmt: skip
+    for key, where in (("start", arena.start), ("target", arena.target)):
+        s = SYMBOLS[key]
+        ax.plot(*where, marker=s.marker, color=s.color, markeredgecolor=_edge(key),
+                markeredgewidth=1.0, markersize=s.size, zorder=s.zorder)  # fmt: skip
+    # Label cells by row and column so a reader can match the picture to the grid text. Plain
+    # texts, not ticks: matplotlib's Tick objects took most of the drawing time.
+    pad = 1.5 / 72.0  # inches between a label and the panel
+    for i in range(0, SIZE, label_every):
+        ax.annotate(str(i), (centres[i], 0.0), xycoords=("data", "axes fraction"),
+                    xytext=(0, -pad * 72), textcoords="offset points", ha="center", va="top",
+                    fontsize=tick_points, gid="cell-label")  # fmt: skip
+        ax.annotate(str(i), (0.0, 1.0 - centres[i]), xycoords=("axes fraction", "data"),
+                    xytext=(-pad * 72, 0), textcoords="offset points", ha="right",
+                    va="center_baseline", fontsize=tick_points, gid="cell-label")  # fmt: skip
+    ax.set_xticks([])
+    ax.set_yticks([])
     margin = 0.01
     ax.set_xlim(-margin, 1 + margin)
     ax.set_ylim(-margin, 1 + margin)  # y upward: row 0 (largest y) is on top
