@@ -83,3 +83,32 @@ def test_the_main_cli_dispatches_to_the_arena_group():
 
     result = CliRunner().invoke(cli, ["arena", "list"])
     assert result.exit_code == 0 and "builtin:expert" in result.output
+
+
+def test_random_writes_an_arena_file_that_check_accepts_and_repeats_for_the_same_seed(tmp_path):
+    first, second = tmp_path / "a.txt", tmp_path / "b.txt"
+    for out in (first, second):
+        result = run("random", "--kind", "maze", "--difficulty", "0.7", "--n", "5",
+                     "--seed", "3", "--out", str(out))  # fmt: skip
+        assert result.exit_code == 0, result.output
+        assert "wrote 5 maze arenas (difficulty 0.7)" in result.output
+    assert first.read_text() == second.read_text()
+    check = run("check", str(first))
+    assert check.exit_code == 0 and check.output.count("OK ") == 5
+    assert "maze_1" in check.output and "maze_5" in check.output
+
+
+def test_random_without_out_prints_the_arena_file_to_standard_output():
+    result = run("random", "--kind", "any", "--n", "3", "--seed", "1", "--prefix", "mix")
+    assert result.exit_code == 0
+    lines = result.output.splitlines()
+    assert lines[0].startswith("# currigen arena random --kind any")
+    assert [line.split()[0] for line in lines[1:]] == ["mix_1", "mix_2", "mix_3"]
+    assert all(parse_grid(line.split()[1]) for line in lines[1:])
+
+
+def test_random_refuses_an_unknown_kind_or_difficulty_with_usage_status():
+    bad_kind = run("random", "--kind", "swamp")
+    assert bad_kind.exit_code == 2 and "'swamp' is not one of" in bad_kind.output
+    bad_level = run("random", "--difficulty", "2")
+    assert bad_level.exit_code == 2 and "0.0<=x<=1.0" in bad_level.output

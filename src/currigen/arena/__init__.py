@@ -17,7 +17,9 @@ Around that value:
 * drawing arenas and trajectories to PNG: :func:`render_arenas` (imports matplotlib only when
   called);
 * generating and editing arenas, always valid and deterministic given a ``numpy`` Generator:
-  :func:`random_arena`, :func:`mutate_arena`, and :func:`minimal_repair`, which turns any string
+  :func:`random_arena` (straight wall runs), :func:`generate_arena` (structured motifs of the
+  :data:`ARENA_KINDS`: barriers, U-traps, corridors, rooms, mazes, ... with a difficulty
+  knob), :func:`mutate_arena`, and :func:`minimal_repair`, which turns any string
   into a valid arena and lists what it changed.
 
 Example:
@@ -46,12 +48,14 @@ from currigen.arena._files import (
 )
 from currigen.arena._geometry import CELL, cell_centre
 from currigen.arena._grid import SIZE, ArenaError, GridProblem
+from currigen.arena._motifs import ARENA_KINDS, describe_kind, generate_arena
 from currigen.arena._mutate import mutate_arena
 from currigen.arena._random import random_arena
 from currigen.arena._render import render_arenas
 from currigen.arena._repair import minimal_repair
 
 __all__ = [
+    "ARENA_KINDS",
     "CELL",
     "SIZE",
     "Arena",
@@ -64,7 +68,9 @@ __all__ = [
     "builtin_names",
     "builtin_path",
     "cell_centre",
+    "describe_kind",
     "dump_arenas",
+    "generate_arena",
     "load_arenas",
     "load_builtin",
     "minimal_repair",

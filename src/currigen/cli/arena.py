@@ -9,14 +9,18 @@ from __future__ import annotations
 import click
 
 from currigen.arena import (
+    ARENA_KINDS,
     Arena,
     ArenaFileError,
     builtin_description,
     builtin_names,
+    describe_kind,
+    generate_arena,
     load_builtin,
     minimal_repair,
     render_arenas,
     resolve_arenas,
+    save_arenas,
 )
 
 _SPEC_HELP = "an arena file or builtin:NAME"
@@ -40,7 +44,7 @@ def _describe(arena: Arena) -> str:
 
 @click.group()
 def arena() -> None:
-    """Check, draw and list arena files (one 'name grid' per line)."""
+    """Check, draw, list, repair and generate arena files (one 'name grid' per line)."""
 
 
 @arena.command()
@@ -115,3 +119,68 @@ def repair(grid: str, name: str) -> None:
     for change in changes or ["nothing to repair: the grid is valid"]:
         click.echo(f"- {change}")
     click.echo(f"{repaired.name} {repaired.grid}".strip())
+
+
+_KIND_HELP = "\n".join(f"  {k}: {describe_kind(k)}" for k in (*ARENA_KINDS, "any"))
+
+
+@arena.command(
+    name="random",
+    epilog="\b\nKinds (see docs/arenas.md for a picture of each):\n" + _KIND_HELP,
+)
+@click.option(
+    "--kind",
+    type=click.Choice([*ARENA_KINDS, "any"]),
+    default="any",
+    show_default=True,
+    help="Motif to draw; 'any' draws a kind at random for each arena.",
+)
+@click.option(
+    "--difficulty",
+    type=click.FloatRange(0.0, 1.0),
+    default=0.5,
+    show_default=True,
+    help="0 is the gentlest version of the motif, 1 the hardest.",
+)
+@click.option("--n", "count", type=click.IntRange(1, 10_000), default=8, show_default=True)
+@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True)
+@click.option(
+    "--out",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Arena file to write (atomically); default: print to standard output.",
+)
+@click.option(
+    "--prefix", default=None, help="Arena names are PREFIX_1, PREFIX_2, ... (default: the kind)."
+)
+def random_(
+    kind: str, difficulty: float, count: int, seed: int, out: str | None, prefix: str | None
+):
+    """Generate N valid, solvable arenas of a structured KIND at a DIFFICULTY.
+
+    Every arena is drawn from the seed alone, so the same command writes the same file. Draw the
+    result with 'currigen arena show FILE --out PNG'.
+    """
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    label = prefix or kind
+    arenas = [
+        generate_arena(rng, kind=kind, difficulty=difficulty, name=f"{label}_{i + 1}")
+        for i in range(count)
+    ]
+    header = (
+        f"currigen arena random --kind {kind} --difficulty {difficulty:g} --n {count} --seed {seed}"
+    )
+    if out is None:
+        click.echo(f"# {header}")
+        for a in arenas:
+            click.echo(f"{a.name} {a.grid}")
+        return
+    try:
+        save_arenas(arenas, out, header=header)
+    except OSError as exc:
+        raise click.ClickException(f"cannot write {out}: {exc}") from None
+    click.echo(
+        f"wrote {count} {kind} arena{'s' * (count != 1)} (difficulty {difficulty:g}) to {out}"
+    )

@@ -116,3 +116,28 @@ class Domain(Protocol):
     def render_cases(self, cases: Sequence[Any], *, titles: Sequence[str] | None = None) -> bytes:
         """Draw the cases as one PNG image."""
         ...
+
+
+@runtime_checkable
+class CaseGenerator(Protocol):
+    """Optional domain capability: cases of named *kinds* at a chosen difficulty.
+
+    Kinds are the domain's own labels (for navigation: ``"barrier"``, ``"u_trap"``, ``"maze"``,
+    ...); adaptive teachers treat them as opaque strings. A domain that offers this also draws
+    its *validation bag*: cases from its own generator and a seed of its own, never from the
+    held-out test cases, which teachers may score policies on to see how they generalize.
+    """
+
+    def case_kinds(self) -> tuple[str, ...]:
+        """The kinds :meth:`generate_case` accepts, in a stable order."""
+        ...
+
+    def generate_case(
+        self, rng: np.random.Generator, *, name: str, kind: str, difficulty: float
+    ) -> Any:
+        """Draw a valid case of ``kind``; ``difficulty`` in ``[0, 1]`` (0 gentlest, 1 hardest)."""
+        ...
+
+    def validation_cases(self, *, seed: int, n: int) -> list[Any]:
+        """``n`` cases spread over kinds and difficulties, drawn from ``seed`` alone."""
+        ...

@@ -29,6 +29,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 
 from currigen.curriculum._cases import (
     CaseError,
+    CaseGenerator,
     CaseProblem,
     Domain,
     DomainDescription,
@@ -51,6 +52,7 @@ __all__ = [
     "Assessment",
     "Assessor",
     "CaseError",
+    "CaseGenerator",
     "CaseProbe",
     "CaseProblem",
     "CaseProposal",

@@ -7,8 +7,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from currigen.arena import (
+    ARENA_KINDS,
     Arena,
     ArenaError,
+    generate_arena,
     minimal_repair,
     mutate_arena,
     parse_grid,
@@ -102,6 +104,30 @@ class NavigationDomain:
 
     def mutate_case(self, case: Arena, rng: np.random.Generator, *, name: str) -> Arena:
         return mutate_arena(case, rng, name=name)
+
+    # CaseGenerator: structured motifs for adaptive teachers -------------------------------
+    def case_kinds(self) -> tuple[str, ...]:
+        return ARENA_KINDS
+
+    def generate_case(
+        self, rng: np.random.Generator, *, name: str, kind: str, difficulty: float
+    ) -> Arena:
+        return generate_arena(rng, kind=kind, difficulty=difficulty, name=name)
+
+    def validation_cases(self, *, seed: int, n: int) -> list[Arena]:
+        """``n`` arenas cycling through every kind, at difficulties spread over [0.2, 0.9].
+
+        Drawn from ``seed`` alone (never from the held-out test arenas), so the bag is the same
+        in every run with that seed and on resume.
+        """
+        rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(0x7A11D,)))
+        levels = np.linspace(0.2, 0.9, max(1, -(-n // len(ARENA_KINDS))))
+        cases = []
+        for i in range(n):
+            kind = ARENA_KINDS[i % len(ARENA_KINDS)]
+            level = float(levels[i // len(ARENA_KINDS)])
+            cases.append(generate_arena(rng, kind=kind, difficulty=level, name=f"v{i}_{kind}"))
+        return cases
 
     def load_cases(self, spec: str) -> list[Arena]:
         return resolve_arenas(spec)
