@@ -93,9 +93,20 @@ def test_tick_labels_do_not_overlap_each_other():
             assert not a.overlaps(b)
 
 
-def test_an_image_size_limit_too_small_for_the_panels_is_refused_with_the_size_to_use():
-    with pytest.raises(ValueError, match=r"--image-size"):
-        render_arenas(arenas(8), max_side_px=300)
+def test_a_limit_too_small_for_readable_panels_gives_a_larger_image_and_a_warning(caplog):
+    fig = sheet_figure(arenas(8), max_side_px=300)
+    assert "do not fit in 300 px" in caplog.text
+    ax = panels(fig)[0]
+    assert all(t.get_fontsize() * fig.dpi / 72 >= 9 for t in cell_labels(ax))
+
+
+def test_the_png_names_its_legend_entries_in_its_description():
+    from PIL import Image
+
+    chosen = arenas(2)
+    png = render_arenas(chosen, trajectories=straight_paths(chosen))
+    legend = ", ".join(legend_labels(with_trajectories=True))
+    assert Image.open(io.BytesIO(png)).info["Description"] == f"legend: {legend}"
 
 
 def pixel_at(png: bytes, fig, ax, xy) -> np.ndarray:

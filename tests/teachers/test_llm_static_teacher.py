@@ -63,8 +63,8 @@ def test_an_invalid_case_of_the_list_is_repaired_alone(fake_llm, tmp_path):
     )
     summary = _run(fake_llm, tmp_path)
     repair = user_texts(fake_llm.requests[1])[-1]
-    assert repair.startswith("# Arena s1 of your list cannot be used")
-    assert "row 4 has 14" in repair and "Send only s1 again" in repair
+    assert repair.startswith("Stage s1 of your list cannot be used:")
+    assert "row 4 has 14" in repair and "Send only stage s1 again" in repair
     assert [s.case for s in summary.stages] == [GRIDS[0], GRIDS[3], GRIDS[2]]
 
 
@@ -73,8 +73,8 @@ def test_an_unreadable_list_is_asked_for_again_whole(fake_llm, tmp_path):
                     Reply(_cases(*GRIDS[:3])))  # fmt: skip
     summary = _run(fake_llm, tmp_path)
     repair = user_texts(fake_llm.requests[1])[-1]
-    assert repair.startswith("# Your list of 3 arenas cannot be used")
-    assert "Send the whole list again" in repair
+    assert repair.startswith("Your list of stages cannot be used:")
+    assert "Send the whole JSON object with the list again" in repair
     assert [s.case for s in summary.stages] == GRIDS[:3] and len(fake_llm.requests) == 2
 
 

@@ -46,14 +46,17 @@ def _last_user(request) -> str:
 
 
 @pytest.mark.parametrize("name", ["openai", "anthropic"])
-def test_every_request_carries_the_whole_conversation_so_far(fake_llm, tmp_path, name):
+@pytest.mark.parametrize("prompt", ["paper", "guided"])
+def test_every_request_carries_the_whole_conversation_so_far(fake_llm, tmp_path, name, prompt):
     fake_llm.script(*(Reply(answer(g)) for g in GRIDS[:3]))
-    summary = _run(config(fake_llm, name=name), tmp_path)
+    summary = _run(config(fake_llm, name=name, prompt=prompt), tmp_path)
     assert summary.status == "complete"
-    assert [len(r.body["messages"]) for r in fake_llm.requests] == [
-        *([2, 4, 6] if name == "openai" else [1, 3, 5])  # openai sends the system as a message
-    ]
-    assert user_texts(fake_llm.requests[-1])[0].startswith("# A curriculum of 3 arenas")
+    # openai sends the system prompt as a message; the paper preset has none (the paper's
+    # authors used a chat window)
+    system = 1 if (name, prompt) == ("openai", "guided") else 0
+    assert [len(r.body["messages"]) for r in fake_llm.requests] == [n + system for n in (1, 3, 5)]
+    first = {"paper": "# Designing the stages of a curriculum", "guided": "# A curriculum of 3"}
+    assert user_texts(fake_llm.requests[-1])[0].startswith(first[prompt])
     assert [s.case for s in summary.stages] == GRIDS[:3]
 
 
@@ -64,20 +67,28 @@ def test_images_are_attached_only_to_feedback_turns_of_image_modalities(
     fake_llm.script(*(Reply(answer(g)) for g in GRIDS[:3]))
     _run(config(fake_llm, feedback=feedback), tmp_path)
     last = fake_llm.requests[-1]
-    # system, context, answer, feedback 1, answer, feedback 2
-    assert image_counts(last) == [0, 0, 0, per_feedback, 0, per_feedback]
+    # context, answer, feedback 1, answer, feedback 2 (the paper preset sends no system prompt)
+    assert image_counts(last) == [0, 0, per_feedback, 0, per_feedback]
 
 
-def test_feedback_states_exactly_the_recorded_qualities(fake_llm, tmp_path):
+@pytest.mark.parametrize("prompt", ["paper", "guided"])
+def test_feedback_states_exactly_the_recorded_qualities(fake_llm, tmp_path, prompt):
     fake_llm.script(*(Reply(answer(g)) for g in GRIDS[:3]))
-    summary = _run(config(fake_llm, feedback="n"), tmp_path)
+    summary = _run(config(fake_llm, feedback="n", prompt=prompt), tmp_path)
     text = _last_user(fake_llm.requests[2])
     metrics = summary.stages[1].metrics
-    for case in metrics.train:
-        assert f"| {case.name} | {case.final_distance:.3f} |" in text
-    assert f"newest arena (s1): {metrics.train[-1].final_distance:.3f}" in text
-    assert f"mean over the training set: {metrics.quality_mean:.3f}" in text
-    assert "fitness" not in text.split("Now design")[0].lower().replace("fitness evaluations", "")
+    newest, mean = metrics.train[-1].final_distance, metrics.quality_mean
+    if prompt == "guided":
+        for case in metrics.train:
+            assert f"| {case.name} | {case.final_distance:.3f} |" in text
+        assert f"newest arena (s1): {newest:.3f}" in text
+        assert f"mean over the training set: {mean:.3f}" in text
+    else:
+        every = ", ".join(f"{c.name} {c.final_distance:.3f}" for c in metrics.train)
+        assert f"on each stage so far: {every}\n" in text
+        assert f"on the newest stage (s1): {newest:.3f}\n" in text
+        assert f"average quality over all stages: {mean:.3f}\n" in text
+    assert "fitness" not in text.lower()
 
 
 def test_the_transcript_records_every_turn_with_usage_and_images(fake_llm, tmp_path):
@@ -149,7 +160,7 @@ def test_an_unusable_answer_gets_a_repair_turn_that_names_the_problem(
     fake_llm.script(Reply(bad), Reply(answer(GRIDS[1])))
     summary = _run(config(fake_llm, stages=1), tmp_path)
     repair = _last_user(fake_llm.requests[1])
-    assert repair.startswith("# Your arena s0 cannot be used")
+    assert repair.startswith("Your stage s0 cannot be used:")
     assert named in repair
     assert "correction 1 of 2" in repair
     assert summary.stages[0].case == GRIDS[1] and summary.stages[0].source == "teacher"
@@ -260,24 +271,3 @@ def test_the_llm_teacher_refuses_batch_administration(fake_llm):
 
     with pytest.raises(RunDirectoryError, match="llm-static"):
         resolve_teacher(cfg)
-
-
-@pytest.mark.parametrize("feedback", ["n", "np", "npb"])
-def test_every_template_fills_completely_for_every_modality(feedback):
-    from currigen.curriculum import CaseProblem, CaseProposal, CaseRejection, StageFeedback
-    from currigen.domains.navigation import NavigationDomain
-    from currigen.teachers._prompts import PromptBook
-
-    book = PromptBook(NavigationDomain().describe(), n_stages=8, feedback=feedback)
-    png = b"\x89PNG\r\n\x1a\n"
-    fb = StageFeedback(2, 8, feedback, ("s0", "s1"), ("a", "b"), (0.0, 0.41234), (0, 0), 0.2,
-                       0.20617, 0.41234, progression_png=png, behaviour_png=png)  # fmt: skip
-    text, images = book.feedback(fb)
-    rejection = CaseRejection(
-        1, CaseProposal("ee|ee", "", "", "llm"), (CaseProblem("x", "bad", "row 1"),), 1, 1
-    )
-    messages = [book.system(), book.context(), book.static(), text, book.repair(rejection)]
-    assert all("${" not in m and "$" not in m for m in messages)
-    assert "| s1 | 0.412 |" in text and "mean over the training set: 0.206" in text
-    assert len(images) == {"n": 0, "np": 1, "npb": 2}[feedback]
-    assert "- row 1: bad" in messages[-1]

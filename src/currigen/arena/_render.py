@@ -15,6 +15,7 @@ and :func:`picture_key` writes it out in words for the prompts.
 from __future__ import annotations
 
 import io
+import logging
 import math
 import os
 from collections.abc import Sequence
@@ -25,6 +26,8 @@ import numpy as np
 
 from currigen.arena._arena import Arena
 from currigen.arena._grid import SIZE
+
+logger = logging.getLogger("currigen.arena")
 
 Trajectory = np.ndarray
 """``(T, 2)`` or ``(T, k >= 2)`` array of positions in metres; columns beyond x, y are ignored."""
@@ -137,8 +140,8 @@ def render_arenas(
         The PNG file contents.
 
     Raises:
-        ValueError: If ``arenas`` is empty, ``trajectories``/``titles`` have the wrong length,
-            or ``max_side_px`` is too small for the panels.
+        ValueError: If ``arenas`` is empty or ``trajectories``/``titles`` have the wrong
+            length.
     """
     fig = sheet_figure(
         arenas,
@@ -150,8 +153,11 @@ def render_arenas(
         max_side_px=max_side_px,
     )
     buf = io.BytesIO()
-    # No "Software" entry: PNG metadata must not vary between matplotlib versions or runs.
-    fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
+    # No "Software" entry: PNG metadata must not vary between matplotlib versions or runs. The
+    # legend's entries go in "Description", so a test can check the images a run sent.
+    legend = ", ".join(t.get_text() for t in fig.legends[0].get_texts())
+    metadata = {"Software": None, "Description": f"legend: {legend}"}
+    fig.savefig(buf, format="png", dpi=dpi, metadata=metadata)
     data = buf.getvalue()
     if path is not None:
         Path(path).write_bytes(data)
@@ -221,27 +227,31 @@ def sheet_figure(
 
 
 def _fit(fig, panel_size, ncols, nrows, with_paths, max_side_px) -> tuple[float, int, float]:
-    """Panel side (inches) and legend columns and height (inches) within ``max_side_px``."""
+    """Panel side (inches) and legend columns and height (inches) within ``max_side_px``.
+
+    Panels never shrink below the size at which their labels stay readable: a sheet with too
+    many rows for the limit comes out larger than asked, with a warning, rather than unreadable.
+    """
     dpi = fig.dpi
+    floor = min(_MIN_PANEL_IN, panel_size)
     panel = panel_size if max_side_px is None else min(panel_size, max_side_px / dpi / ncols)
+    panel = max(panel, floor)
     for _ in range(4):  # a narrower sheet may wrap the legend onto one more row; then refit
-        if max_side_px is not None and panel < _MIN_PANEL_IN:
-            raise ValueError(_too_small(max_side_px, ncols * nrows, dpi))
         fig.set_size_inches(panel * ncols, panel * nrows)
         cols, legend_h = _legend_layout(fig, with_paths, LEGEND_PX * 72.0 / 100.0)
         height = panel * nrows + legend_h
-        if max_side_px is None or height * dpi <= max_side_px:
+        if max_side_px is None or max(height, panel * ncols) * dpi <= max_side_px + 0.5:
             return panel, cols, legend_h
-        panel = min(panel, (max_side_px / dpi - legend_h) / nrows)
-    raise ValueError(_too_small(max_side_px, ncols * nrows, dpi))
-
-
-def _too_small(max_side_px: int, n: int, dpi: int) -> str:
-    need = math.ceil((_MIN_PANEL_IN * 4 + 0.5) * dpi)
-    return (
-        f"an image of at most {max_side_px} px cannot show {n} arenas with readable labels; "
-        f"allow at least {need} px (--image-size)"
+        if panel <= floor:
+            break
+        panel = max(floor, min(panel, (max_side_px / dpi - legend_h) / nrows))
+    logger.warning(
+        "%d arenas do not fit in %d px with readable labels; the image is %d px instead",
+        ncols * nrows,
+        max_side_px,
+        round(max(height, panel * ncols) * dpi),
     )
+    return panel, cols, legend_h
 
 
 def _legend_layout(fig, with_paths: bool, fontsize: float) -> tuple[int, float]:

@@ -21,6 +21,7 @@ _COMMANDS: dict[str, tuple[str, str]] = {
     "resume": ("currigen.cli.run", "resume"),
     "campaign": ("currigen.cli.campaign", "campaign"),
     "report": ("currigen.cli.report", "report"),
+    "prompt": ("currigen.cli.prompt", "prompt"),
 }
 
 _SHORT_HELP: dict[str, str] = {
@@ -33,6 +34,7 @@ _SHORT_HELP: dict[str, str] = {
     "resume": "Continue an interrupted curriculum run.",
     "campaign": "Run an experiment campaign from a TOML file.",
     "report": "Write the HTML report of a run or campaign.",
+    "prompt": "Show or copy the prompt presets of the LLM teachers.",
 }
 
 

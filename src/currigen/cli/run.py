@@ -48,6 +48,37 @@ def _provider(provider, model, base_url, api_key_env) -> dict | None:
     return settings
 
 
+def _prompt(prompt: str | None, spec: str) -> str | None:
+    """``RunConfig.prompt``: a preset name, or a template folder as an absolute path."""
+    from currigen.teachers._presets import BUILTIN_PRESETS, PROMPTED_TEACHERS
+
+    name = spec.split(":", 1)[0]
+    if prompt is None:
+        return None
+    if name not in PROMPTED_TEACHERS:
+        raise click.UsageError(
+            f"--prompt applies to the teachers that talk to a language model "
+            f"({', '.join(sorted(PROMPTED_TEACHERS))}), not to {name!r}"
+        )
+
+    if prompt in BUILTIN_PRESETS:
+        return prompt
+    # Absolute, so that `currigen resume` works from any directory.
+    return str(Path(prompt).expanduser().resolve())
+
+
+class _RunCommand(click.Command):
+    """``run --teacher manual --help`` adds the step-by-step guide of the manual teacher."""
+
+    def format_epilog(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        super().format_epilog(ctx, formatter)
+        if str(ctx.params.get("teacher") or "").split(":", 1)[0] == "manual":
+            from currigen.teachers.manual import GUIDE
+
+            formatter.write_paragraph()
+            formatter.write_text(GUIDE)
+
+
 def _teacher_spec(teacher: str | None, provider: dict | None) -> str:
     if teacher is None:
         return "llm" if provider else "procedural"
@@ -99,14 +130,16 @@ def _write_report(out_dir: Path) -> None:
         click.echo(f"no report ({exc}); try: currigen report {out_dir}", err=True)
 
 
-@click.command()
+@click.command(cls=_RunCommand)
 @click.option(
     "--teacher",
     "-t",
     default=None,
     metavar="SPEC",
+    is_eager=True,  # read before --help, so `--teacher manual --help` shows the manual guide
     help="procedural (default offline), expert, random, file:PATH, llm, llm-static, "
-    "manual, replay:DIR. Default: llm if --provider is given, else procedural.",
+    "manual, replay:DIR. Default: llm if --provider is given, else procedural. "
+    "`--teacher manual --help` explains the copy-and-paste loop.",
 )
 @click.option(
     "--feedback",
@@ -114,6 +147,14 @@ def _write_report(out_dir: Path) -> None:
     default="npb",
     show_default=True,
     help="n numeric, np + progression plot, npb + behaviour image.",
+)
+@click.option(
+    "--prompt",
+    default=None,
+    metavar="paper|guided|DIR",
+    help="Prompt preset of the llm, llm-static and manual teachers: paper (default: the "
+    "paper's prompts, nothing added), guided (richer: curriculum length, robot details, "
+    "advice), or a folder of your own templates (see docs/prompts.md).",
 )
 @click.option(
     "--provider",
@@ -128,6 +169,14 @@ def _write_report(out_dir: Path) -> None:
     default=None,
     metavar="VAR",
     help="Environment variable that holds the API key.",
+)
+@click.option(
+    "--image-size",
+    default=None,
+    type=click.IntRange(640, 8192),
+    metavar="PX",
+    help="Longest side of the feedback images in pixels, for providers that bill images by "
+    "their pixels (panels shrink, text keeps its size). Default: 1200 px wide sheets.",
 )
 @click.option("--stages", default=8, show_default=True, type=int, help="Stages (= cases).")
 @click.option(
@@ -178,9 +227,9 @@ def _write_report(out_dir: Path) -> None:
 )
 @click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
 @click.option("--no-report", is_flag=True, help="Do not write DIR/report.html at the end.")
-def run(teacher, feedback, provider, model, base_url, api_key_env, stages, evals, seed,
-        test_arenas, administration, batch_evals, repair_tries, on_invalid, out_dir,
-        quiet, no_report) -> None:  # fmt: skip
+def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, image_size,
+        stages, evals, seed, test_arenas, administration, batch_evals, repair_tries,
+        on_invalid, out_dir, quiet, no_report) -> None:  # fmt: skip
     """Run a curriculum: a teacher proposes arenas, MAP-Elites trains on them stage by stage.
 
     With only --out it runs the offline procedural teacher. The run directory gets the
@@ -189,10 +238,13 @@ def run(teacher, feedback, provider, model, base_url, api_key_env, stages, evals
     settings = _provider(provider, model, base_url, api_key_env)
     try:
         spec = _teacher_spec(teacher, settings)
+        preset = _prompt(prompt, spec)
         config = RunConfig(
             teacher=spec,
             feedback=feedback,
             provider=settings,
+            **({"prompt": preset} if preset else {}),
+            image_size=image_size,
             stages=stages,
             evaluations=evals,
             seed=seed,

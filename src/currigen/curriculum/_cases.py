@@ -5,8 +5,8 @@ Case objects are opaque to the loop (``object``): only the domain looks inside t
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
@@ -60,6 +60,9 @@ class DomainDescription:
         constraints: Hard constraints, one sentence each (the loop rejects violations).
         advice: Soft guidance for designers (e.g. vary start and target across stages).
         example: One valid case text.
+        texts: The domain's own words for prompt templates, by name. Presets use
+            ``progression_key`` (what the lines of the progression plot are) and
+            ``behaviour_key`` (the symbols of the behaviour image, as drawn) when present.
     """
 
     name: str
@@ -72,6 +75,7 @@ class DomainDescription:
     constraints: tuple[str, ...]
     advice: tuple[str, ...]
     example: str
+    texts: Mapping[str, str] = field(default_factory=dict, hash=False, compare=False)
 
 
 @runtime_checkable

@@ -19,6 +19,9 @@ class RunConfig(BaseModel):
             (+ behaviour image).
         provider: LLM provider settings, opaque to the loop (None for offline teachers).
             Secrets are never stored; name an environment variable instead.
+        prompt: Prompt preset of the teachers that talk to a language model: ``paper`` (the
+            paper's prompts, the default), ``guided`` (a richer text) or the path of a folder
+            of templates. Offline teachers ignore it.
         domain: Domain plug-in name.
         stages: Number of stages, and of cases in the curriculum.
         evaluations: Fitness evaluations per stage (progressive administration).
@@ -33,6 +36,9 @@ class RunConfig(BaseModel):
         repair_fallback: After that: ``"repair"`` (the domain's minimal repair, else a random
             case) or ``"stop"`` (the run fails with the problems).
         optimizer: Options passed to the domain's optimizer (e.g. MAP-Elites settings).
+        image_size: Longest side, in pixels, of the feedback images (None: the renderer's
+            own size; at least 640). For providers that bill images by their pixels; text
+            keeps its size.
         top_k: How many archive elites adaptive teachers may probe candidates with.
     """
 
@@ -41,6 +47,7 @@ class RunConfig(BaseModel):
     teacher: str = "procedural"
     feedback: Literal["n", "np", "npb"] = "npb"
     provider: dict[str, Any] | None = None
+    prompt: str = "paper"
     domain: str = "navigation"
     stages: int = Field(8, ge=1, le=100)
     evaluations: int = Field(10_000, ge=1)
@@ -54,12 +61,20 @@ class RunConfig(BaseModel):
     repair_fallback: Literal["repair", "stop"] = "repair"
     optimizer: dict[str, Any] = Field(default_factory=dict)
     top_k: int = Field(8, ge=1)
+    image_size: int | None = Field(None, ge=640, le=8192)
 
     @field_validator("teacher")
     @classmethod
     def _teacher_not_empty(cls, value: str) -> str:
         if not value.strip():
             raise ValueError("teacher spec is empty; use e.g. 'procedural' or 'file:PATH'")
+        return value.strip()
+
+    @field_validator("prompt")
+    @classmethod
+    def _prompt_not_empty(cls, value: str) -> str:
+        if not value.strip():
+            raise ValueError("prompt is empty; use 'paper', 'guided' or a folder of templates")
         return value.strip()
 
     @field_validator("provider")

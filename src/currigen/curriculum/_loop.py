@@ -223,8 +223,13 @@ class CurriculumLoop:
         # Everything downstream reads the saved state, exactly as a resumed run would.
         self._states = {k: opt.load_state(folder)}
         state = self._states[k]
-        atomic_write_bytes(folder / "progression.png", opt.render_progression(state, names))
-        atomic_write_bytes(folder / "behaviour.png", opt.render_behaviour(state, cases, names))
+        # The size limit is passed only when set, so optimizers without it keep working.
+        size = {} if self.config.image_size is None else {"max_side_px": self.config.image_size}
+        progression = opt.render_progression(state, names, **size)
+        atomic_write_bytes(folder / "progression.png", progression)
+        atomic_write_bytes(
+            folder / "behaviour.png", opt.render_behaviour(state, cases, names, **size)
+        )
         assessment = self.plugin.assessor.assess(state, cases, names)
         test_rel = None
         if assessment.test_png is not None:

@@ -114,14 +114,25 @@ class Optimizer(Protocol):
         """Write the stage's best policy to ``path`` (the run's ``best.json``), atomically."""
         ...
 
-    def render_progression(self, state: Any, case_names: Sequence[str]) -> bytes:
-        """PNG: quality against evaluations, one line per case, legend ``case_names``."""
+    def render_progression(
+        self, state: Any, case_names: Sequence[str], *, max_side_px: int | None = None
+    ) -> bytes:
+        """PNG: quality against evaluations, one line per case, legend ``case_names``.
+
+        ``max_side_px`` (passed only when the run sets ``image_size``) caps the image's longest
+        side, for providers that bill images by their pixels.
+        """
         ...
 
     def render_behaviour(
-        self, state: Any, cases: Sequence[Any], case_names: Sequence[str]
+        self,
+        state: Any,
+        cases: Sequence[Any],
+        case_names: Sequence[str],
+        *,
+        max_side_px: int | None = None,
     ) -> bytes:
-        """PNG: the best policy's behaviour on every training case."""
+        """PNG: the best policy's behaviour on every training case (``max_side_px`` as above)."""
         ...
 
     def probe(self, state: Any, *, top_k: int = 8) -> CaseProbe:

@@ -161,6 +161,8 @@ class TeacherOptions:
         seed: The teacher's own seed (derived from the run seed).
         provider: Provider settings for LLM teachers, opaque to the loop (None offline).
         run_dir: The run directory (e.g. for a manual teacher's prompt files), or None.
+        prompt: Prompt preset of teachers that talk to a language model (``paper``,
+            ``guided`` or a folder of templates); opaque to the loop.
     """
 
     feedback: Feedback
@@ -168,6 +170,7 @@ class TeacherOptions:
     seed: int
     provider: Mapping[str, Any] | None = None
     run_dir: Path | None = None
+    prompt: str = "paper"
 
 
 @dataclass(frozen=True)

@@ -38,6 +38,7 @@ def resolve_teacher(config: RunConfig, run_dir: Path | None = None) -> Teacher:
         seed=teacher_seed(config.seed),
         provider=config.provider,
         run_dir=run_dir,
+        prompt=config.prompt,
     )
     teacher = teachers.make_teacher(config.teacher, options)
     if config.administration == "batch" and getattr(teacher, "needs_feedback", False):

@@ -8,6 +8,7 @@ it (which is the case of stage k + 1).
 from __future__ import annotations
 
 import json
+import struct
 import time
 from collections.abc import Callable, Sequence
 
@@ -28,6 +29,17 @@ def _entry_from_json(obj: dict) -> TranscriptEntry:
         attempt=int(obj.get("attempt", 1)),
         time=float(obj.get("time", 0.0)),
     )
+
+
+def image_size(data: bytes) -> dict[str, int | None]:
+    """``{"width", "height", "bytes"}`` of an image as sent (pixels from a PNG header, else None).
+
+    Recorded beside each image, because providers bill images by their pixels.
+    """
+    width = height = None
+    if data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR" and len(data) >= 24:
+        width, height = struct.unpack(">II", data[16:24])
+    return {"width": width, "height": height, "bytes": len(data)}
 
 
 class Transcript:
@@ -57,6 +69,7 @@ class Transcript:
             "kind": kind,
             "text": text,
             "images": [self._dir.store_image(png) for png in images],
+            "image_sizes": [image_size(png) for png in images],
             "usage": None
             if usage is None
             else {

@@ -62,6 +62,8 @@ class MethodSpec(_Strict):
         api_key_env: Environment variable holding the key; defaults to the provider's usual one.
         provider_options: Further ``ProviderSettings`` fields (``thinking_budget``,
             ``max_tokens``, ``temperature``, ``timeout_s``, ...).
+        prompt: Prompt preset of an LLM teacher: ``paper`` (default), ``guided`` or a folder
+            of templates (relative to the working directory).
         overrides: Any further ``RunConfig`` fields, passed through unchanged.
     """
 
@@ -74,7 +76,22 @@ class MethodSpec(_Strict):
     base_url: str | None = None
     api_key_env: str | None = None
     provider_options: dict[str, Any] = Field(default_factory=dict)
+    prompt: str | None = None
     overrides: dict[str, Any] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _prompt_for_llm_teachers(self) -> MethodSpec:
+        if self.prompt is None:
+            return self
+        if not self.uses_llm and self.teacher.split(":", 1)[0] != "manual":
+            raise ValueError(
+                f"prompt applies to llm, llm-static and manual teachers, not {self.teacher!r}"
+            )
+        if self.prompt not in ("paper", "guided") and not Path(self.prompt).is_dir():
+            raise ValueError(
+                f"prompt {self.prompt!r} is neither a preset (paper, guided) nor a folder"
+            )
+        return self
 
     @property
     def display(self) -> str:
@@ -243,6 +260,7 @@ class Campaign(_Strict):
             "teacher": method.teacher,
             "feedback": method.feedback,
             "provider": method.provider_settings(),
+            "prompt": None if method.prompt is None else _prompt_path(method.prompt),
             "stages": s.stages,
             "evaluations": s.evaluations,
             "seed": seed,
@@ -269,6 +287,11 @@ class Campaign(_Strict):
                     "invalid campaign file", f"method {m.name!r} gives an invalid run config"
                 )
                 raise CampaignError(text) from None
+
+
+def _prompt_path(prompt: str) -> str:
+    """A preset name as it is; a template folder as an absolute path (workers may chdir)."""
+    return prompt if prompt in ("paper", "guided") else str(Path(prompt).resolve())
 
 
 def _format_errors(path: Path, error: ValidationError) -> str:

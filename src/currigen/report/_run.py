@@ -19,6 +19,7 @@ from currigen.report._html import (
     status,
     table,
 )
+from currigen.teachers._presets import PROMPTED_TEACHERS
 
 
 def _read_transcript(run_dir: Path) -> list[dict]:
@@ -63,8 +64,11 @@ def _message(run_dir: Path, entry: dict) -> str:
         if usage
         else "",
     ]
+    paths = entry.get("images") or []
+    sizes = entry.get("image_sizes") or [None] * len(paths)  # older transcripts have none
     images = "".join(
-        img_file(run_dir / p, f"image sent: {Path(p).name}") for p in entry.get("images") or []
+        img_file(run_dir / p, f"image sent: {Path(p).name}", caption=_size_note(size))
+        for p, size in zip(paths, sizes, strict=False)
     )
     images = f'<div class="images">{images}</div>' if images else ""
     return (
@@ -72,6 +76,14 @@ def _message(run_dir: Path, entry: dict) -> str:
         f"{esc(' · '.join(m for m in meta if m))}</div>"
         f"<pre>{esc(entry.get('text', ''))}</pre>{images}</div>"
     )
+
+
+def _size_note(size: dict | None) -> str | None:
+    """ "sent at 1200 x 630 px, 85 KB" for an image size recorded in the transcript."""
+    if not size:
+        return None
+    pixels = f"{size['width']} x {size['height']} px, " if size.get("width") else ""
+    return f"sent at {pixels}{size.get('bytes', 0) / 1000:.0f} KB"
 
 
 def _scores(rows: list[dict], caption: str) -> str:
@@ -225,8 +237,12 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
             + _scores(stages[-1]["metrics"].get("test", []), "test arenas")
         )
     title = f"Run {run_dir.name}"
+    teacher = str(config.get("teacher", "?"))
+    prompt = ""
+    if teacher.split(":", 1)[0] in PROMPTED_TEACHERS and config.get("prompt"):
+        prompt = f", prompt {Path(str(config['prompt'])).name}"
     subtitle = (
-        f"teacher {config.get('teacher', '?')}, feedback {config.get('feedback', '-')}, "
+        f"teacher {teacher}, feedback {config.get('feedback', '-')}{prompt}, "
         f"seed {config.get('seed', '?')}, {config.get('administration', 'progressive')}"
     )
     return title, subtitle, "\n".join(body)

@@ -28,11 +28,21 @@ from currigen.curriculum import (
 )
 from currigen.llm import ImagePart, Message
 from currigen.teachers._parse import ParsedResponse, parse_response
-from currigen.teachers._prompts import PromptBook, row_separator
+from currigen.teachers._presets import (
+    DEFAULT_PRESET,
+    PromptError,
+    PromptPreset,
+    load_preset,
+    save_preset,
+)
+from currigen.teachers._prompts import PromptBook, describe_problems, row_separator
 
 logger = logging.getLogger("currigen.teachers")
 
 _CUT_OFF = frozenset({"length", "max_tokens"})
+
+PROMPT_SNAPSHOT = "prompt"
+"""Folder of the run directory holding the templates the conversation was rendered from."""
 
 
 @dataclass(frozen=True)
@@ -44,12 +54,14 @@ class Turn:
         kind: The user message's kind (``context``, ``feedback``, ``repair``, ``static``).
         attempt: 1 for the first request of this case, 2 for the first correction, ...
         image_labels: One label per attached image, in order (``progression``, ...).
+        reason: Why a correction is asked for (the problems, one per line); empty otherwise.
     """
 
     stage: int
     kind: MessageKind
     attempt: int = 1
     image_labels: tuple[str, ...] = ()
+    reason: str = ""
 
 
 @dataclass(frozen=True)
@@ -84,16 +96,30 @@ class ChatTeacher:
         answerer: Who writes the assistant turns.
         run_dir: The run directory, to read recorded images back on resume.
         source: ``CaseProposal.source`` of its proposals.
+        prompt: The prompt preset, or its name or folder (``paper`` by default).
+
+    Raises:
+        TeacherError: the preset cannot render the messages this teacher sends.
     """
 
     name = "chat"
     needs_feedback = True
     logs_transcript = True
+    templates: tuple[str, ...] = ("system", "context", "feedback", "repair")
+    """The preset's templates this teacher renders (checked when it is built)."""
 
-    def __init__(self, answerer: Answerer, *, run_dir: Path | None = None, source: str = "llm"):
+    def __init__(
+        self,
+        answerer: Answerer,
+        *,
+        run_dir: Path | None = None,
+        source: str = "llm",
+        prompt: PromptPreset | str = DEFAULT_PRESET,
+    ):
         self.answerer = answerer
         self.run_dir = run_dir
         self.source = source
+        self.preset = self._checked(prompt)
         self.context: TeacherContext | None = None
         self.book: PromptBook | None = None
         self.system = ""
@@ -130,19 +156,48 @@ class ChatTeacher:
 
     def revise(self, rejection: CaseRejection) -> CaseProposal | None:
         text = self._book().repair(rejection)
-        turn = Turn(rejection.stage, "repair", rejection.attempt + 1)
+        turn = Turn(
+            rejection.stage, "repair", rejection.attempt + 1, reason=rejection_reason(rejection)
+        )
         return self._ask(text, (), turn, rejection.stage - 1)
 
     def restore(self, history: TeacherHistory) -> None:
-        self._start(history.context)
+        snapshot = self._snapshot_dir()
+        if snapshot is not None and snapshot.is_dir():
+            # The templates the conversation began with, whatever the package holds now.
+            self.preset = self._checked(str(snapshot), name=self.preset.name)
+        self._start(history.context, snapshot=False)
         self.stage = len(history.proposals)
         self.messages = self._replayed(history)
 
     # conversation -------------------------------------------------------------------------
-    def _start(self, context: TeacherContext) -> None:
+    def _checked(self, prompt: PromptPreset | str, *, name: str | None = None) -> PromptPreset:
+        try:
+            preset = load_preset(prompt) if isinstance(prompt, str) else prompt
+            preset.check(self.templates)
+        except PromptError as exc:
+            raise TeacherError(f"the {self.name!r} teacher cannot use its prompts: {exc}") from exc
+        if name is not None:
+            preset = PromptPreset(name, preset.sources, preset.description, preset.domains)
+        return preset
+
+    def _snapshot_dir(self) -> Path | None:
+        return None if self.run_dir is None else Path(self.run_dir) / PROMPT_SNAPSHOT
+
+    def _start(self, context: TeacherContext, *, snapshot: bool = True) -> None:
+        try:
+            self.preset.check(self.templates, domain=context.description.name)
+        except PromptError as exc:
+            raise TeacherError(f"the {self.name!r} teacher cannot use its prompts: {exc}") from exc
+        folder = self._snapshot_dir()
+        if snapshot and folder is not None:
+            save_preset(self.preset, folder)
         self.context = context
         self.book = PromptBook(
-            context.description, n_stages=context.n_stages, feedback=context.feedback
+            context.description,
+            n_stages=context.n_stages,
+            feedback=context.feedback,
+            preset=self.preset,
         )
         self.system = self.book.system()
         self.messages = []
@@ -275,3 +330,8 @@ class ChatTeacher:
                 f"cannot resume the conversation: the image {path} it sent is missing ({exc}); "
                 "restore the run directory's images/ folder"
             ) from exc
+
+
+def rejection_reason(rejection: CaseRejection) -> str:
+    """The problems of a rejected proposal, one per line (for a person relaying messages)."""
+    return "\n".join(describe_problems(rejection.problems))

@@ -112,4 +112,5 @@ def build_provider(
 def make(argument: str | None, options: TeacherOptions) -> LLMTeacher:
     """Registry factory for ``llm``."""
     provider, settings = build_provider(options, "llm")
-    return LLMTeacher(ProviderAnswerer(provider, settings), run_dir=options.run_dir, source="llm")
+    answerer = ProviderAnswerer(provider, settings)
+    return LLMTeacher(answerer, run_dir=options.run_dir, source="llm", prompt=options.prompt)

@@ -19,7 +19,7 @@ from currigen.curriculum import (
     TeacherOptions,
     Usage,
 )
-from currigen.teachers._chat import Answer, Answerer, ChatTeacher, Turn
+from currigen.teachers._chat import Answer, Answerer, ChatTeacher, Turn, rejection_reason
 from currigen.teachers._parse import ParsedResponse, parse_case_list
 from currigen.teachers._prompts import case_name, row_separator
 from currigen.teachers.llm import ProviderAnswerer, build_provider
@@ -30,9 +30,12 @@ class StaticLLMTeacher(ChatTeacher):
 
     name = "llm-static"
     needs_feedback = False
+    templates = ("system", "static", "repair")
 
-    def __init__(self, answerer: Answerer, *, run_dir=None, source: str = "llm-static"):
-        super().__init__(answerer, run_dir=run_dir, source=source)
+    def __init__(
+        self, answerer: Answerer, *, run_dir=None, source: str = "llm-static", prompt="paper"
+    ):
+        super().__init__(answerer, run_dir=run_dir, source=source, prompt=prompt)
         self._entries: list[ParsedResponse] = []
         self._list_problems: tuple[CaseProblem, ...] = ()
 
@@ -52,23 +55,13 @@ class StaticLLMTeacher(ChatTeacher):
 
     def revise(self, rejection: CaseRejection) -> CaseProposal | None:
         book, k = self._book(), rejection.stage
-        turn = Turn(k, "repair", rejection.attempt + 1)
+        turn = Turn(k, "repair", rejection.attempt + 1, reason=rejection_reason(rejection))
         if self._list_problems:
-            text = book.repair(
-                rejection,
-                subject=f"Your list of {book.n_stages} {book.d.case_noun}s",
-                whole_list=True,
-                resend="Send the whole list again, corrected.",
-            )
+            text = book.repair(rejection, target="list")
             answer = self._exchange(text, (), turn, k - 1)
             self._read_list(answer)
             return self._serve(k, answer)
-        text = book.repair(
-            rejection,
-            subject=f"{book.d.case_noun.capitalize()} {case_name(k - 1)} of your list",
-            resend=f"Send only {case_name(k - 1)} again, corrected, as one JSON object (not the "
-            "list).",
-        )
+        text = book.repair(rejection, target="list_entry")
         answer = self._exchange(text, (), turn, k - 1)
         parsed = self._parse(answer)
         if not parsed.problems and k - 1 < len(self._entries):
@@ -137,4 +130,4 @@ def make(argument: str | None, options: TeacherOptions) -> StaticLLMTeacher:
     """Registry factory for ``llm-static``."""
     provider, settings = build_provider(options, "llm-static")
     answerer = ProviderAnswerer(provider, settings)
-    return StaticLLMTeacher(answerer, run_dir=options.run_dir)
+    return StaticLLMTeacher(answerer, run_dir=options.run_dir, prompt=options.prompt)

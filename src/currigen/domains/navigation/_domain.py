@@ -19,6 +19,7 @@ from currigen.arena import (
     resolve_arenas,
 )
 from currigen.curriculum import CaseError, CaseProblem, DomainDescription, QualityScale
+from currigen.domains.navigation._prompt_texts import PROMPT_TEXTS
 
 # The thresholds SPEC §1 gives the teacher: below 0.1 m is optimal, below 0.3 m is solid.
 QUALITY_SCALE = QualityScale(unit="metres", optimal_below=0.1, solid_below=0.3)
@@ -64,6 +65,7 @@ _DESCRIPTION = DomainDescription(
         "a run of 'w' cells in a row or column becomes one thin wall; a lone 'w' is a short wall",
     ),
     example=_EXAMPLE,
+    texts=PROMPT_TEXTS,
 )
 
 

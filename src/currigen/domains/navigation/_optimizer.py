@@ -128,20 +128,29 @@ class NavigationOptimizer:
         }
         save_policy(path, best.tree, **meta)
 
-    def render_progression(self, state: NavigationState, case_names: Sequence[str]) -> bytes:
+    def render_progression(
+        self, state: NavigationState, case_names: Sequence[str], *, max_side_px=None
+    ) -> bytes:
         from currigen.domains.navigation._plots import progression_png
 
         prog = state.progression
-        return progression_png(prog.evaluations, prog.final_distance, list(case_names))
+        return progression_png(
+            prog.evaluations, prog.final_distance, list(case_names), max_side_px=max_side_px
+        )
 
     def render_behaviour(
-        self, state: NavigationState, cases: Sequence[Arena], case_names: Sequence[str]
+        self,
+        state: NavigationState,
+        cases: Sequence[Arena],
+        case_names: Sequence[str],
+        *,
+        max_side_px=None,
     ) -> bytes:
         from currigen.domains.navigation._plots import behaviour_png
 
         best = state.archive.best().tree
         batch = self.evaluator.evaluate([best], list(cases), trajectories=True)
-        return behaviour_png(list(cases), batch, list(case_names))
+        return behaviour_png(list(cases), batch, list(case_names), max_side_px=max_side_px)
 
     def probe(self, state: NavigationState, *, top_k: int = 8) -> CaseProbe:
         trees = [e.tree for e in state.archive.best_k(top_k)]  # s* first

@@ -12,19 +12,21 @@ from __future__ import annotations
 
 import io
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from currigen.arena import Arena, render_arenas
-from currigen.sim import EpisodeBatch
+
+if TYPE_CHECKING:  # the prompt texts import this module; keep it free of the simulator
+    from currigen.sim import EpisodeBatch
 
 #: What the lines of :func:`progression_png` are, in the words the prompts use.
 PROGRESSION_KEY = (
-    "It has one line per arena, named s0, s1, ... in its legend, over the fitness evaluations "
-    "of this stage. Each line is the final distance to the target, on that arena, of the "
-    "policy that is best so far by fitness, the score the optimizer minimizes over all arenas "
-    "together; so the line of one arena can go up when a policy that is better overall takes "
-    "over."
+    "It has one line per arena, named s0, s1, ... in its legend. Each line is the final "
+    "distance to the target, on that arena, of the policy that is best so far by fitness, the "
+    "score the optimizer minimizes over all arenas together; so one arena's line can go up when "
+    "a policy that is better overall takes over."
 )
 
 _WIDTH_IN, _HEIGHT_IN = 7.2, 4.0
