@@ -271,3 +271,22 @@ def test_the_llm_teacher_refuses_batch_administration(fake_llm):
 
     with pytest.raises(RunDirectoryError, match="llm-static"):
         resolve_teacher(cfg)
+
+
+def test_a_resumed_run_renders_from_the_templates_it_started_with(fake_llm, tmp_path):
+    from currigen.teachers._presets import load_preset, save_preset
+
+    mine = tmp_path / "mine"
+    save_preset(load_preset("paper"), mine)
+    fake_llm.script(*(Reply(answer(g)) for g in GRIDS[:3]))
+    cfg = config(fake_llm, feedback="n", prompt=str(mine))
+    with pytest.raises(_Crash):
+        _run(cfg, tmp_path, progress=_CrashAtStage(2))  # s0 and s1 asked, stage 2 not run
+    feedback = mine / "feedback.md"
+    feedback.write_text("EDITED AFTER THE START\n" + feedback.read_text())
+    summary = resume_run(tmp_path / "run", plugin=fast_plugin())
+    assert summary.status == "complete"
+    after_stage_2 = _last_user(fake_llm.requests[-1])
+    assert after_stage_2.startswith("The rules I gave at the start still apply.")
+    assert "EDITED" not in after_stage_2
+    assert (tmp_path / "run/prompt/feedback.md").read_text().startswith("{#")
