@@ -88,19 +88,21 @@ def test_the_run_completes_with_the_teachers_arenas(npb_run):
 
 def test_each_request_resends_the_growing_history_with_images_on_feedback_turns(npb_run):
     requests = npb_run["requests"]
-    assert [len(r.body["messages"]) for r in requests] == [2, 4, 6]  # system + turns
+    # the paper preset (the default) sends no system prompt
+    assert [len(r.body["messages"]) for r in requests] == [1, 3, 5]
     for earlier, later in zip(requests, requests[1:], strict=False):
         assert later.body["messages"][: len(earlier.body["messages"])] == earlier.body["messages"]
-    assert _images(requests[-1]) == [0, 0, 0, 2, 0, 2]
+    assert _images(requests[-1]) == [0, 0, 2, 0, 2]
 
 
 def test_the_feedback_numbers_are_the_ones_in_summary_json(npb_run):
     on_disk = json.loads((npb_run["dir"] / "summary.json").read_text())
     for request, stage in zip(npb_run["requests"][1:], on_disk["stages"], strict=False):
         text = _user_text(request.body["messages"][-1])
-        shown = dict(re.findall(r"^\| (s\d+) \| (\d+\.\d{3}) \|$", text, flags=re.M))
+        every = re.search(r"on each stage so far: (.*)$", text, flags=re.M).group(1)
+        shown = dict(re.findall(r"(s\d+) (\d+\.\d{3})", every))
         assert shown == {c["name"]: f"{c['final_distance']:.3f}" for c in stage["metrics"]["train"]}
-        mean = re.search(r"mean over the training set: (\d+\.\d{3})", text).group(1)
+        mean = re.search(r"average quality over all stages: (\d+\.\d{3})", text).group(1)
         assert mean == f"{stage['metrics']['quality_mean']:.3f}"
 
 
@@ -144,4 +146,4 @@ def test_an_anthropic_np_run_sends_one_image_block_per_feedback(tmp_path, monkey
     assert _images(last) == [0, 0, 1]  # no system turn on the Anthropic wire
     text = _user_text(last.body["messages"][-1])
     quality = summary.stages[0].metrics.train[0].final_distance
-    assert f"| s0 | {quality:.3f} |" in text
+    assert f"on each stage so far: s0 {quality:.3f}\n" in text

@@ -13,7 +13,8 @@ from currigen.curriculum._transcript import Transcript
 
 STAGE_FILES = {"case.json", "archive.json", "best.json", "progression.json", "progression.png",
                "behaviour.png", "test.png", "metrics.json"}  # fmt: skip
-TRANSCRIPT_KEYS = {"seq", "stage", "role", "kind", "text", "images", "usage", "attempt", "time"}
+TRANSCRIPT_KEYS = {"seq", "stage", "role", "kind", "text", "images", "image_sizes", "usage",
+                   "attempt", "time"}  # fmt: skip
 STAGE_KEYS = {"stage", "case_name", "case", "understood", "reasoning", "source", "metrics",
               "evaluations", "wall_time_s", "usage", "images"}  # fmt: skip
 METRIC_KEYS = {"f_train", "f_test", "archive_best_test", "quality_mean", "train", "test"}
