@@ -273,7 +273,7 @@ def test_the_llm_teacher_refuses_batch_administration(fake_llm):
         resolve_teacher(cfg)
 
 
-def test_a_resumed_run_renders_from_the_templates_it_started_with(fake_llm, tmp_path):
+def test_a_resumed_run_renders_from_the_templates_it_started_with(fake_llm, tmp_path, caplog):
     from currigen.teachers._presets import load_preset, save_preset
 
     mine = tmp_path / "mine"
@@ -290,3 +290,24 @@ def test_a_resumed_run_renders_from_the_templates_it_started_with(fake_llm, tmp_
     assert after_stage_2.startswith("The rules I gave at the start still apply.")
     assert "EDITED" not in after_stage_2
     assert (tmp_path / "run/prompt/feedback.md").read_text().startswith("{#")
+    assert "began with other prompt templates" not in caplog.text
+
+
+def test_a_resume_without_the_template_snapshot_warns_when_the_text_differs(
+    fake_llm, tmp_path, caplog
+):
+    import shutil
+
+    from currigen.teachers._presets import load_preset, save_preset
+
+    mine = tmp_path / "mine"
+    save_preset(load_preset("paper"), mine)
+    fake_llm.script(*(Reply(answer(g)) for g in GRIDS[:3]))
+    cfg = config(fake_llm, feedback="n", prompt=str(mine))
+    with pytest.raises(_Crash):
+        _run(cfg, tmp_path, progress=_CrashAtStage(2))
+    shutil.rmtree(tmp_path / "run/prompt")  # as in a run from before the snapshot existed
+    (mine / "context.md").write_text("# Another opening\n{{ case_key }}\n")
+    summary = resume_run(tmp_path / "run", plugin=fast_plugin())
+    assert summary.status == "complete"
+    assert "began with other prompt templates" in caplog.text

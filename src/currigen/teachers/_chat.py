@@ -169,6 +169,16 @@ class ChatTeacher:
         self._start(history.context, snapshot=False)
         self.stage = len(history.proposals)
         self.messages = self._replayed(history)
+        opening = next((e.text for e in history.transcript if e.kind == "context"
+                        and e.role == "user"), None)  # fmt: skip
+        if opening is not None and opening != self._book().context():
+            # A run from before the snapshot existed, or one whose snapshot was removed.
+            logger.warning(
+                "this run's conversation began with other prompt templates than the %r preset "
+                "it continues with (no %s/ folder in the run directory)",
+                self.preset.name,
+                PROMPT_SNAPSHOT,
+            )
 
     # conversation -------------------------------------------------------------------------
     def _checked(self, prompt: PromptPreset | str, *, name: str | None = None) -> PromptPreset:
