@@ -178,17 +178,15 @@ def test_the_python_export_computes_the_same_value_as_the_tree():
 def test_formulas_are_readable_and_latex_is_produced():
     tree = Tree(np.array([ADD, VAR, MUL, CONST, VAR], np.int8), np.array([0, 6, 0, 2.0, 6]))
     assert to_infix(tree) == "(target_angle + (2 * target_angle))"
-    assert "target" in to_latex(tree)
+    assert r"\theta_{t}" in to_latex(tree)
 
 
-def test_a_tree_sympy_cannot_build_raises_formula_error_not_a_sympy_exception():
-    from currigen.gp import FormulaError, to_sympy
+def test_sympy_builds_every_random_tree_whose_protected_operators_once_made_it_fail():
+    # The old Piecewise form raised on zoo/nan for some of these trees (seed 3).
+    import sympy as sp
 
-    failures = 0
+    from currigen.gp import to_sympy
+
     for tree in ramped_half_and_half(np.random.default_rng(3), 20):
-        try:
-            to_sympy(tree)
-        except FormulaError as exc:
-            failures += 1
-            assert "infix" in str(exc)
-    assert failures > 0, "this sample holds trees that SymPy cannot represent"
+        expr = to_sympy(tree)
+        assert not expr.has(sp.zoo, sp.nan, sp.Piecewise)

@@ -4,18 +4,33 @@ A :class:`Tree` is two arrays in prefix order (DEAP's encoding, as integer opcod
 is a slice, and the numba stack machine in :mod:`currigen.sim` evaluates it without Python
 objects. This package builds trees (full, grow, ramped half-and-half), mutates them (subtree
 and Gaussian constant mutation), simplifies them exactly before simulation, and prints them as
-formulas (SymPy, LaTeX, standalone Python). Generated text is never evaluated.
+readable, exact formulas (:func:`readable_formula`: text, LaTeX, SymPy; :func:`to_python`: a
+standalone function), with a glossary of the 21 inputs (:func:`input_glossary`). Generated
+text is never evaluated.
 """
 
 from currigen.gp._builders import TreeShape, full_tree, grow_tree, ramped_half_and_half
 from currigen.gp._formula import (
+    DEFAULT_TIME_LIMIT,
+    Formula,
     FormulaError,
+    readable_formula,
     simplified_formula,
     to_infix,
     to_latex,
     to_python,
     to_sympy,
 )
+from currigen.gp._inputs import (
+    CONVENTIONS,
+    INPUTS,
+    SCALES,
+    InputInfo,
+    glossary_lines,
+    glossary_markdown,
+    input_glossary,
+)
+from currigen.gp._intervals import INPUT_DOMAINS
 from currigen.gp._mutation import MutationConfig, constant_mutation, mutate, subtree_mutation
 from currigen.gp._opcodes import (
     ADD,
@@ -38,17 +53,21 @@ from currigen.gp._opcodes import (
 )
 from currigen.gp._policy_file import POLICY_FORMAT, PolicyFile, load_policy, save_policy
 from currigen.gp._scalar import apply_op
-from currigen.gp._simplify import simplify_program
+from currigen.gp._simplify import simplify_for_display, simplify_program
 from currigen.gp._structure import node_depths, subtree_end, tree_height
 from currigen.gp._tree import Tree, TreeFormatError, subtree
+from currigen.gp._wrap import wrap_formula
 
 __all__ = [
     "ADD", "ARITY", "CONST", "DIV", "GT", "IF", "INPUT_NAMES", "LOG", "LT", "MAX", "MIN", "MUL",
     "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
-    "FormulaError", "MutationConfig", "POLICY_FORMAT", "PolicyFile", "Tree", "TreeFormatError",
-    "TreeShape",
-    "apply_op", "constant_mutation", "full_tree", "grow_tree", "load_policy", "mutate",
+    "CONVENTIONS", "DEFAULT_TIME_LIMIT", "INPUTS", "INPUT_DOMAINS", "SCALES",
+    "Formula", "FormulaError", "InputInfo", "MutationConfig", "POLICY_FORMAT", "PolicyFile",
+    "Tree", "TreeFormatError", "TreeShape",
+    "apply_op", "constant_mutation", "full_tree", "glossary_lines", "glossary_markdown",
+    "grow_tree", "input_glossary", "load_policy", "mutate",
     "node_depths", "save_policy",
-    "ramped_half_and_half", "simplified_formula", "simplify_program", "subtree", "subtree_end",
-    "subtree_mutation", "to_infix", "to_latex", "to_python", "to_sympy", "tree_height",
+    "ramped_half_and_half", "readable_formula", "simplified_formula", "simplify_for_display",
+    "simplify_program", "subtree", "subtree_end", "subtree_mutation", "to_infix", "to_latex",
+    "to_python", "to_sympy", "tree_height", "wrap_formula",
 ]  # fmt: skip

@@ -1,18 +1,35 @@
-"""Readable forms of a tree: infix text, SymPy expressions, LaTeX and a Python function.
+"""Readable, exact formulas of a tree: text, LaTeX, SymPy and a standalone Python function.
 
-Every form is one fold over the prefix array (:func:`_fold`) with a per-operator template.
-The Python export is generated source text for people to read and reuse; currigen itself
-never evaluates generated text.
+:func:`readable_formula` is the entry point. It always succeeds, in two tiers:
+
+1. **Exact rewriting** (:func:`currigen.gp._simplify.simplify_for_display`): constant folding,
+   dead ternaries and IEEE identities. The result returns the interpreter's value bit for bit
+   on every input, and prints in linear time, so this tier never fails.
+2. **SymPy**, under a time limit: the rewritten tree becomes a SymPy expression with the
+   protected operators as functions SymPy can reason with (:mod:`currigen.gp._sympy_ops`).
+   SymPy's automatic simplification plus their exact rules (collecting terms, cancelling
+   ``x - x``, dropping ternaries whose condition it can decide) usually shrink the formula;
+   ``sympy.simplify`` then gets the time that is left. Every step is an identity on the reals.
+
+The smaller of the two is shown (the exact one on a tie). The Python export is always the
+exact tier, so it reproduces the simulator's tree output; currigen never evaluates generated
+text itself.
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
-from typing import Any, TypeVar
+from dataclasses import dataclass, replace
+from typing import Any
 
+import numpy as np
+
+from currigen.gp._inputs import LATEX_NAMES
+from currigen.gp._intervals import INPUT_DOMAINS
+from currigen.gp._nodes import Node, to_node
 from currigen.gp._opcodes import (
     ADD,
-    ARITY,
     CONST,
     DIV,
     GT,
@@ -27,159 +44,259 @@ from currigen.gp._opcodes import (
     TANH,
     VAR,
 )
+from currigen.gp._program_print import program_latex, program_python_expression, program_text
+from currigen.gp._simplify import display_node
+from currigen.gp._sympy_build import FormulaError, symbols, sympy_size, tidy, to_sympy
+from currigen.gp._timelimit import TimeLimitExceeded, call_with_time_limit
 from currigen.gp._tree import Tree
 
-T = TypeVar("T")
+#: Where a formula equals its tree, for each input domain (see ``INPUT_DOMAINS``).
+DOMAIN_TEXT = {
+    "any": "on every input, NaN and infinities included",
+    "finite": "on every finite input",
+    "in-range": "on every input within its range",
+}
+
+#: Seconds SymPy may spend on one formula by default (building, simplifying and printing).
+DEFAULT_TIME_LIMIT = 5.0
+
+#: Above this many nodes ``sympy.simplify`` is not tried: on real policies it never finished
+#: within 5 s past about 40 nodes, and never found a smaller form than building the
+#: expression did (measured with ``currigen policy stats``, see docs/inputs.md).
+SIMPLIFY_MAX_NODES = 40
 
 
-class FormulaError(ValueError):
-    """SymPy cannot build or simplify this tree (the infix and Python forms always work)."""
+@dataclass(frozen=True)
+class Formula:
+    """A tree's formula, ready to print.
+
+    Attributes:
+        text: One line, constants to ``digits`` significant digits.
+        latex: The same formula as LaTeX.
+        method: ``"sympy"`` or ``"exact rewriting"``: which tier produced ``text``.
+        note: Why that tier (for example that SymPy ran out of time); empty if nothing to say.
+        tree_nodes: Nodes of the tree as given.
+        rewritten_nodes: Nodes after exact rewriting (constant folding, dead branches, ...).
+        nodes: Nodes of the formula shown (operators plus leaves).
+        seconds: Wall time spent.
+        expression: The SymPy expression shown, or None for the exact tier.
+        exact: The exactly rewritten program, as a nested node.
+        digits: Significant digits of the constants in ``text`` and ``latex``.
+        inputs: The input domain on which the formula equals the tree (``INPUT_DOMAINS``).
+    """
+
+    text: str
+    latex: str
+    method: str
+    note: str
+    tree_nodes: int
+    rewritten_nodes: int
+    nodes: int
+    seconds: float
+    expression: Any
+    exact: Node
+    digits: int
+    inputs: str
+
+    @property
+    def inputs_used(self) -> tuple[str, ...]:
+        """Names of the inputs the formula reads, in input order."""
+        if self.expression is not None:
+            names = {str(s) for s in self.expression.free_symbols}
+        else:
+            names = {INPUT_NAMES[int(n.value)] for n in _walk(self.exact) if n.op == VAR}
+        return tuple(name for name in INPUT_NAMES if name in names)
 
 
-# Operator templates; {0}, {1}, {2} are the children in order.
-_INFIX = {
-    ADD: "({0} + {1})", SUB: "({0} - {1})", MUL: "({0} * {1})", DIV: "pdiv({0}, {1})",
-    LOG: "plog({0})", TANH: "tanh({0})", MAX: "max({0}, {1})", MIN: "min({0}, {1})",
-    GT: "sign({0} - {1})", LT: "sign({1} - {0})", IF: "({1} if {0} > 0 else {2})",
-}  # fmt: skip
-_PYTHON = {
-    ADD: "{0} + {1}", SUB: "{0} - {1}", MUL: "{0} * {1}", DIV: "_pdiv({0}, {1})",
-    LOG: "_plog({0})", TANH: "math.tanh({0})", MAX: "_max({0}, {1})", MIN: "_min({0}, {1})",
-    GT: "_sign({0} - {1})", LT: "_sign({1} - {0})", IF: "{1} if {0} > 0 else {2}",
-}  # fmt: skip
+def readable_formula(
+    tree: Tree | tuple[np.ndarray, np.ndarray],
+    *,
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    digits: int = 4,
+    inputs: str = "finite",
+    inline_ternary: bool = False,
+) -> Formula:
+    """The simplest exact formula of ``tree`` found within ``time_limit`` seconds.
+
+    Args:
+        tree: A tree, or a raw prefix program ``(ops, vals)`` (which may hold non-finite
+            constants, as folded programs do).
+        time_limit: Seconds for SymPy; 0 shows the exact rewriting only.
+        digits: Significant digits of the constants shown (17 shows every double exactly).
+        inputs: The input domain the formula must be exact on (``any``, ``finite`` or
+            ``in-range``; see :data:`INPUT_DOMAINS`). SymPy reasons on the reals, so it is
+            not tried for ``any``.
+        inline_ternary: Print the ternary as ``(a if c else b)`` in LaTeX, not as ``cases``
+            (matplotlib's mathtext cannot render ``cases``).
+    """
+    if inputs not in INPUT_DOMAINS:
+        raise ValueError(f"inputs={inputs!r}; choose one of {', '.join(INPUT_DOMAINS)}")
+    started = time.monotonic()
+    ops, vals = (tree.ops, tree.vals) if isinstance(tree, Tree) else tree
+    exact = display_node(ops, vals, inputs)
+    best = Formula(
+        text=program_text(exact, digits=digits),
+        latex=program_latex(exact, digits=digits, inline_ternary=inline_ternary),
+        method="exact rewriting",
+        note="",
+        tree_nodes=len(ops),
+        rewritten_nodes=exact.size(),
+        nodes=exact.size(),
+        seconds=0.0,
+        expression=None,
+        exact=exact,
+        digits=digits,
+        inputs=inputs,
+    )
+    if inputs == "any":
+        best = replace(best, note="SymPy not tried: its reals hold no NaN or infinite inputs")
+    elif time_limit > 0:
+        best = _try_sympy(best, started + time_limit, inline_ternary)
+    else:
+        best = replace(best, note="SymPy not tried (time limit 0)")
+    return replace(best, seconds=time.monotonic() - started)
 
 
-def _fold(tree: Tree, leaf: Callable[[int, float], T], node: Callable[[int, list[T]], T]) -> T:
-    """Folds the tree bottom-up: ``leaf(op, val)`` for leaves, ``node(op, children)`` for
-    operators, visiting children left to right."""
+def _try_sympy(exact: Formula, deadline: float, inline: bool) -> Formula:
+    """The SymPy formula if it is smaller than ``exact``; else ``exact`` with a note why not.
 
-    def rec(i: int) -> tuple[T, int]:
-        op = int(tree.ops[i])
-        if op in (CONST, VAR):
-            return leaf(op, float(tree.vals[i])), i + 1
-        kids = []
-        j = i + 1
-        for _ in range(ARITY[op]):
-            value, j = rec(j)
-            kids.append(value)
-        return node(op, kids), j
+    Building the expression (where SymPy's automatic simplification and our operators' rules
+    do most of the work) and ``sympy.simplify`` each run within what is left of the deadline.
+    """
+    from currigen.gp._sympy_print import FormulaLatexPrinter, FormulaStrPrinter
 
-    return rec(0)[0]
+    latex_names = dict(zip(symbols(), LATEX_NAMES, strict=True))
+
+    def render(expr: Any) -> Formula:
+        expr = tidy(expr)
+        return replace(
+            exact,
+            text=FormulaStrPrinter(exact.digits).doprint(expr),
+            latex=FormulaLatexPrinter(exact.digits, latex_names, inline).doprint(expr),
+            method="sympy",
+            expression=expr,
+            nodes=sympy_size(expr),
+        )
+
+    def left() -> float:
+        return deadline - time.monotonic()
+
+    try:
+        built = call_with_time_limit(left(), lambda: render(to_sympy(exact.exact)))
+    except TimeLimitExceeded:
+        return replace(exact, note="SymPy did not finish within the time limit")
+    except FormulaError as exc:
+        return replace(exact, note=str(exc))
+    except (ArithmeticError, RecursionError, TypeError, ValueError, AttributeError) as exc:
+        return replace(exact, note=f"SymPy failed ({type(exc).__name__}: {exc})")
+    best = built if built.nodes < exact.nodes else exact
+    if built.nodes > SIMPLIFY_MAX_NODES:
+        note = f"sympy.simplify skipped ({built.nodes} nodes > {SIMPLIFY_MAX_NODES})"
+    else:
+        outcome = _simplified(built, left, render)
+        note = outcome if isinstance(outcome, str) else ""
+        if isinstance(outcome, Formula) and outcome.nodes < best.nodes:
+            best = outcome
+    if best is exact:
+        note = "; ".join(filter(None, ["SymPy found nothing smaller", note]))
+    return replace(best, note=note)
 
 
-def _fmt_const(v: float) -> str:
-    return f"({v:.4g})" if v < 0 else f"{v:.4g}"
+def _simplified(
+    built: Formula, left: Callable[[], float], render: Callable[[Any], Formula]
+) -> Formula | str:
+    """``sympy.simplify`` of the built expression within the time left, or why not."""
+    import sympy as sp
+
+    try:
+        return call_with_time_limit(left(), lambda: render(sp.simplify(built.expression)))
+    except TimeLimitExceeded:
+        return "sympy.simplify did not finish within the time limit"
+    except (ArithmeticError, RecursionError, TypeError, ValueError, AttributeError) as exc:
+        return f"sympy.simplify failed ({type(exc).__name__})"
+
+
+def _walk(node: Node):
+    pending = [node]
+    while pending:
+        current = pending.pop()
+        yield current
+        pending.extend(current.children)
+
+
+def simplified_formula(tree: Tree, *, time_limit: float = DEFAULT_TIME_LIMIT) -> Any:
+    """The SymPy expression of :func:`readable_formula` (None if the exact tier won)."""
+    return readable_formula(tree, time_limit=time_limit).expression
+
+
+# --------------------------------------------------------------------------------------------
+# Plain forms
+# --------------------------------------------------------------------------------------------
 
 
 def to_infix(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> str:
-    """Returns the tree as a fully parenthesized infix formula (no simplification)."""
-    return _fold(
-        tree,
-        lambda op, v: _fmt_const(v) if op == CONST else names[int(v)],
-        lambda op, a: _INFIX[op].format(*a),
-    )
+    """The tree as given, fully parenthesized (``pdiv``/``plog`` name the protected forms).
 
-
-def to_sympy(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
-    """Returns a SymPy expression equal to the tree on the reals.
-
-    Protected division and logarithm become ``Piecewise`` expressions; the ternary becomes
-    ``Piecewise((y, x > 0), (z, True))``.
+    This is the ``formula`` field of policy files: no rewriting, one node per operator.
     """
-    import sympy as sp
+    templates = {
+        ADD: "({0} + {1})", SUB: "({0} - {1})", MUL: "({0} * {1})", DIV: "pdiv({0}, {1})",
+        LOG: "plog({0})", TANH: "tanh({0})", MAX: "max({0}, {1})", MIN: "min({0}, {1})",
+        GT: "sign({0} - {1})", LT: "sign({1} - {0})", IF: "({1} if {0} > 0 else {2})",
+    }  # fmt: skip
 
-    symbols = [sp.Symbol(n, real=True) for n in names]
-    ops = {
-        ADD: lambda a: a[0] + a[1],
-        SUB: lambda a: a[0] - a[1],
-        MUL: lambda a: a[0] * a[1],
-        DIV: lambda a: sp.Piecewise((sp.Integer(1), sp.Eq(a[1], 0)), (a[0] / a[1], True)),
-        LOG: lambda a: sp.Piecewise((sp.log(a[0]), a[0] > 0), (sp.Integer(0), True)),
-        TANH: lambda a: sp.tanh(a[0]),
-        MAX: lambda a: sp.Max(a[0], a[1]),
-        MIN: lambda a: sp.Min(a[0], a[1]),
-        GT: lambda a: sp.sign(a[0] - a[1]),
-        LT: lambda a: sp.sign(a[1] - a[0]),
-        IF: lambda a: sp.Piecewise((a[1], a[0] > 0), (a[2], True)),
-    }
-    try:
-        return _fold(
-            tree,
-            lambda op, v: sp.Float(v, 6) if op == CONST else symbols[int(v)],
-            lambda op, a: ops[op](a),
-        )
-    except (ArithmeticError, KeyError, RecursionError, TypeError, ValueError) as exc:
-        # SymPy evaluates while it builds: a protected operator on a value it turns into zoo
-        # or nan (1/0 inside an unused Piecewise branch, say) makes Max or a comparison refuse.
-        raise FormulaError(
-            f"SymPy cannot represent this tree ({type(exc).__name__}: {exc}); the infix "
-            "formula and the Python export are exact"
-        ) from None
+    def show(n: Node) -> str:
+        if n.op == CONST:
+            return f"({n.value:.4g})" if n.value < 0 else f"{n.value:.4g}"
+        if n.op == VAR:
+            return names[int(n.value)]
+        return templates[n.op].format(*(show(child) for child in n.children))
+
+    return show(to_node(tree.ops, tree.vals))
 
 
-def simplified_formula(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> Any:
-    """Returns the SymPy-simplified expression of the tree."""
-    import sympy as sp
-
-    expr = to_sympy(tree, names)
-    try:
-        return sp.simplify(expr)
-    except (ArithmeticError, KeyError, RecursionError, TypeError, ValueError):
-        return expr  # simplify can give up on huge or awkward inputs
+def to_latex(tree: Tree, *, simplify: bool = True, time_limit: float = DEFAULT_TIME_LIMIT) -> str:
+    """LaTeX of the tree's readable formula (``simplify=False``: of its exact rewriting)."""
+    return readable_formula(tree, time_limit=time_limit if simplify else 0.0).latex
 
 
-def to_latex(tree: Tree, names: tuple[str, ...] = INPUT_NAMES, simplify: bool = True) -> str:
-    """Returns LaTeX for the (optionally simplified) tree."""
-    import sympy as sp
+def to_python(
+    tree: Tree | tuple[np.ndarray, np.ndarray], name: str = "policy", inputs: str = "any"
+) -> str:
+    """The source of a standalone function ``name(inputs) -> float`` (needs only ``math``).
 
-    expr = simplified_formula(tree, names) if simplify else to_sympy(tree, names)
-    return sp.latex(expr)
-
-
-def to_python(tree: Tree, name: str = "policy") -> str:
-    """Returns the source of a standalone Python function ``name(inputs) -> float``.
-
-    The function takes the 21 controller inputs as a sequence and needs only ``math``.
+    It computes the exactly rewritten tree, so it returns the interpreter's value bit for bit
+    on every input of the domain ``inputs`` (``any``: every double, NaN included); its
+    docstring shows the formula.
     """
+    from currigen.gp._program_print import PYTHON_HELPERS
+    from currigen.gp._wrap import wrap_formula
+
+    ops, vals = (tree.ops, tree.vals) if isinstance(tree, Tree) else tree
+    formula = readable_formula((ops, vals), time_limit=0.0, inputs=inputs)
+    shown = wrap_formula(f"a' = {formula.text}", width=96, indent=4)
+    body = wrap_formula(program_python_expression(formula.exact), width=92, indent=0)
+    unpack = wrap_formula(", ".join(INPUT_NAMES), width=92, indent=0)
     lines = [
         "import math",
         "",
         "",
-        "def _pdiv(x, y):",
-        "    return 1.0 if y == 0 else x / y",
-        "",
-        "",
-        "def _plog(x):",
-        "    return math.log(x) if x > 0 else 0.0",
-        "",
-        "",
-        "def _sign(x):",
-        "    if x > 0:",
-        "        return 1.0",
-        "    if x < 0:",
-        "        return -1.0",
-        "    return 0.0 if x == 0 else x",
-        "",
-        "",
-        "def _max(x, y):",
-        "    return math.nan if x != x or y != y else max(x, y)",
-        "",
-        "",
-        "def _min(x, y):",
-        "    return math.nan if x != x or y != y else min(x, y)",
-        "",
+        PYTHON_HELPERS,
         "",
         f"def {name}(inputs):",
-        '    """GP policy exported by currigen: 21 controller inputs -> raw output a\'."""',
+        '    """GP policy exported by currigen: the 21 controller inputs -> raw output a\'.',
+        "",
+        "    ``inputs`` holds 21 floats in the order of docs/inputs.md. Every division is",
+        "    protected (1 where the divisor is 0), and so is log (0 where x <= 0). The result",
+        f"    is the tree's value bit for bit {DOMAIN_TEXT[inputs]}.",
+        "",
+        *(f"    {line}" for line in shown),
+        '    """',
+        "    (",
+        *(f"        {line}" for line in unpack),
+        "    ) = inputs",
+        "    return (",
+        *(f"        {line}" for line in body),
+        "    )",
     ]
-    body: list[str] = []
-
-    def node(op: int, a: list[str]) -> str:
-        var = f"v{len(body) + 1}"
-        body.append(f"    {var} = {_PYTHON[op].format(*a)}")
-        return var
-
-    result = _fold(tree, lambda op, v: repr(v) if op == CONST else f"inputs[{int(v)}]", node)
-    lines.extend(body)
-    lines.append(f"    return {result}")
     return "\n".join(lines) + "\n"

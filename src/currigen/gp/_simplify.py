@@ -1,18 +1,41 @@
-"""Exact simplification of a tree before simulation (SPEC §5b, "Cost").
+"""Exact simplification of a tree: before simulation (SPEC §5b, "Cost") and for printing.
 
-Two rewrites keep behaviour bit-for-bit: folding subtrees that read no input into one constant,
-and dropping the dead branch of a ternary whose condition is constant. Folding calls the same
-compiled ``apply_op`` that the simulator's interpreter calls, so the folded value is exactly
-what the interpreter would compute. The result is a raw program (it may hold non-finite
-constants, which a ``Tree`` genotype may not), and the genotype is left untouched.
+:func:`simplify_program` is what the simulator runs. Two rewrites keep behaviour bit-for-bit:
+folding subtrees that read no input into one constant, and dropping the dead branch of a
+ternary whose condition is constant. Folding calls the same compiled ``apply_op`` that the
+simulator's interpreter calls, so the folded value is exactly what the interpreter would
+compute. The result is a raw program (it may hold non-finite constants, which a ``Tree``
+genotype may not), and the genotype is left untouched.
+
+:func:`simplify_for_display` goes further, for people and never for the simulator. Its
+rewrites return the interpreter's value bit for bit on every input vector of a chosen domain
+(:data:`currigen.gp._intervals.INPUT_DOMAINS`: any double, any finite input, or every input
+within its range); only a zero may change its sign, which no operator can observe (division is
+protected, and ``log``, ``sign``, comparisons and the ternary treat -0 as 0). The rewrites:
+
+- ``x + 0``, ``x - 0``, ``x * 1``, ``x / 1`` become ``x`` (``0 + x`` and ``1 * x`` too);
+- ``max(x, x)`` and ``min(x, x)`` become ``x``; for finite ``x``, ``x - x``, ``x > x`` and
+  ``x < x`` become 0, and ``x / x`` becomes 1;
+- a node whose sound interval bounds (:mod:`currigen.gp._intervals`) leave one value becomes
+  that constant (``sign(x - 7)`` for ``x`` in [-1, 1]), and ``max``/``min`` whose operands'
+  bounds do not overlap become the operand that always wins;
+- a ternary whose condition the bounds decide, or whose branches are identical, becomes that
+  branch; a ternary nested in a branch of one with the same condition loses its dead branch;
+- ``tanh(u) ? a : b`` is decided by ``u`` (tanh keeps the sign, and maps NaN to NaN), and
+  ``(x - x) ? a : b``, ``(x > x) ? a : b`` and ``(x < x) ? a : b`` become ``b``;
+- operators whose children became constants are folded with ``apply_op``.
 """
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 
-from currigen.gp._opcodes import ARITY, CONST, IF, VAR
+from currigen.gp._intervals import Interval, apply, constant, input_box
+from currigen.gp._nodes import Node, to_node, to_program
+from currigen.gp._opcodes import ADD, ARITY, CONST, DIV, GT, IF, LT, MAX, MIN, MUL, SUB, TANH, VAR
 from currigen.gp._scalar import apply_op
 
 _ARITY = ARITY
@@ -100,3 +123,103 @@ def simplify_program(ops: np.ndarray, vals: np.ndarray) -> tuple[np.ndarray, np.
             work[wp + 1] = i + 1
             wp += 2
     return out_ops[:m].copy(), out_vals[:m].copy()
+
+
+def simplify_for_display(
+    ops: np.ndarray, vals: np.ndarray, domain: str = "any"
+) -> tuple[np.ndarray, np.ndarray]:
+    """Returns the program after :func:`simplify_program` and the display rewrites above.
+
+    The result computes the same value as ``(ops, vals)`` on every input vector of ``domain``
+    (see :data:`currigen.gp._intervals.INPUT_DOMAINS`); it is meant for printing, and the
+    simulator never runs it.
+    """
+    return to_program(display_node(ops, vals, domain))
+
+
+def display_node(ops: np.ndarray, vals: np.ndarray, domain: str = "any") -> Node:
+    """The nested form of :func:`simplify_for_display`."""
+    folded_ops, folded_vals = simplify_program(
+        np.ascontiguousarray(ops, dtype=np.int8), np.ascontiguousarray(vals, dtype=np.float64)
+    )
+    return _rewrite_bottom_up(to_node(folded_ops, folded_vals), input_box(domain))
+
+
+def _rewrite_bottom_up(root: Node, box: tuple[Interval, ...]) -> Node:
+    # Post-order without recursion: children are rewritten (and bounded) before their parent.
+    done: dict[int, tuple[Node, Interval]] = {}
+    pending: list[tuple[Node, bool]] = [(root, False)]
+    while pending:
+        node, expanded = pending.pop()
+        if node.op == CONST:
+            done[id(node)] = (node, constant(node.value))
+        elif node.op == VAR:
+            done[id(node)] = (node, box[int(node.value)])
+        elif expanded:
+            kids = [done[id(child)] for child in node.children]
+            done[id(node)] = _rewrite(node.op, [k[0] for k in kids], [k[1] for k in kids])
+        else:
+            pending.append((node, True))
+            pending.extend((child, False) for child in node.children)
+    return done[id(root)][0]
+
+
+def _rewrite(op: int, kids: list[Node], bounds: list[Interval]) -> tuple[Node, Interval]:
+    """A node with rewritten children, after the rules; returns it with its bounds."""
+    if op == IF:
+        return _rewrite_ternary(kids, bounds)
+    if all(k.is_const for k in kids):  # fold exactly as simplify_program does
+        value = apply_op(op, kids[0].value, kids[-1].value, kids[0].value)
+        return Node(CONST, value), constant(value)
+    node = Node(op, 0.0, tuple(kids))
+    own = apply(op, bounds[0], bounds[-1], bounds[0])
+    if own.point is not None:  # the same value for every input of the domain
+        return Node(CONST, own.point), own
+    if len(kids) == 1:
+        return node, own
+    (x, y), (bx, by) = kids, bounds
+    if (op in (ADD, SUB) and _is(y, 0.0)) or (op in (MUL, DIV) and _is(y, 1.0)):
+        return x, bx
+    if (op == ADD and _is(x, 0.0)) or (op == MUL and _is(x, 1.0)):
+        return y, by
+    if x == y:
+        if op in (MAX, MIN):
+            return x, bx
+        if _finite(bx) and op in (SUB, GT, LT):  # x - x is 0 unless x is inf or NaN
+            return Node(CONST, 0.0), constant(0.0)
+        if _finite(bx) and op == DIV:  # x / x is 1, and 1 by protection where x = 0
+            return Node(CONST, 1.0), constant(1.0)
+    if op in (MAX, MIN) and not (bx.nan or by.nan):
+        if (op == MAX and bx.lo >= by.hi) or (op == MIN and bx.hi <= by.lo):
+            return x, bx  # x wins for every input (on a tie both are the same number)
+        if (op == MAX and by.lo >= bx.hi) or (op == MIN and by.hi <= bx.lo):
+            return y, by
+    return node, own
+
+
+def _finite(bound: Interval) -> bool:
+    return not bound.nan and -math.inf < bound.lo and bound.hi < math.inf
+
+
+def _is(node: Node, value: float) -> bool:
+    return node.is_const and node.value == value
+
+
+def _rewrite_ternary(kids: list[Node], bounds: list[Interval]) -> tuple[Node, Interval]:
+    (c, a, b), (bc, ba, bb) = kids, bounds
+    while c.op == TANH:  # tanh keeps the sign and NaN
+        c = c.children[0]
+    if c.is_const or bc.positive() or bc.not_positive():
+        taken = c.value > 0.0 if c.is_const else bc.positive()
+        return (a, ba) if taken else (b, bb)
+    if c.op in (GT, LT, SUB) and c.children[0] == c.children[1]:
+        return b, bb  # x - x is 0 or NaN, never > 0
+    if a == b:
+        return a, ba
+    # The bound of an undecided inner ternary covers both its branches, so it still bounds
+    # the branch that is kept.
+    if a.op == IF and a.children[0] == c:
+        return _rewrite_ternary([c, a.children[1], b], [bc, ba, bb])
+    if b.op == IF and b.children[0] == c:
+        return _rewrite_ternary([c, a, b.children[2]], [bc, ba, bb])
+    return Node(IF, 0.0, (c, a, b)), apply(IF, bc, ba, bb)

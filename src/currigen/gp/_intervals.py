@@ -1,0 +1,153 @@
+"""Sound interval bounds for the value of every node, in IEEE double arithmetic.
+
+An :class:`Interval` holds every value a node can take for inputs in the given boxes: its
+non-NaN values lie in ``[lo, hi]`` (bounds may be infinite) and ``nan`` says whether NaN is
+possible. The bounds are computed in the same floating-point arithmetic as the interpreter.
+Rounding to nearest is monotone, so for the correctly rounded ``+ - * /`` the rounded corner
+values bound the rounded results exactly; ``log`` and ``tanh`` come from the C library, so
+their bounds are widened by two ulps. Whenever a corner computation gives NaN (``inf - inf``,
+``0 * inf``), the bound gives up: the whole line, NaN possible.
+
+:func:`currigen.gp._simplify.simplify_for_display` uses the bounds to decide comparisons,
+ternaries, ``max`` and ``min`` that can go only one way for every input in the boxes.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from typing import NamedTuple
+
+from currigen.gp._opcodes import ADD, DIV, GT, IF, LOG, LT, MAX, MIN, MUL, SUB, TANH
+
+_INF = math.inf
+#: ``log`` of the smallest positive double: no ``log`` of a positive double is lower.
+_LOG_MIN = math.log(5e-324)
+
+
+class Interval(NamedTuple):
+    lo: float
+    hi: float
+    nan: bool = False
+
+    @property
+    def point(self) -> float | None:
+        """The one value the node always takes, if there is one."""
+        return self.lo if self.lo == self.hi and not self.nan else None
+
+    def positive(self) -> bool:
+        """Every value is ``> 0``."""
+        return self.lo > 0.0 and not self.nan
+
+    def not_positive(self) -> bool:
+        """No value is ``> 0`` (NaN is not ``> 0`` either)."""
+        return self.hi <= 0.0
+
+
+#: Any double, NaN included.
+WHOLE = Interval(-_INF, _INF, True)
+#: Any finite double (the controller never feeds in an infinity or NaN).
+FINITE = Interval(-sys.float_info.max, sys.float_info.max, False)
+
+
+def constant(value: float) -> Interval:
+    return WHOLE if math.isnan(value) else Interval(value, value)
+
+
+def _hull(values: list[float], nan: bool) -> Interval:
+    if any(math.isnan(v) for v in values):
+        return WHOLE
+    return Interval(min(values), max(values), nan)
+
+
+def _has_zero(i: Interval) -> bool:
+    return i.lo <= 0.0 <= i.hi
+
+
+def _infinite(i: Interval) -> bool:
+    return i.lo == -_INF or i.hi == _INF
+
+
+def _widen(lo: float, hi: float, nan: bool) -> Interval:
+    for _ in range(2):
+        lo, hi = math.nextafter(lo, -_INF), math.nextafter(hi, _INF)
+    return Interval(lo, hi, nan)
+
+
+def _sign(d: Interval) -> Interval:
+    def s(v: float) -> float:
+        return 1.0 if v > 0 else (-1.0 if v < 0 else 0.0)
+
+    return Interval(s(d.lo), s(d.hi), d.nan)
+
+
+def apply(op: int, x: Interval, y: Interval, z: Interval) -> Interval:
+    """Bounds of ``op`` applied to children with bounds ``x`` (first), ``y`` and ``z``."""
+    nan = x.nan or y.nan
+    if op == ADD:  # inf + (-inf) is NaN
+        nan = nan or (x.lo == -_INF and y.hi == _INF) or (x.hi == _INF and y.lo == -_INF)
+        return _hull([x.lo + y.lo, x.hi + y.hi], nan)
+    if op == SUB:  # inf - inf is NaN
+        nan = nan or (x.hi == _INF and y.hi == _INF) or (x.lo == -_INF and y.lo == -_INF)
+        return _hull([x.lo - y.hi, x.hi - y.lo], nan)
+    if op == MUL:  # 0 * inf is NaN
+        nan = nan or (_has_zero(x) and _infinite(y)) or (_has_zero(y) and _infinite(x))
+        return _hull([x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi], nan)
+    if op == DIV:
+        if y.lo == y.hi == 0.0:
+            return Interval(1.0, 1.0, False)
+        if _has_zero(y):  # y can be 0 (the result is 1) or arbitrarily close to it
+            return WHOLE
+        nan = nan or (_infinite(x) and _infinite(y))  # inf / inf is NaN
+        return _hull([x.lo / y.lo, x.lo / y.hi, x.hi / y.lo, x.hi / y.hi], nan)
+    if op == LOG:  # log(NaN) and log(x <= 0) are 0 by protection
+        if x.hi <= 0.0:
+            return Interval(0.0, 0.0)
+        lo = _LOG_MIN if x.lo <= 0.0 else math.log(x.lo)  # positive values can be tiny
+        hi = math.log(x.hi)
+        if x.lo <= 0.0 or x.nan:
+            lo, hi = min(lo, 0.0), max(hi, 0.0)
+        return _widen(lo, hi, False)
+    if op == TANH:
+        lo, hi = _widen(math.tanh(x.lo), math.tanh(x.hi), x.nan)[:2]
+        return Interval(max(lo, -1.0), min(hi, 1.0), x.nan)
+    if op == MAX:
+        return Interval(max(x.lo, y.lo), max(x.hi, y.hi), nan)
+    if op == MIN:
+        return Interval(min(x.lo, y.lo), min(x.hi, y.hi), nan)
+    if op == GT:
+        return _sign(apply(SUB, x, y, y))
+    if op == LT:
+        return _sign(apply(SUB, y, x, x))
+    if op == IF:
+        if x.positive():
+            return y
+        if x.not_positive():
+            return z
+        return Interval(min(y.lo, z.lo), max(y.hi, z.hi), y.nan or z.nan)
+    raise ValueError(f"opcode {op} is not an operator")
+
+
+#: Where a formula may be exact: ``any`` double (NaN and infinities included), any
+#: ``finite`` input (everything the controller can feed in, and the domain of SymPy's
+#: reals), or every input ``in-range`` (its range in ``docs/inputs.md``).
+INPUT_DOMAINS = ("any", "finite", "in-range")
+
+# Rounding can put a normalized angle an ulp outside [-1, 1]; this margin keeps the boxes sound.
+_RANGE_MARGIN = 1e-9
+
+
+def input_box(domain: str) -> tuple[Interval, ...]:
+    """Bounds of the 21 inputs for an input domain of :data:`INPUT_DOMAINS`."""
+    from currigen.gp._inputs import INPUTS
+
+    if domain == "any":
+        return (WHOLE,) * len(INPUTS)
+    if domain == "finite":
+        return (FINITE,) * len(INPUTS)
+    if domain == "in-range":
+        return tuple(
+            Interval(i.low - _RANGE_MARGIN * abs(i.low), i.high + _RANGE_MARGIN * abs(i.high))
+            for i in INPUTS
+        )
+    raise ValueError(f"unknown input domain {domain!r}; choose one of {', '.join(INPUT_DOMAINS)}")

@@ -1,0 +1,83 @@
+"""Run a SymPy computation under a wall-clock limit, on any thread.
+
+SymPy is pure Python, so it can be interrupted between bytecodes. On the main thread a
+``SIGALRM`` timer does it (and also cuts a blocking call short); on any other thread (a report
+built in a worker, say) a timer thread raises the interrupt in the computing thread with
+CPython's ``PyThreadState_SetAsyncExc``. Either way the interrupt is a ``BaseException``, so
+SymPy's own ``except Exception`` blocks cannot swallow it, and the caller gets
+:class:`TimeLimitExceeded`.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import signal
+import threading
+import time
+from collections.abc import Callable
+from typing import TypeVar
+
+T = TypeVar("T")
+
+
+class TimeLimitExceeded(Exception):
+    """The computation did not finish within its time limit."""
+
+
+class _Expired(BaseException):
+    """Raised inside the computation when its time is up."""
+
+
+def call_with_time_limit(seconds: float, func: Callable[[], T]) -> T:
+    """Returns ``func()``, or raises :class:`TimeLimitExceeded` after ``seconds``.
+
+    A pending alarm of the caller (pytest-timeout, an outer limit) is re-armed afterwards.
+    """
+    if seconds <= 0:
+        raise TimeLimitExceeded("no time left")
+    on_main = threading.current_thread() is threading.main_thread()
+    runner = _with_alarm if on_main and hasattr(signal, "setitimer") else _with_thread_timer
+    try:
+        return runner(seconds, func)
+    except _Expired:
+        raise TimeLimitExceeded(f"not finished after {seconds:g} s") from None
+
+
+def _with_alarm(seconds: float, func: Callable[[], T]) -> T:
+    def on_alarm(signum, frame):
+        raise _Expired
+
+    previous = signal.signal(signal.SIGALRM, on_alarm)
+    outer, _ = signal.setitimer(signal.ITIMER_REAL, seconds)
+    started = time.monotonic()
+    try:
+        return func()
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+        if outer > 0:
+            left = outer - (time.monotonic() - started)
+            signal.setitimer(signal.ITIMER_REAL, max(left, 0.001))
+
+
+def _with_thread_timer(seconds: float, func: Callable[[], T]) -> T:
+    target = threading.get_ident()
+    lock = threading.Lock()
+    finished = False
+
+    def expire() -> None:
+        with lock:  # never interrupt a computation that has already returned
+            if not finished:
+                ctypes.pythonapi.PyThreadState_SetAsyncExc(
+                    ctypes.c_ulong(target), ctypes.py_object(_Expired)
+                )
+
+    timer = threading.Timer(seconds, expire)
+    timer.daemon = True
+    timer.start()
+    try:
+        return func()
+    finally:
+        with lock:
+            finished = True
+        timer.cancel()
