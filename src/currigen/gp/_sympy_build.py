@@ -119,7 +119,7 @@ def sympy_size(expr: Any) -> int:
     from currigen.gp._sympy_print import comparison_sides
 
     def comparison(c: Any, against_zero_is_free: bool) -> int:
-        left, right = comparison_sides(c)
+        left, _, right = comparison_sides(c)
         if right == 0 and against_zero_is_free:
             return sympy_size(c)
         return 1 + sympy_size(left) + sympy_size(right)

@@ -19,25 +19,30 @@ from currigen.gp._program_print import format_number, latex_number, latex_ternar
 from currigen.gp._sympy_ops import IfPositive, ProtectedDiv, ProtectedLog, Sign
 
 
-def comparison_sides(c: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-    """``(left, right)`` with ``c > 0`` exactly where ``left > right``, for reading.
+def comparison_sides(c: sp.Expr) -> tuple[sp.Expr, str, sp.Expr]:
+    """``(left, relation, right)`` with ``c > 0`` exactly where ``left relation right``.
 
-    Negative terms and the constant move to the right: ``x - y + 0.3 > 0`` reads ``x > y - 0.3``.
+    Negative terms and the constant move to the right: ``x - y + 0.3 > 0`` reads
+    ``x > y - 0.3``, and ``0.5 - x > 0`` reads ``x < 0.5``.
     """
-    left, right = [], []
+    positive, negative, constant = [], [], sp.S.Zero
     for term in sp.Add.make_args(c):
-        if term.is_Number or term.could_extract_minus_sign():
-            right.append(-term)
+        if term.is_Number:
+            constant += term
+        elif term.could_extract_minus_sign():
+            negative.append(-term)
         else:
-            left.append(term)
-    return sp.Add(*left), sp.Add(*right)
+            positive.append(term)
+    if positive:
+        return sp.Add(*positive), ">", sp.Add(*negative) - constant
+    return sp.Add(*negative), "<", constant
 
 
 class FormulaStrPrinter(StrPrinter):
     """Python-like text: ``max``/``min`` in lower case, rounded constants."""
 
     def __init__(self, digits: int = 4) -> None:
-        super().__init__({"order": "none"})
+        super().__init__()
         self.digits = digits
 
     def _print_Float(self, expr: sp.Float) -> str:
@@ -56,11 +61,13 @@ class FormulaStrPrinter(StrPrinter):
 
     def _print_IfPositive(self, expr: IfPositive) -> str:
         c, a, b = expr.args
-        left, right = comparison_sides(c)
-        return (
-            f"({self._print(a)} if {self._print(left)} > {self._print(right)} "
-            f"else {self._print(b)})"
+        left, relation, right = comparison_sides(c)
+        # IfPositive binds loosest (its precedence), so sums and products parenthesize it;
+        # a ternary inside a ternary gets parentheses too.
+        a, left, right, b = (
+            self.parenthesize(e, PRECEDENCE["Lambda"]) for e in (a, left, right, b)
         )
+        return f"{a} if {left} {relation} {right} else {b}"
 
     def _print_Max(self, expr: sp.Max) -> str:
         return f"max({', '.join(self._print(a) for a in expr.args)})"
@@ -104,8 +111,8 @@ class FormulaLatexPrinter(LatexPrinter):
 
     def _print_IfPositive(self, expr: IfPositive, exp: str | None = None) -> str:
         c, a, b = expr.args
-        left, right = comparison_sides(c)
-        condition = f"{self._print(left)} > {self._print(right)}"
+        left, relation, right = comparison_sides(c)
+        condition = f"{self._print(left)} {relation} {self._print(right)}"
         body = latex_ternary(self._print(a), condition, self._print(b), self.inline_ternary)
         return self._wrap_power(body, exp)
 
