@@ -7,7 +7,6 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from formula_cases import random_trees, real_trees
 
 from currigen.gp import (
     ADD,
@@ -28,6 +27,7 @@ from currigen.gp import (
     wrap_formula,
 )
 from currigen.gp._sympy_ops import IfPositive, ProtectedDiv, ProtectedLog, Sign
+from formula_cases import random_trees, real_trees
 
 x, y, z = sp.symbols("x y z", real=True)
 
