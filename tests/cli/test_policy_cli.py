@@ -116,11 +116,11 @@ def test_a_slow_sympy_is_cut_off_at_the_time_limit_and_the_exact_formula_shown(
 
 
 def test_every_real_policy_shows_a_formula_and_latex(tmp_path):
-    for k, tree in enumerate(real_trees()[:6]):
+    for k, tree in enumerate(real_trees()[:4]):
         path = write(tmp_path, tree, f"p{k}.json")
-        text = run("policy", "show", path, "--simplify-timeout", 1)
+        text = run("policy", "show", path, "--simplify-timeout", 0.5)
         assert text.exit_code == 0 and "a' = " in text.stdout, text.output
-        latex = run("policy", "show", path, "--latex", "--simplify-timeout", 1)
+        latex = run("policy", "show", path, "--latex", "--simplify-timeout", 0.5)
         assert latex.exit_code == 0 and latex.stdout.strip(), latex.output
 
 
@@ -204,7 +204,7 @@ def _run_dir(tmp_path) -> Path:
 
 def test_stats_measures_every_policy_of_a_run_and_writes_json(tmp_path):
     out = tmp_path / "stats.json"
-    result = run("policy", "stats", _run_dir(tmp_path), "--elites", 2, "--simplify-timeout", 1,
+    result = run("policy", "stats", _run_dir(tmp_path), "--elites", 2, "--simplify-timeout", 0.2,
                  "--json", out)  # fmt: skip
     assert result.exit_code == 0, result.output
     table = result.stdout

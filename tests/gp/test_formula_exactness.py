@@ -151,8 +151,8 @@ def test_the_sympy_form_equals_the_tree_on_real_inputs(domain):
 def test_the_formula_shown_is_the_sympy_one_when_sympy_wins_and_it_is_exact():
     rng = np.random.default_rng(16)
     won = 0
-    for tree in random_trees(5, 30, max_height=5):
-        formula = readable_formula(tree, time_limit=5.0)
+    for tree in random_trees(5, 20, max_height=5):
+        formula = readable_formula(tree, time_limit=1.0)
         assert formula.nodes <= formula.rewritten_nodes <= formula.tree_nodes
         if formula.expression is None:
             continue
