@@ -74,7 +74,12 @@ def measure(source: str, kind: str, tree, *, time_limit: float, inputs: str) -> 
 
     clear_cache()
     wall, cpu = time.monotonic(), time.process_time()
-    formula = readable_formula(tree, time_limit=time_limit, inputs=inputs)
+    try:
+        formula = readable_formula(tree, time_limit=time_limit, inputs=inputs)
+    except Exception as exc:  # a measurement records a failure instead of stopping
+        return FormulaRecord(source, kind, tree.size, tree.size, tree.size, "failed",
+                             time.monotonic() - wall, time.process_time() - cpu, False,
+                             f"{type(exc).__name__}: {exc}")  # fmt: skip
     return FormulaRecord(
         source=source,
         kind=kind,
