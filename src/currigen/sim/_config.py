@@ -1,8 +1,46 @@
-"""Physical and episode parameters of the navigation task (SPEC §3)."""
+"""Physical and episode parameters of the navigation task (SPEC §3), and the fitness (SPEC §5).
+
+The fitness formula, its weight and the "reached" threshold are defined here once. The batch
+evaluator, the single-episode kernel wrapper, the NumPy reference oracle, the Gymnasium
+environment, the MAP-Elites stage and the assessor all read them from this module, so a change
+of definition is one edit and every implementation keeps agreeing to the last bit.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TypeVar
+
+import numpy as np
+
+#: Weight of the final distance ``d(T)`` in ``f_single``; the mean distance gets ``1 - w``.
+FINAL_WEIGHT = 0.9
+
+#: An episode "reached" the target if its final distance is below this, metres.
+REACH_THRESHOLD = 0.05
+
+_Value = TypeVar("_Value", float, np.ndarray)
+
+
+def episode_fitness(
+    final_distance: _Value, mean_distance: _Value, final_weight: float = FINAL_WEIGHT
+) -> _Value:
+    """``f_single = w d(T) + (1 - w) mean_k d(k)`` (lower is better), for floats or arrays.
+
+    These exact floating-point operations (the mean's weight computed as ``1 - w``) are the
+    definition: every implementation calls this function, so none can drift by an ulp.
+
+    Args:
+        final_distance: ``d(T)``, metres (a float or an array of any shape).
+        mean_distance: ``mean d(1..T)``, metres (same shape).
+        final_weight: ``w``, in [0, 1].
+    """
+    return final_weight * final_distance + (1.0 - final_weight) * mean_distance
+
+
+def episode_reached(final_distance, threshold: float = REACH_THRESHOLD):
+    """Whether the target was reached: ``d(T) < threshold`` (a bool or a bool array)."""
+    return final_distance < threshold
 
 
 @dataclass(frozen=True)
@@ -22,11 +60,19 @@ class SimConfig:
     radius: float = 0.02
     v_max: float = 0.01
     sensor_range: float = 0.5
-    reach_threshold: float = 0.05
-    final_weight: float = 0.9
+    reach_threshold: float = REACH_THRESHOLD
+    final_weight: float = FINAL_WEIGHT
 
     def __post_init__(self) -> None:
         if self.steps < 1:
             raise ValueError(f"steps must be >= 1, got {self.steps}")
         if not 0.0 <= self.final_weight <= 1.0:
             raise ValueError(f"final_weight must lie in [0, 1], got {self.final_weight}")
+
+    def fitness(self, final_distance: _Value, mean_distance: _Value) -> _Value:
+        """:func:`episode_fitness` with this configuration's weight."""
+        return episode_fitness(final_distance, mean_distance, self.final_weight)
+
+    def reached(self, final_distance):
+        """:func:`episode_reached` with this configuration's threshold."""
+        return episode_reached(final_distance, self.reach_threshold)

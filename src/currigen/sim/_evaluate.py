@@ -213,12 +213,12 @@ def _batch_from_records(records: np.ndarray, cfg: SimConfig, traj) -> EpisodeBat
     final = records[..., 0].copy()
     mean = records[..., 1].copy()
     return EpisodeBatch(
-        fitness=cfg.final_weight * final + (1.0 - cfg.final_weight) * mean,
+        fitness=cfg.fitness(final, mean),
         final_distance=final,
         mean_distance=mean,
         min_distance=records[..., 2].copy(),
         collisions=records[..., 3].astype(np.int64),
-        reached=final < cfg.reach_threshold,
+        reached=cfg.reached(final),
         final_position=records[..., 4:6].copy(),
         trajectories=traj,
     )

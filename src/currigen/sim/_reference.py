@@ -29,6 +29,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+# The fitness and the "reached" test are the definitions every implementation shares; the
+# oracle checks the physics, not a private copy of the scoring.
+from currigen.sim._config import FINAL_WEIGHT, REACH_THRESHOLD, episode_fitness, episode_reached
+
 # Opcodes, restated from docs/architecture.md so that the oracle does not depend on currigen.gp.
 ADD, SUB, MUL, DIV, LOG, MAX, MIN, TANH, GT, LT, IF, CONST, VAR = range(13)
 ARITY = (2, 2, 2, 2, 1, 2, 2, 1, 2, 2, 3, 0, 0)
@@ -398,8 +402,10 @@ class ReferenceEpisode:
         mean_distance: mean of ``d(1..steps)``, summed left to right then divided by ``steps``.
         min_distance: minimum of ``d(1..steps)``, metres.
         collisions: number of blocked steps.
-        reached: ``final_distance < 0.05``.
-        fitness: ``f_single = 0.9 final_distance + 0.1 mean_distance`` (lower is better).
+        reached: ``final_distance < reach_threshold``
+            (:func:`currigen.sim._config.episode_reached`).
+        fitness: ``f_single``, :func:`currigen.sim._config.episode_fitness` of the final and
+            mean distance (lower is better).
         inputs: (steps, 21) controller inputs of steps ``0 .. steps-1``, or None unless asked.
     """
 
@@ -438,6 +444,8 @@ def reference_policy_episode(
     v_max: float = 0.01,
     sensor_range: float = 0.5,
     record_inputs: bool = False,
+    final_weight: float = FINAL_WEIGHT,
+    reach_threshold: float = REACH_THRESHOLD,
 ) -> ReferenceEpisode:
     """Run one episode driven by any Python policy.
 
@@ -452,6 +460,8 @@ def reference_policy_episode(
         v_max: maximum wheel speed, metres per step.
         sensor_range: cap of rays and target distance, metres.
         record_inputs: also return the (steps, 21) inputs.
+        final_weight: weight of ``d(steps)`` in the fitness (the mean gets the rest).
+        reach_threshold: final distance below which the target counts as reached, metres.
 
     Returns:
         The :class:`ReferenceEpisode`.
@@ -489,8 +499,8 @@ def reference_policy_episode(
         mean_distance=mean,
         min_distance=float(np.min(distances)),
         collisions=collisions,
-        reached=final < 0.05,
-        fitness=0.9 * final + 0.1 * mean,
+        reached=bool(episode_reached(final, reach_threshold)),
+        fitness=episode_fitness(final, mean, final_weight),
         inputs=inputs_log,
     )
 
@@ -507,6 +517,8 @@ def reference_episode(
     v_max: float = 0.01,
     sensor_range: float = 0.5,
     record_inputs: bool = False,
+    final_weight: float = FINAL_WEIGHT,
+    reach_threshold: float = REACH_THRESHOLD,
 ) -> ReferenceEpisode:
     """Run one episode driven by a prefix-encoded GP tree (see :func:`reference_tree_value`).
 
@@ -524,4 +536,6 @@ def reference_episode(
         v_max=v_max,
         sensor_range=sensor_range,
         record_inputs=record_inputs,
+        final_weight=final_weight,
+        reach_threshold=reach_threshold,
     )

@@ -43,7 +43,7 @@ def kernel_episode(
     )  # fmt: skip
     poses = traj[0, :, :3].copy()
     distances = np.hypot(poses[1:, 0] - target[0], poses[1:, 1] - target[1])
-    w = SimConfig().final_weight
+    cfg = SimConfig()
     return SimpleNamespace(
         poses=poses,
         distances=distances,
@@ -51,8 +51,8 @@ def kernel_episode(
         mean_distance=float(mean[0]),
         min_distance=float(mn[0]),
         collisions=int(coll[0]),
-        reached=bool(final[0] < SimConfig().reach_threshold),
-        fitness=w * float(final[0]) + (1 - w) * float(mean[0]),
+        reached=bool(cfg.reached(final[0])),
+        fitness=cfg.fitness(float(final[0]), float(mean[0])),
         inputs=traj[0, :steps, 3:].copy() if record_inputs else None,
     )
 
