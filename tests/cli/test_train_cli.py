@@ -9,7 +9,7 @@ import pytest
 from click.testing import CliRunner
 
 from currigen.cli.main import cli
-from currigen.gp import load_policy
+from currigen.gp import TreeGenotype, load_policy
 from currigen.qd import ArchiveSnapshot
 from currigen.sim import evaluate_trees
 
@@ -78,8 +78,10 @@ def test_train_writes_the_policy_results_archive_progression_and_both_plots(bag_
     progression = json.loads((out / "progression.json").read_text())
     assert progression["arena_names"] == ["open", "barrier"]
     assert progression["evaluations"][-1] == 200
-    assert np.array(progression["final_distance"]).shape == (2, 2)  # 2 iterations x 2 arenas
-    assert ArchiveSnapshot.load(out / "archive.json").best().fitness == res["fitness"]
+    assert np.array(progression["quality"]).shape == (2, 2)  # 2 iterations x 2 arenas
+    assert (
+        ArchiveSnapshot.load(out / "archive.json", TreeGenotype()).best().fitness == res["fitness"]
+    )
     assert str(out) in result.stdout and "barrier" in result.stdout
 
 

@@ -101,7 +101,7 @@ def test_the_feedback_numbers_are_the_ones_in_summary_json(npb_run):
         text = _user_text(request.body["messages"][-1])
         every = re.search(r"on each stage so far: (.*)$", text, flags=re.M).group(1)
         shown = dict(re.findall(r"(s\d+) (\d+\.\d{3})", every))
-        assert shown == {c["name"]: f"{c['final_distance']:.3f}" for c in stage["metrics"]["train"]}
+        assert shown == {c["name"]: f"{c['quality']:.3f}" for c in stage["metrics"]["train"]}
         mean = re.search(r"average quality over all stages: (\d+\.\d{3})", text).group(1)
         assert mean == f"{stage['metrics']['quality_mean']:.3f}"
 
@@ -145,5 +145,5 @@ def test_an_anthropic_np_run_sends_one_image_block_per_feedback(tmp_path, monkey
     assert last.path == "/v1/messages" and any(SECRET in v for v in last.headers.values())
     assert _images(last) == [0, 0, 1]  # no system turn on the Anthropic wire
     text = _user_text(last.body["messages"][-1])
-    quality = summary.stages[0].metrics.train[0].final_distance
+    quality = summary.stages[0].metrics.train[0].quality
     assert f"on each stage so far: s0 {quality:.3f}\n" in text

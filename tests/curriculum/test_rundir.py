@@ -7,8 +7,9 @@ import json
 
 from loop_helpers import ScriptedTeacher
 
+from currigen import __version__
 from currigen.curriculum import run_curriculum
-from currigen.curriculum._rundir import RunDirectory
+from currigen.curriculum._rundir import PROVENANCE_KEYS, RunDirectory
 from currigen.curriculum._transcript import Transcript
 
 STAGE_FILES = {"case.json", "archive.json", "best.json", "progression.json", "progression.png",
@@ -33,16 +34,20 @@ def test_a_run_directory_holds_exactly_the_documented_files(tmp_path, plugin, sm
 def test_summary_and_transcript_use_the_documented_keys(tmp_path, plugin, small_config):
     run_curriculum(small_config, tmp_path, plugin=plugin, teacher=ScriptedTeacher("123"))
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert set(summary) == {"status", "error", "config", "stages", "totals"}
-    assert summary["config"] == json.loads((tmp_path / "config.json").read_text())
+    assert set(summary) == {"format", "status", "error", "config", "stages", "totals"}
+    assert summary["format"] == "currigen-run/2"
+    recorded = json.loads((tmp_path / "config.json").read_text())
+    assert list(recorded)[:3] == ["format", "currigen_version", "backend"]
+    assert recorded["backend"] == "currigen" and recorded["currigen_version"] == __version__
+    assert {k: v for k, v in recorded.items() if k not in PROVENANCE_KEYS} == summary["config"]
     assert set(summary["totals"]) == {"wall_time_s", "evaluations", "input_tokens",
                                       "output_tokens", "cost_usd"}  # fmt: skip
     assert summary["totals"]["evaluations"] == 3 * small_config.evaluations
     for stage in summary["stages"]:
         assert set(stage) == STAGE_KEYS
         assert set(stage["metrics"]) == METRIC_KEYS
-        assert set(stage["metrics"]["train"][0]) == {"name", "fitness", "final_distance",
-                                                     "reached"}  # fmt: skip
+        assert set(stage["metrics"]["train"][0]) == {"name", "fitness", "quality", "solved",
+                                                     "extras"}  # fmt: skip
         for rel in stage["images"].values():
             assert (tmp_path / rel).is_file()
     lines = (tmp_path / "transcript.jsonl").read_text().splitlines()

@@ -21,11 +21,13 @@ from currigen.curriculum import (
     Assessment,
     CaseError,
     CaseProblem,
+    CaseScore,
     DomainDescription,
     DomainPlugin,
     ProbeResult,
     Progression,
     QualityScale,
+    StageMetrics,
     StageOutcome,
 )
 
@@ -122,7 +124,7 @@ def _quality(x: np.ndarray, cases: Sequence[NumberCase]) -> np.ndarray:
 
 
 class NumberOptimizer:
-    def run_stage(self, cases, *, evaluations, seed, warm_start, on_progress=None):
+    def run_stage(self, cases, *, case_names, evaluations, seed, warm_start, on_progress=None):
         rng = np.random.default_rng(seed)
         pool = list(warm_start.elites) if warm_start is not None else []
         pool += list(rng.uniform(0, 100, size=max(1, 10 - len(pool))))
@@ -142,27 +144,22 @@ class NumberOptimizer:
             pool = [x + rng.normal(0, 5) for _, x in best for _ in range(2)]
         elites = tuple(x for _, x in best)
         q = _quality(np.array([elites[0]]), cases)[0]
+        quality = np.array([h[1] for h in history])
         prog = Progression(
             evaluations=np.array([h[0] for h in history]),
-            quality=np.array([h[1] for h in history]),
-            fitness=np.array([h[1] for h in history]),
+            fitness=quality,
+            quality=quality,
+            best_fitness=quality.mean(axis=1),
+            archive_size=np.full(len(history), len(elites)),
         )
-        return StageOutcome(
-            quality=tuple(q.tolist()),
-            fitness=tuple(q.tolist()),
-            best_fitness=float(q.mean()),
-            evaluations=used,
-            wall_time_s=0.0,
-            progression=prog,
-            reached=tuple(bool(v < 0.01) for v in q),
-            state=NumberState(elites, {}, tuple(q.tolist())),
-        )
+        state = NumberState(elites, {}, tuple(q.tolist()))
+        return StageOutcome(evaluations=used, state=(state, prog))
 
     def save_state(self, outcome: StageOutcome, folder: Path) -> None:
         folder.mkdir(parents=True, exist_ok=True)
-        p = outcome.progression
-        (folder / "archive.json").write_text(json.dumps({"elites": list(outcome.state.elites)}))
-        (folder / "best.json").write_text(json.dumps({"x": outcome.state.elites[0]}))
+        state, p = outcome.state
+        (folder / "archive.json").write_text(json.dumps({"elites": list(state.elites)}))
+        (folder / "best.json").write_text(json.dumps({"x": state.elites[0]}))
         (folder / "progression.json").write_text(
             json.dumps({"evaluations": p.evaluations.tolist(), "quality": p.quality.tolist()})
         )
@@ -202,18 +199,18 @@ class NumberAssessor:
 
         def rows(names, q):
             return [
-                {"name": n, "fitness": float(v), "final_distance": float(v), "reached": v < 0.01}
+                CaseScore(name=n, fitness=float(v), quality=float(v), solved=bool(v < 0.01))
                 for n, v in zip(names, q, strict=True)
             ]
 
-        metrics = {
-            "f_train": float(train.mean()),
-            "f_test": float(test.mean()),
-            "archive_best_test": float(archive_test),
-            "quality_mean": float(train.mean()),
-            "train": rows(case_names, train),
-            "test": rows([c.name for c in self._test], test),
-        }
+        metrics = StageMetrics(
+            f_train=float(train.mean()),
+            f_test=float(test.mean()),
+            archive_best_test=float(archive_test),
+            quality_mean=float(train.mean()),
+            train=rows(case_names, train),
+            test=rows([c.name for c in self._test], test),
+        )
         return Assessment(metrics=metrics, test_png=tiny_png(b"test"))
 
 

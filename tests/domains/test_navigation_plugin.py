@@ -70,7 +70,7 @@ def test_test_arenas_never_reach_the_teacher_or_the_optimizer(nav_run):
     assert not any(grid in blob for grid in TEST_GRIDS)
     assert vars(plugin.domain) == {}  # the domain object holds no cases at all
     test_keys = {arena_key(a) for a in load_builtin("test")}
-    assert not test_keys & {akey for _, akey in plugin.optimizer.evaluator._records}
+    assert not test_keys & {akey for _, akey in plugin.optimizer.problem.evaluator._records}
 
 
 def test_best_json_is_a_policy_file_of_the_final_best_policy(nav_run):
@@ -84,7 +84,7 @@ def test_best_json_is_a_policy_file_of_the_final_best_policy(nav_run):
 def test_the_progression_record_has_one_column_per_case(nav_run):
     out, _, _, _ = nav_run
     prog = json.loads((out / "stages/stage_03/progression.json").read_text())
-    assert np.array(prog["final_distance"]).shape == (len(prog["evaluations"]), 3)
+    assert np.array(prog["quality"]).shape == (len(prog["evaluations"]), 3)
     assert prog["case_names"] == ["s0", "s1", "s2"]
     for name in ("progression.png", "behaviour.png", "test.png"):
         assert (out / "stages/stage_03" / name).read_bytes().startswith(b"\x89PNG")

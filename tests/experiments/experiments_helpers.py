@@ -6,7 +6,8 @@ from pathlib import Path
 
 from currigen.experiments import Campaign, parse_campaign, run_campaign
 
-SYNTHETIC = "currigen.experiments._synthetic"
+#: The test-only backend of made-up runs (tests/synthetic_backend.py).
+SYNTHETIC = "synthetic_backend"
 
 
 def make_campaign(

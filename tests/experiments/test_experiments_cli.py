@@ -1,27 +1,24 @@
 import json
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
+from experiments_helpers import SYNTHETIC
 
 from currigen.cli.main import cli
 
 SMOKE = Path(__file__).parents[2] / "campaigns" / "smoke.toml"
-SYNTHETIC = "currigen.experiments._synthetic"
 
 
-def test_campaign_command_runs_the_smoke_file_and_resumes(tmp_path):
+@pytest.fixture
+def synthetic_default(monkeypatch):
+    """The test-only hook: the command runs the synthetic backend (there is no flag for it)."""
+    monkeypatch.setattr("currigen.experiments._jobs.DEFAULT_BACKEND", SYNTHETIC)
+
+
+def test_campaign_command_runs_the_smoke_file_and_resumes(tmp_path, synthetic_default):
     out = tmp_path / "smoke"
-    args = [
-        "campaign",
-        str(SMOKE),
-        "--out",
-        str(out),
-        "--executor",
-        "serial",
-        "--backend",
-        SYNTHETIC,
-        "--no-analysis",
-    ]
+    args = ["campaign", str(SMOKE), "--out", str(out), "--executor", "serial", "--no-analysis"]
     result = CliRunner().invoke(cli, args)
     assert result.exit_code == 0, result.output
     assert "8/8 runs complete" in result.output
@@ -44,24 +41,39 @@ def test_campaign_command_reports_schema_errors_with_file_and_field(tmp_path):
 
 def test_campaign_command_exits_nonzero_when_a_run_fails(tmp_path):
     out = tmp_path / "o"
-    result = CliRunner().invoke(
-        cli,
-        [
-            "campaign",
-            str(SMOKE),
-            "--out",
-            str(out),
-            "--executor",
-            "serial",
-            "--backend",
-            "currigen.no_such_backend",
-            "--methods",
-            "expert",
-            "--no-analysis",
-        ],
-    )
+    for rep in ("rep_01", "rep_02"):  # every run of the method, so nothing really trains
+        broken = out / "runs" / "expert" / rep
+        broken.mkdir(parents=True)
+        (broken / "config.json").write_text('{"not": "a run config"}')  # the loop refuses it
+    args = ["campaign", str(SMOKE), "--out", str(out), "--executor", "serial"]
+    result = CliRunner().invoke(cli, [*args, "--methods", "expert", "--no-analysis"])
     assert result.exit_code == 1
     assert "run(s) failed" in result.output and "campaign_state.json" in result.output
+    state = json.loads((out / "campaign_state.json").read_text())["runs"]
+    assert "not a valid run config" in state["expert/rep_01"]["error"]
+
+
+def test_a_campaign_directory_of_another_backend_is_refused(tmp_path, monkeypatch):
+    out = tmp_path / "o"
+    args = ["campaign", str(SMOKE), "--out", str(out), "--executor", "serial", "--no-analysis"]
+    monkeypatch.setattr("currigen.experiments._jobs.DEFAULT_BACKEND", SYNTHETIC)
+    assert CliRunner().invoke(cli, [*args, "--methods", "expert"]).exit_code == 0
+    assert json.loads((out / "campaign.json").read_text())["backend"] == "synthetic (tests)"
+    monkeypatch.undo()  # the real backend now
+    result = CliRunner().invoke(cli, [*args, "--methods", "expert"])
+    assert result.exit_code == 1
+    assert "'synthetic (tests)' backend" in result.output and "new --out" in result.output
+
+
+def test_the_synthetic_backend_is_unreachable_from_the_command_line(tmp_path):
+    result = CliRunner().invoke(
+        cli, ["campaign", str(SMOKE), "--out", str(tmp_path / "o"), "--backend", SYNTHETIC]
+    )
+    assert result.exit_code == 2 and "No such option '--backend'" in result.output
+    import currigen.experiments as experiments
+
+    package = Path(experiments.__file__).parent
+    assert not list(package.rglob("*synthetic*"))
 
 
 def test_campaign_help_documents_the_command_forms():

@@ -56,11 +56,14 @@ def test_per_run_views_render(run_dir):
         assert png_bytes(fig).startswith(b"\x89PNG")
 
 
-def test_archive_heatmap_reads_the_archive_snapshot_format(tmp_path):
+V1 = {"format": "currigen-archive/1", "bins": 10, "descriptor_range": [-0.5, 0.5]}
+V2 = {"format": "currigen-archive/2", "bins": [10, 10], "descriptor_ranges": [[-0.5, 0.5]] * 2}
+
+
+@pytest.mark.parametrize("grid", [V1, V2], ids=["format 1", "format 2"])
+def test_archive_heatmap_reads_the_archive_snapshot_format(tmp_path, grid):
     snapshot = {
-        "format": "currigen-archive/1",
-        "bins": 10,
-        "descriptor_range": [-0.5, 0.5],
+        **grid,
         "case_names": ["s0"],
         "elites": [
             {"descriptors": [0.45, -0.45], "fitness": 0.2},

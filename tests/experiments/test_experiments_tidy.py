@@ -22,8 +22,10 @@ def test_results_have_one_row_per_method_variant_rep_and_stage(analysed_campaign
     assert len(results) == 3 * 4 * 4
     assert results.groupby(["method", "variant", "rep", "stage"]).size().max() == 1
     assert list(results.columns[: len(BASE)]) == BASE and list(results.columns[-7:]) == TAIL
-    assert any(c.startswith("test_") and c.endswith("_final_distance") for c in results.columns)
-    assert any(c.startswith("test_") and c.endswith("_reached") for c in results.columns)
+    tests = [c for c in results.columns if c.startswith("test_")]
+    names = {c.removeprefix("test_").rsplit("_", 1)[0] for c in tests if c.endswith("_quality")}
+    assert names and all(f"test_{n}_solved" in tests for n in names)
+    assert all(f"test_{n}_final_distance" in tests for n in names)  # the domain's extras
 
 
 def test_parquet_and_csv_hold_the_same_table(analysed_campaign):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from currigen.experiments import _synthetic as synthetic
+import synthetic_backend as synthetic
 from currigen.experiments import parse_campaign, run_campaign
 
 HOSTILE = "<script>alert('x')</script>"

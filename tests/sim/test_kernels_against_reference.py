@@ -90,7 +90,7 @@ def test_a_tree_is_interpreted_once_per_step_for_all_its_arenas():
 
 _DETERMINISM_SCRIPT = """
 import json, numpy as np
-from currigen.qd import run_stage
+from currigen.domains.navigation import train_stage as run_stage
 from currigen.arena import load_builtin
 r = run_stage(load_builtin("expert")[:2], evaluations=300, seed=11)
 print(json.dumps({"f": r.best_fitness, "prog": r.progression.best_fitness.tolist(),

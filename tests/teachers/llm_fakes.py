@@ -18,10 +18,11 @@ import numpy as np
 from currigen.arena import load_builtin
 from currigen.curriculum import (
     Assessment,
+    CaseScore,
     DomainPlugin,
     ProbeResult,
-    Progression,
     RunConfig,
+    StageMetrics,
     StageOutcome,
 )
 from currigen.domains.navigation import NavigationDomain
@@ -145,23 +146,9 @@ def _quality(grid: str, stage_seed: int) -> float:
 class StubOptimizer:
     """Quality of case i after a stage is a hash of its grid and the stage seed."""
 
-    def run_stage(self, cases, *, evaluations, seed, warm_start, on_progress=None):
+    def run_stage(self, cases, *, case_names, evaluations, seed, warm_start, on_progress=None):
         q = [_quality(c.grid, seed) for c in cases]
-        prog = Progression(
-            evaluations=np.array([evaluations // 2, evaluations]),
-            quality=np.array([[v + 0.1 for v in q], q]),
-            fitness=np.array([[v + 0.1 for v in q], q]),
-        )
-        return StageOutcome(
-            quality=tuple(q),
-            fitness=tuple(q),
-            best_fitness=float(np.mean(q)),
-            evaluations=evaluations,
-            wall_time_s=0.0,
-            progression=prog,
-            reached=tuple(v < 0.05 for v in q),
-            state={"quality": q, "seed": seed},
-        )
+        return StageOutcome(evaluations=evaluations, state={"quality": q, "seed": seed})
 
     def save_state(self, outcome, folder: Path) -> None:
         folder.mkdir(parents=True, exist_ok=True)
@@ -192,18 +179,18 @@ class StubOptimizer:
 class StubAssessor:
     def assess(self, state, cases, case_names) -> Assessment:
         rows = [
-            {"name": n, "fitness": q, "final_distance": q, "reached": q < 0.05}
+            CaseScore(name=n, fitness=q, quality=q, solved=q < 0.05)
             for n, q in zip(case_names, state["quality"], strict=True)
         ]
         mean = float(np.mean(state["quality"]))
-        metrics = {
-            "f_train": mean,
-            "f_test": None,
-            "archive_best_test": None,
-            "quality_mean": mean,
-            "train": rows,
-            "test": [],
-        }
+        metrics = StageMetrics(
+            f_train=mean,
+            f_test=None,
+            archive_best_test=None,
+            quality_mean=mean,
+            train=rows,
+            test=[],
+        )
         return Assessment(metrics=metrics, test_png=None)
 
 

@@ -77,14 +77,14 @@ def test_feedback_states_exactly_the_recorded_qualities(fake_llm, tmp_path, prom
     summary = _run(config(fake_llm, feedback="n", prompt=prompt), tmp_path)
     text = _last_user(fake_llm.requests[2])
     metrics = summary.stages[1].metrics
-    newest, mean = metrics.train[-1].final_distance, metrics.quality_mean
+    newest, mean = metrics.train[-1].quality, metrics.quality_mean
     if prompt == "guided":
         for case in metrics.train:
-            assert f"| {case.name} | {case.final_distance:.3f} |" in text
+            assert f"| {case.name} | {case.quality:.3f} |" in text
         assert f"newest arena (s1): {newest:.3f}" in text
         assert f"mean over the training set: {mean:.3f}" in text
     else:
-        every = ", ".join(f"{c.name} {c.final_distance:.3f}" for c in metrics.train)
+        every = ", ".join(f"{c.name} {c.quality:.3f}" for c in metrics.train)
         assert f"on each stage so far: {every}\n" in text
         assert f"on the newest stage (s1): {newest:.3f}\n" in text
         assert f"average quality over all stages: {mean:.3f}\n" in text

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from currigen.arena import load_builtin
+from currigen.domains.navigation import train_stage as run_stage
 from currigen.gp import Tree, mutate, simplify_program
-from currigen.qd import MapElitesConfig, run_stage
 from currigen.sim import Evaluator
 from currigen.sim._reference import reference_episode
 
@@ -66,7 +66,7 @@ def realistic_trees(config: BenchConfig) -> list[Tree]:
     """
     arenas = load_builtin("expert")[2:4]
     result = run_stage(arenas, evaluations=config.tree_source_evals, seed=config.seed)
-    elites = [e.tree for e in result.archive.elites]
+    elites = [e.solution for e in result.archive.elites]
     rng = np.random.default_rng(config.seed + 1)
     trees = list(elites)
     while len(trees) < 100:
@@ -127,18 +127,19 @@ def run_benchmarks(
     for n_arenas in (1, 8):
         log(f"timing one {config.stage_evals}-evaluation stage on {n_arenas} arena(s)")
         t0 = time.perf_counter()
+        stage_evaluator = Evaluator()
         result = run_stage(
             arenas8[:n_arenas],
             evaluations=config.stage_evals,
             seed=config.seed,
-            config=MapElitesConfig(),
+            evaluator=stage_evaluator,
         )
         seconds = time.perf_counter() - t0
         episodes = config.stage_evals * n_arenas
         stages[f"{n_arenas}_arenas"] = {
             "seconds": seconds,
             "episodes": episodes,
-            "episodes_simulated": result.episodes_simulated,
+            "episodes_simulated": stage_evaluator.stats.episodes_simulated,
             "best_fitness": result.best_fitness,
             "reference_estimate_s": episodes * STEPS / ref_steps_per_s,
             "speedup_vs_reference": episodes * STEPS / ref_steps_per_s / seconds,

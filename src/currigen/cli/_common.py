@@ -6,7 +6,7 @@
   every expected failure into a :class:`CliError` that names the problem and the fix.
 * :func:`console`: a rich console bound to the *current* stdout or stderr (click's test
   runner swaps the streams, so a console made at import time would write to the wrong place).
-* :func:`stage_progress`: a rich progress bar fed by ``run_stage``'s ``on_iteration``.
+* :func:`stage_progress`: a rich progress bar fed by a stage's ``on_iteration``.
 * :func:`atomic_write_bytes`: temp file + ``os.replace``, for PNGs (from ``currigen._atomic``).
 """
 
@@ -132,6 +132,7 @@ def load_policy_file(path: str) -> PolicyFile:
 
 def load_archive(folder: str) -> ArchiveSnapshot:
     """The ``archive.json`` of a previous ``currigen train`` output folder."""
+    from currigen.gp import TreeGenotype
     from currigen.qd import ArchiveSnapshot
 
     path = Path(folder) / "archive.json"
@@ -141,7 +142,7 @@ def load_archive(folder: str) -> ArchiveSnapshot:
             "`currigen train`"
         )
     try:
-        snapshot = ArchiveSnapshot.load(path)
+        snapshot = ArchiveSnapshot.load(path, TreeGenotype())
     except (ValueError, KeyError, TypeError) as exc:
         raise CliError(f"--init-from {folder}: cannot use {path} ({exc})") from None
     if not snapshot.elites:

@@ -9,7 +9,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from currigen.curriculum import CaseProposal, NullProgress, RunSummary, StageRecord
+from currigen.curriculum import CaseProposal, NullProgress, RunSummary, StageRecord, case_name
 
 
 def _fmt(value: float | None) -> str:
@@ -61,7 +61,7 @@ class RichProgress(NullProgress):
         self, stage: int, evaluations: int, budget: int, quality: Sequence[float]
     ) -> None:
         if self._task is not None:
-            shown = " ".join(f"s{i}={q:.3f}" for i, q in enumerate(quality))
+            shown = " ".join(f"{case_name(i)}={q:.3f}" for i, q in enumerate(quality))
             self._bar.update(self._task, completed=evaluations, quality=shown)
 
     def stage_finished(self, record: StageRecord) -> None:
@@ -69,9 +69,9 @@ class RichProgress(NullProgress):
             self._bar.remove_task(self._task)
             self._task = None
         m = record.metrics
-        per_case = " ".join(f"{c.name}={c.final_distance:.3f}" for c in m.train)
+        per_case = " ".join(f"{c.name}={c.quality:.3f}" for c in m.train)
         self._print(
-            f"stage {record.stage} done in {record.wall_time_s:.1f}s: final distance {per_case}; "
+            f"stage {record.stage} done in {record.wall_time_s:.1f}s: quality {per_case}; "
             f"f(s*; train) {_fmt(m.f_train)}, f(s*; test) {_fmt(m.f_test)}"
         )
 

@@ -47,12 +47,6 @@ _EXECUTORS = ("local", "ray", "serial")  # = currigen.experiments.EXECUTORS, kep
 @click.option(
     "--no-analysis", is_flag=True, help="Skip results.csv, stats/ and figures/ at the end."
 )
-@click.option(
-    "--backend",
-    default=None,
-    hidden=True,
-    help="Module that runs one curriculum (tests use a synthetic one).",
-)
 def campaign(
     file: Path,
     out_dir: Path,
@@ -61,7 +55,6 @@ def campaign(
     address: str | None,
     methods: str | None,
     no_analysis: bool,
-    backend: str | None,
 ) -> None:
     """Run every repetition of every method in FILE into DIR/runs/<method>/rep_<k>/.
 
@@ -73,7 +66,6 @@ def campaign(
     Example: currigen campaign campaigns/smoke.toml --out runs/smoke --workers 2
     """
     from currigen.experiments import CampaignError, load_campaign, run_campaign
-    from currigen.experiments._jobs import DEFAULT_BACKEND
 
     try:
         spec = load_campaign(file)
@@ -88,10 +80,9 @@ def campaign(
             executor=executor,
             address=address,
             methods=selected,
-            backend=backend or DEFAULT_BACKEND,
             analyse=not no_analysis,
         )
-    except (ValueError, ImportError) as error:
+    except (ValueError, ImportError) as error:  # CampaignError is a ValueError
         raise click.ClickException(str(error)) from None
     done = sum(r.status in ("complete", "skipped") for r in outcome.results.values())
     click.echo(f"{done}/{len(outcome.results)} runs complete in {out_dir}")

@@ -67,19 +67,22 @@ def train(
       currigen train --arenas builtin:expert --evals 2000 --out runs/train1
       currigen train --arenas more.txt --init-from runs/train1 --out runs/train2
     """
-    from currigen.qd import run_stage
-    from currigen.sim import evaluate_trees
+    from currigen.curriculum import case_name
+    from currigen.domains.navigation import train_stage
+    from currigen.sim import Evaluator, evaluate_trees
 
     check_evaluations(evals)
     out_dir = Path(out)
     _check_out_dir(out_dir, force)
     arenas = load_bag(arenas_spec)
-    names = [a.name or f"s{i}" for i, a in enumerate(arenas)]
+    names = [a.name or case_name(i) for i, a in enumerate(arenas)]
     warm = load_archive(init_from) if init_from is not None else None
 
+    evaluator = Evaluator()
     with stage_progress(evals, description="train") as on_iteration:
-        result = run_stage(arenas, evaluations=evals, seed=seed, warm_start=warm,
-                           on_iteration=on_iteration, case_names=names)  # fmt: skip
+        result = train_stage(arenas, evaluations=evals, seed=seed, warm_start=warm,
+                             evaluator=evaluator, on_iteration=on_iteration,
+                             case_names=names)  # fmt: skip
 
     # Re-simulate s* once for the trajectories and "reached" (the stage keeps neither).
     batch = evaluate_trees([result.best], arenas, trajectories=True)
@@ -92,7 +95,7 @@ def train(
         "descriptors": [float(d) for d in result.descriptors],
         "evaluations": int(result.evaluations),
         "wall_time_s": float(result.wall_time_s),
-        "episodes_simulated": int(result.episodes_simulated),
+        "episodes_simulated": int(evaluator.stats.episodes_simulated),
         "seed": seed,
         "init_from": str(init_from) if init_from is not None else None,
     }
@@ -114,13 +117,13 @@ def _check_out_dir(out_dir: Path, force: bool) -> None:
 
 
 def _write_outputs(out_dir: Path, result, summary: dict, arenas, trajectories) -> None:
+    from currigen._atomic import atomic_write_text
     from currigen.arena import render_arenas
-    from currigen.gp import save_policy
-    from currigen.qd import atomic_write_text
+    from currigen.gp import TreeGenotype, save_policy
 
     out_dir.mkdir(parents=True, exist_ok=True)
     names = summary["arena_names"]
-    result.archive.save(out_dir / "archive.json")
+    result.archive.save(out_dir / "archive.json", TreeGenotype())
     progression = {"arena_names": names, **result.progression.to_dict()}
     atomic_write_text(out_dir / "progression.json", json.dumps(progression))
     atomic_write_bytes(out_dir / "progression.png", progression_png(result.progression, names))
@@ -139,7 +142,8 @@ def progression_png(progression, names: Sequence[str], *, dpi: int = 110) -> byt
     """Line plot of the best-so-far policy's final distance per arena against evaluations.
 
     Args:
-        progression: A :class:`currigen.qd.Progression` (``final_distance`` is ``(I, C)``).
+        progression: A :class:`currigen.curriculum.Progression`; for navigation its
+            ``quality`` ``(I, C)`` is the final distance, metres.
         names: The C arena names, used as the legend.
     """
     import io
@@ -148,7 +152,7 @@ def progression_png(progression, names: Sequence[str], *, dpi: int = 110) -> byt
     from matplotlib.figure import Figure
 
     evals = np.asarray(progression.evaluations)
-    dist = np.asarray(progression.final_distance).reshape(len(evals), -1)
+    dist = np.asarray(progression.quality).reshape(len(evals), -1)
     fig = Figure(figsize=(7.5, 4.0), dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.subplots()

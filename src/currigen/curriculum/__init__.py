@@ -13,6 +13,7 @@ Entry points:
 
 from currigen.curriculum._accept import CurriculumStopped
 from currigen.curriculum._config import RunConfig
+from currigen.curriculum._feedback import case_name
 from currigen.curriculum._progress import NullProgress, ProgressSink
 from currigen.curriculum._protocols import (
     Assessment,
@@ -47,13 +48,22 @@ from currigen.curriculum._protocols import (
     TranscriptLog,
     Usage,
 )
-from currigen.curriculum._records import CaseRecord, RunSummary, StageMetrics, StageRecord
+from currigen.curriculum._records import (
+    RUN_FORMAT,
+    CaseRecord,
+    CaseScore,
+    RunSummary,
+    StageMetrics,
+    StageRecord,
+)
 from currigen.curriculum._rundir import RunDirectory, RunDirectoryError
 from currigen.curriculum._runner import resolve_plugin, resolve_teacher, resume_run, run_curriculum
 from currigen.curriculum._seeding import stage_seed, teacher_rng, teacher_seed
 
 __all__ = [
+    "RUN_FORMAT",
     "CaseRecord",
+    "CaseScore",
     "CurriculumStopped",
     "NullProgress",
     "ProgressSink",
@@ -98,6 +108,7 @@ __all__ = [
     "TranscriptEntry",
     "TranscriptLog",
     "Usage",
+    "case_name",
     "stage_seed",
     "teacher_rng",
     "teacher_seed",

@@ -29,9 +29,9 @@ def build_feedback(
     feedback: Feedback,
     probe: CaseProbe | None,
 ) -> StageFeedback:
-    """The feedback after ``record.stage``. Quality is the documented ``final_distance``."""
+    """The feedback after ``record.stage``: the per-case ``quality`` the assessment recorded."""
     train = record.metrics.train
-    quality = tuple(float(c.final_distance) for c in train)
+    quality = tuple(float(c.quality) for c in train)
     fitness = tuple(float(c.fitness) for c in train)
     folder = run_dir.stage_dir(record.stage)
     progression = folder / "progression.png"

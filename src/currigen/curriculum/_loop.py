@@ -30,7 +30,6 @@ from currigen.curriculum._records import (
     CurriculumCase,
     RunSummary,
     StageImages,
-    StageMetrics,
     StageRecord,
     UsageRecord,
 )
@@ -214,6 +213,7 @@ class CurriculumLoop:
         self.progress.stage_started(k, names, budget)
         outcome = opt.run_stage(
             cases,
+            case_names=names,
             evaluations=budget,
             seed=stage_seed(self.config.seed, k),
             warm_start=self._state(k - 1) if k > 1 else None,
@@ -235,7 +235,7 @@ class CurriculumLoop:
         if assessment.test_png is not None:
             atomic_write_bytes(folder / "test.png", assessment.test_png)
             test_rel = self.rd.relative(folder / "test.png")
-        metrics = StageMetrics.model_validate(dict(assessment.metrics))
+        metrics = assessment.metrics
         atomic_write_json(folder / "metrics.json", metrics.model_dump(mode="json"))
         opt.save_best(state, self.rd.best_path)
         newest = known[-1]

@@ -9,46 +9,55 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from currigen._legacy import upgrade_progression
 from currigen.curriculum._cases import Domain
+from currigen.curriculum._metrics import StageMetrics
 
 
 @dataclass(frozen=True)
 class Progression:
-    """Quality of the best-so-far policy over one stage.
+    """The best-so-far policy ``s*`` over one stage, recorded after every iteration.
 
     Attributes:
-        evaluations: ``(I,)`` evaluations spent after each iteration.
-        quality: ``(I, C)`` per-case quality of the best-so-far policy.
-        fitness: ``(I, C)`` per-case fitness of the best-so-far policy.
+        evaluations: ``(I,)`` fitness evaluations spent after each iteration (the initial
+            population is iteration 0).
+        fitness: ``(I, C)`` per-case fitness of ``s*``.
+        quality: ``(I, C)`` per-case quality of ``s*``.
+        best_fitness: ``(I,)`` ``f(s*; C)``, the fitness on the whole bag.
+        archive_size: ``(I,)`` solutions the optimizer keeps (occupied archive cells).
     """
 
     evaluations: np.ndarray
-    quality: np.ndarray
     fitness: np.ndarray
+    quality: np.ndarray
+    best_fitness: np.ndarray
+    archive_size: np.ndarray
+
+    def to_dict(self) -> dict[str, list]:
+        """JSON-ready lists, one per field (floats round-trip exactly)."""
+        return {k: getattr(self, k).tolist() for k in self.__dataclass_fields__}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Progression:
+        """Read :meth:`to_dict`'s output (also the ``progression.json`` of format 1)."""
+        data = upgrade_progression(dict(data))
+        return cls(**{k: np.array(data[k]) for k in cls.__dataclass_fields__})
 
 
 @dataclass(frozen=True)
 class StageOutcome:
-    """What an optimizer stage produced, in domain-free numbers.
+    """What an optimizer stage produced, as the loop needs it.
+
+    The loop records ``evaluations`` and hands the outcome back to
+    :meth:`Optimizer.save_state`; everything downstream (pictures, assessment, feedback) reads
+    the state that :meth:`Optimizer.load_state` returns, exactly as a resumed run would.
 
     Attributes:
-        quality: ``(C,)`` quality of the stage's best policy on each case of the bag.
-        fitness: ``(C,)`` fitness of the best policy on each case.
-        best_fitness: Fitness of the best policy on the whole bag (what the optimizer minimized).
         evaluations: Fitness evaluations spent.
-        wall_time_s: Seconds spent optimizing.
-        progression: The per-iteration record.
-        reached: ``(C,)`` whether the policy solved each case (domain's own notion).
         state: Opaque optimizer result; only the optimizer reads it.
     """
 
-    quality: tuple[float, ...]
-    fitness: tuple[float, ...]
-    best_fitness: float
     evaluations: int
-    wall_time_s: float
-    progression: Progression
-    reached: tuple[bool, ...]
     state: Any = field(repr=False, default=None)
 
 
@@ -77,13 +86,12 @@ class Assessment:
     """Held-out measurements of one stage's results (never shown to a teacher).
 
     Attributes:
-        metrics: JSON-ready mapping with ``f_train``, ``f_test``, ``archive_best_test``,
-            ``quality_mean``, ``train`` and ``test`` (see docs/architecture.md).
+        metrics: Train and held-out numbers in the domain-neutral contract.
         test_png: The best policy's behaviour on the held-out cases, or None.
     """
 
-    metrics: Mapping[str, Any]
-    test_png: bytes | None
+    metrics: StageMetrics
+    test_png: bytes | None = field(default=None, repr=False)
 
 
 @runtime_checkable
@@ -94,12 +102,16 @@ class Optimizer(Protocol):
         self,
         cases: Sequence[Any],
         *,
+        case_names: Sequence[str],
         evaluations: int,
         seed: int,
         warm_start: Any | None,
         on_progress: OnProgress | None = None,
     ) -> StageOutcome:
-        """Optimize on ``cases``; ``warm_start`` is a state from :meth:`load_state`, or None."""
+        """Optimize on ``cases`` (named ``case_names`` by the loop, ``s0, s1, ...``).
+
+        ``warm_start`` is a state from :meth:`load_state`, or None.
+        """
         ...
 
     def save_state(self, outcome: StageOutcome, folder: Path) -> None:

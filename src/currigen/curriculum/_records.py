@@ -7,7 +7,25 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from currigen.curriculum._metrics import CaseScore, StageMetrics
 from currigen.curriculum._protocols import CaseProblem, CaseProposal, Usage
+
+__all__ = [
+    "CaseRecord",
+    "CaseScore",
+    "CurriculumCase",
+    "ProblemRecord",
+    "RunSummary",
+    "StageImages",
+    "StageMetrics",
+    "StageRecord",
+    "Totals",
+    "UsageRecord",
+]
+
+#: The version of the run-directory layout and records that this code writes. Format 1 had no
+#: marker; :mod:`currigen._legacy` reads it.
+RUN_FORMAT = "currigen-run/2"
 
 
 class _Record(BaseModel):
@@ -29,22 +47,6 @@ class UsageRecord(_Record):
 
     def to_usage(self) -> Usage:
         return Usage(self.input_tokens, self.output_tokens, self.cost_usd)
-
-
-class CaseScore(_Record):
-    name: str
-    fitness: float
-    final_distance: float
-    reached: bool
-
-
-class StageMetrics(_Record):
-    f_train: float
-    f_test: float | None
-    archive_best_test: float | None
-    quality_mean: float
-    train: list[CaseScore]
-    test: list[CaseScore]
 
 
 class StageImages(_Record):
@@ -92,6 +94,7 @@ class Totals(_Record):
 class RunSummary(_Record):
     """``summary.json``; rewritten atomically after every stage."""
 
+    format: str = RUN_FORMAT
     status: Literal["running", "complete", "failed"]
     error: str | None = None
     config: dict[str, Any]

@@ -4,6 +4,11 @@ Every file is replaced atomically (a temporary file in the same folder, fsync, `
 and every JSONL line is flushed and fsynced, so a run killed at any instant leaves either the old
 or the new version of each file, never half of one. ``summary.json`` is the commit point of a
 stage: a stage counts as done only once the summary lists it.
+
+``config.json`` holds the resolved :class:`RunConfig` and, ahead of it, who wrote the run: the
+run-directory ``format``, the ``currigen_version`` and the ``backend`` (``"currigen"``, the real
+optimizer loop). Those provenance keys are never compared when a run is continued, except that a
+directory written by another backend (a test fake, say) is refused.
 """
 
 from __future__ import annotations
@@ -14,9 +19,16 @@ import os
 from pathlib import Path
 from typing import Any
 
+from currigen import __version__
 from currigen._atomic import atomic_write_bytes, atomic_write_json
 from currigen.curriculum._config import RunConfig
-from currigen.curriculum._records import RunSummary
+from currigen.curriculum._records import RUN_FORMAT, RunSummary
+
+#: The backend name this loop records; a run directory written by any other is refused.
+BACKEND = "currigen"
+
+#: Keys of ``config.json`` that record who wrote the run rather than how it runs.
+PROVENANCE_KEYS = ("format", "currigen_version", "backend")
 
 
 class RunDirectoryError(RuntimeError):
@@ -35,6 +47,18 @@ def append_jsonl(path: Path, obj: Any) -> None:
 def read_json(path: Path) -> Any:
     with open(path, encoding="utf-8") as handle:
         return json.load(handle)
+
+
+def config_document(config: RunConfig) -> dict[str, Any]:
+    """What ``config.json`` holds: the provenance keys, then the resolved configuration."""
+    provenance = {"format": RUN_FORMAT, "currigen_version": __version__, "backend": BACKEND}
+    return {**provenance, **config.to_json_dict()}
+
+
+def split_config_document(data: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """``(provenance, configuration)`` of a ``config.json``; format 1 has no provenance."""
+    provenance = {k: data[k] for k in PROVENANCE_KEYS if k in data}
+    return provenance, {k: v for k, v in data.items() if k not in PROVENANCE_KEYS}
 
 
 class RunDirectory:
@@ -86,7 +110,7 @@ class RunDirectory:
                 raise RunDirectoryError(
                     f"{self.root} is not empty and holds no currigen run; choose a new directory"
                 )
-            existing = read_json(self.config_path)
+            existing = self._recorded_config()
             if existing != config.to_json_dict():
                 raise RunDirectoryError(
                     f"{self.root} holds a different run (its config.json differs); continue it "
@@ -102,7 +126,7 @@ class RunDirectory:
         self.root.mkdir(parents=True, exist_ok=True)
         (self.root / "images").mkdir(exist_ok=True)
         (self.root / "stages").mkdir(exist_ok=True)
-        atomic_write_json(self.config_path, config.to_json_dict())
+        atomic_write_json(self.config_path, config_document(config))
         return False
 
     def load_config(self) -> RunConfig:
@@ -113,9 +137,25 @@ class RunDirectory:
                 "start a run with `currigen run --out DIR`"
             )
         try:
-            return RunConfig.model_validate(read_json(self.config_path))
+            return RunConfig.model_validate(self._recorded_config())
         except (ValueError, json.JSONDecodeError) as exc:
             raise RunDirectoryError(f"{self.config_path} is not a valid run config: {exc}") from exc
+
+    def provenance(self) -> dict[str, Any]:
+        """The provenance keys of ``config.json`` (empty for a format-1 run)."""
+        return split_config_document(read_json(self.config_path))[0]
+
+    def _recorded_config(self) -> dict[str, Any]:
+        """The configuration part of ``config.json``, after checking who wrote the run."""
+        provenance, recorded = split_config_document(read_json(self.config_path))
+        backend = provenance.get("backend", BACKEND)  # format 1 was only ever the real loop
+        if backend != BACKEND:
+            raise RunDirectoryError(
+                f"{self.root} holds a run written by the {backend!r} backend, not by currigen's "
+                "optimizer, so its results must not be continued or mixed with real ones; "
+                "choose a new directory"
+            )
+        return recorded
 
     # images -------------------------------------------------------------------------------
     def store_image(self, png: bytes) -> str:

@@ -1,12 +1,19 @@
 """The real campaign backend: ``currigen.curriculum.run_curriculum`` and ``resume_run``.
 
-Imported in the worker only, so the campaign driver itself never loads numba or the optimizer.
+A backend is a module with ``NAME`` (recorded as the ``backend`` of the campaign and of every
+run it writes), ``start(config: dict, out_dir: Path)`` and ``resume(out_dir: Path)``. The
+curriculum is imported in the worker only, so the campaign driver never loads numba or the
+optimizer.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 from typing import Any
+
+from currigen.curriculum._rundir import BACKEND as NAME
+
+__all__ = ["NAME", "resume", "start"]
 
 
 def start(config: dict[str, Any], out_dir: Path) -> None:

@@ -15,12 +15,18 @@ import time
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import ModuleType
 from typing import Any, Literal
 
-#: The backend that really runs curricula. A backend is a module with
-#: ``start(config: dict, out_dir: Path)`` and ``resume(out_dir: Path)``; a string, so that it
-#: pickles by name into any worker.
+from currigen._atomic import atomic_write_text
+
+#: The backend that really runs curricula (see ``currigen.experiments._backend`` for what a
+#: backend module holds); a module path, so that it pickles by name into any worker. Only tests
+#: pass another one, to ``run_campaign(backend=...)``; the command line has no way to.
 DEFAULT_BACKEND = "currigen.experiments._backend"
+
+#: What a run directory without a recorded backend (run-directory format 1) was written by.
+_FORMAT_1_BACKEND = "currigen"
 
 Variant = Literal["progressive", "batch"]
 
@@ -80,17 +86,59 @@ def run_status(out_dir: str | Path) -> str:
         return "running"  # caught mid-write; the run will rewrite it
 
 
+def load_backend(module: str) -> ModuleType:
+    """Import a backend module and check that it names itself.
+
+    Raises:
+        ImportError: the module is missing or has no ``NAME``.
+    """
+    backend = importlib.import_module(module)
+    if not isinstance(getattr(backend, "NAME", None), str):
+        raise ImportError(
+            f"campaign backend {module!r} has no NAME; a backend module defines NAME, "
+            "start(config, out_dir) and resume(out_dir)"
+        )
+    return backend
+
+
+def recorded_backend(out_dir: str | Path) -> str | None:
+    """The backend recorded in a run's ``config.json`` (None when there is no config yet)."""
+    path = Path(out_dir) / "config.json"
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return None
+    except (OSError, json.JSONDecodeError):
+        return "unreadable config.json"
+    return str(data.get("backend", _FORMAT_1_BACKEND))
+
+
+def backend_mismatch(job: RunJob, backend_name: str) -> str | None:
+    """Why ``job.out_dir`` must not be skipped or resumed by ``backend_name``, or None."""
+    recorded = recorded_backend(job.out_dir)
+    if recorded is None or recorded == backend_name:
+        return None
+    return (
+        f"{job.out_dir} holds a run written by the {recorded!r} backend, not {backend_name!r}; "
+        "its results must not be mixed into this campaign. Move it away (or use a new campaign "
+        "directory) and rerun"
+    )
+
+
 def read_cases(run_dir: str | Path) -> list[tuple[str, str]]:
     """``(case_name, case)`` of every stage of a finished run, in stage order."""
-    summary = json.loads((Path(run_dir) / "summary.json").read_text(encoding="utf-8"))
-    return [(stage["case_name"], stage["case"]) for stage in summary["stages"]]
+    from currigen.curriculum import RunDirectory
+
+    summary = RunDirectory(Path(run_dir)).read_summary()
+    if summary is None:
+        raise FileNotFoundError(f"{run_dir} holds no summary.json to take the cases from")
+    return [(stage.case_name, stage.case) for stage in summary.stages]
 
 
 def write_curriculum_file(cases: list[tuple[str, str]], path: Path, *, source: str) -> Path:
     """Write cases as an arena file (``currigen.arena``): ``name grid`` per line."""
-    path.parent.mkdir(parents=True, exist_ok=True)
     lines = [f"# curriculum of {source}", *(f"{name} {case}" for name, case in cases)]
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    atomic_write_text(path, "\n".join(lines) + "\n")
     return path
 
 
@@ -145,14 +193,17 @@ def execute_job(
         _use_one_numba_thread()
     t0 = time.perf_counter()
     status = run_status(job.out_dir)
-    if status == "complete":
-        return JobResult(job.key, "skipped")
     try:
-        module = importlib.import_module(backend)
+        module = load_backend(backend)
+        mismatch = backend_mismatch(job, module.NAME)
+        if mismatch is not None:
+            return JobResult(job.key, "failed", mismatch, time.perf_counter() - t0)
         if status == "absent":
             Path(job.out_dir).parent.mkdir(parents=True, exist_ok=True)
             config = batch_config(job) if job.variant == "batch" else dict(job.config)
             module.start(config, Path(job.out_dir))
+        elif status == "complete":
+            return JobResult(job.key, "skipped")
         else:
             module.resume(Path(job.out_dir))
     except Exception as error:  # recorded, never fatal to the campaign

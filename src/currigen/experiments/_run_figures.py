@@ -18,6 +18,8 @@ import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from currigen._legacy import upgrade_archive  # noqa: E402
+from currigen.curriculum import RunDirectory, StageRecord  # noqa: E402
 from currigen.experiments._figures import AXIS_LABELS  # noqa: E402
 from currigen.experiments._palette import OKABE_ITO  # noqa: E402
 from currigen.experiments._tidy import METRICS  # noqa: E402
@@ -31,30 +33,38 @@ def png_bytes(fig: plt.Figure, *, dpi: int = 110) -> bytes:
     return buf.getvalue()
 
 
-def _summary(run_dir: Path) -> dict:
-    return json.loads((Path(run_dir) / "summary.json").read_text(encoding="utf-8"))
+def _stages(run_dir: Path) -> list[StageRecord]:
+    summary = RunDirectory(Path(run_dir)).read_summary()
+    if summary is None:
+        raise FileNotFoundError(f"{run_dir} holds no summary.json; is it a run directory?")
+    return summary.stages
 
 
 def run_progression_figure(run_dir: str | Path) -> plt.Figure:
-    """Left: the three metrics against stage. Right: final distance on each test arena."""
-    stages = _summary(Path(run_dir))["stages"]
-    x = [s["stage"] for s in stages]
+    """Left: the three metrics against stage. Right: quality on each held-out case.
+
+    On the right, a filled marker means the case counted as solved at that stage.
+    """
+    stages = _stages(Path(run_dir))
+    x = [s.stage for s in stages]
     fig, (left, right) = plt.subplots(1, 2, figsize=(8.4, 3.0), layout="constrained")
     for metric, color in zip(METRICS, OKABE_ITO, strict=False):
-        y = [s["metrics"].get(metric) for s in stages]
+        y = [getattr(s.metrics, metric) for s in stages]
         y = [np.nan if v is None else v for v in y]
         left.plot(x, y, marker="o", markersize=3, color=color, label=AXIS_LABELS[metric])
     left.set(xlabel="stage", ylabel="f (lower is better)")
     left.legend(fontsize=7, frameon=False)
-    names = [t["name"] for t in stages[-1]["metrics"].get("test", [])] if stages else []
+    names = [t.name for t in stages[-1].metrics.test] if stages else []
     for i, name in enumerate(names):
-        y = [
-            next((t["final_distance"] for t in s["metrics"]["test"] if t["name"] == name), np.nan)
-            for s in stages
-        ]
-        right.plot(x, y, marker=".", color=OKABE_ITO[i % len(OKABE_ITO)], label=name)
-    right.axhline(0.05, color="0.5", lw=0.8, ls="--")  # the "reached" threshold
-    right.set(xlabel="stage", ylabel="final distance on test (m)")
+        color = OKABE_ITO[i % len(OKABE_ITO)]
+        scores = [next((t for t in s.metrics.test if t.name == name), None) for s in stages]
+        y = [np.nan if t is None else t.quality for t in scores]
+        right.plot(x, y, color=color, label=name)
+        for xs, t in zip(x, scores, strict=True):
+            if t is not None:
+                face = color if t.solved else "white"
+                right.plot(xs, t.quality, marker="o", markersize=4, color=color, mfc=face)
+    right.set(xlabel="stage", ylabel="quality on test (lower is better)")
     if names:
         right.legend(fontsize=7, frameon=False, ncols=2)
     for ax in (left, right):
@@ -74,11 +84,11 @@ def arena_sheet(run_dir: str | Path, stage: int | None = None) -> plt.Figure | N
         The figure, or None when the stage drew no images.
     """
     run_dir = Path(run_dir)
-    stages = _summary(run_dir)["stages"]
+    stages = _stages(run_dir)
     if not stages:
         return None
-    record = stages[-1] if stage is None else next(s for s in stages if s["stage"] == stage)
-    images = record.get("images") or {}
+    record = stages[-1] if stage is None else next(s for s in stages if s.stage == stage)
+    images = record.images.model_dump()
     panels = [
         (title, run_dir / images[key])
         for key, title in (("behaviour", "training arenas"), ("test", "test arenas"))
@@ -91,21 +101,24 @@ def arena_sheet(run_dir: str | Path, stage: int | None = None) -> plt.Figure | N
     )
     for ax, (title, path) in zip(axes[0], panels, strict=True):
         ax.imshow(mpimg.imread(path))
-        ax.set_title(f"$s^\\star$ of stage {record['stage']} on the {title}", fontsize=10)
+        ax.set_title(f"$s^\\star$ of stage {record.stage} on the {title}", fontsize=10)
         ax.axis("off")
     return fig
 
 
-def load_elites(path: str | Path) -> tuple[np.ndarray, np.ndarray, int, tuple[float, float]]:
-    """Descriptors ``(n, 2)``, fitness ``(n,)``, bins and range of an ``archive.json``."""
-    data = json.loads(Path(path).read_text(encoding="utf-8"))
+def load_elites(path: str | Path) -> tuple[np.ndarray, np.ndarray, list[int], list[tuple]]:
+    """Descriptors ``(n, D)``, fitness ``(n,)``, bins and ranges of an ``archive.json``.
+
+    Reads the elites only, so any genotype's archive (and format ``currigen-archive/1``) works.
+    """
+    data = upgrade_archive(json.loads(Path(path).read_text(encoding="utf-8")))
     elites = data.get("elites")
-    if elites is None:
+    if elites is None or "descriptor_ranges" not in data:
         raise ValueError(f"{path}: no 'elites' list; expected an ArchiveSnapshot archive.json")
-    desc = np.array([e["descriptors"] for e in elites], dtype=float).reshape(-1, 2)
+    ranges = [(float(lo), float(hi)) for lo, hi in data["descriptor_ranges"]]
+    desc = np.array([e["descriptors"] for e in elites], dtype=float).reshape(-1, len(ranges))
     fit = np.array([e["fitness"] for e in elites], dtype=float)
-    lo, hi = data.get("descriptor_range", (-0.5, 0.5))
-    return desc, fit, int(data.get("bins", 10)), (float(lo), float(hi))
+    return desc, fit, [int(b) for b in data["bins"]], ranges
 
 
 def archive_heatmap(
@@ -119,12 +132,12 @@ def archive_heatmap(
     from ribs.archives import GridArchive
     from ribs.visualize import grid_archive_heatmap
 
-    desc, fit, bins, (lo, hi) = load_elites(path)
+    desc, fit, bins, ranges = load_elites(path)
+    if len(ranges) != 2:
+        raise ValueError(f"{path}: a heatmap needs 2 descriptors, the archive has {len(ranges)}")
     # pyribs maximizes, so the elites go in with objective -f (the lowest f wins a cell) and the
     # heatmap is drawn from a data frame whose objective is f again, so colours read as f.
-    archive = GridArchive(
-        solution_dim=(), dims=[bins, bins], ranges=[(lo, hi), (lo, hi)], solution_dtype=object
-    )
+    archive = GridArchive(solution_dim=(), dims=bins, ranges=ranges, solution_dtype=object)
     if len(fit):
         archive.add(np.arange(len(fit)).astype(object), -fit, desc)
     df = archive.data(return_type="pandas")

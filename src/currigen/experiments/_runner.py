@@ -2,7 +2,7 @@
 
 Layout of a campaign directory::
 
-    DIR/campaign.json             the validated campaign, its seeds and batch budget
+    DIR/campaign.json             the validated campaign, its seeds, batch budget and backend
     DIR/campaign_state.json       status, error and wall time of every run
     DIR/runs/<method>/rep_<k>/    a progressive run directory (``run_curriculum``)
     DIR/runs/<method>/rep_<k>_batch/   its batch variant
@@ -10,7 +10,10 @@ Layout of a campaign directory::
     DIR/stats/, DIR/figures/      statistics and figures
 
 Running the same command again resumes: complete runs are skipped, interrupted or failed ones
-are resumed, missing ones are started.
+are resumed, missing ones are started. :func:`run_campaign` only wires the parts together:
+:func:`plan_jobs` expands the campaign, :class:`_Scheduler` runs the jobs on an executor and
+chains each batch run to its progressive run, :class:`_CampaignBar` shows progress, and
+:mod:`currigen.experiments._state` records everything.
 """
 
 from __future__ import annotations
@@ -32,10 +35,11 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
+from currigen.experiments import _jobs
 from currigen.experiments._campaign import Campaign
-from currigen.experiments._executors import make_executor
-from currigen.experiments._jobs import DEFAULT_BACKEND, JobResult, RunJob, execute_job, run_status
-from currigen.experiments._state import CampaignState, write_json
+from currigen.experiments._executors import Executor, make_executor
+from currigen.experiments._jobs import JobResult, RunJob, execute_job, run_status
+from currigen.experiments._state import CampaignState, record_campaign
 
 _POLL_S = 0.5
 
@@ -62,6 +66,27 @@ def _stage_work(evaluations: int, stage: int) -> float:
     return float(evaluations * stage)  # a stage-i evaluation is i episodes
 
 
+def _active_methods(campaign: Campaign, methods: list[str] | None, env: Mapping[str, str]):
+    """The methods to run and the skipped ones with the reason."""
+    if methods is not None:
+        unknown = sorted(set(methods) - {m.name for m in campaign.methods})
+        if unknown:
+            raise ValueError(
+                f"unknown methods {unknown}; the campaign has "
+                f"{', '.join(m.name for m in campaign.methods)}"
+            )
+    skipped: dict[str, str] = {}
+    active = []
+    for m in campaign.methods:
+        if methods is not None and m.name not in methods:
+            skipped[m.name] = "not selected with --methods"
+        elif (var := m.missing_key(env)) is not None:
+            skipped[m.name] = f"needs an API key in ${var} (set it, or leave the method out)"
+        else:
+            active.append(m)
+    return active, skipped
+
+
 def plan_jobs(
     campaign: Campaign,
     out_dir: Path,
@@ -83,33 +108,18 @@ def plan_jobs(
         and skipped methods with the reason.
     """
     s = campaign.campaign
-    env = dict(os.environ if environ is None else environ)
-    if methods is not None:
-        unknown = sorted(set(methods) - {m.name for m in campaign.methods})
-        if unknown:
-            raise ValueError(
-                f"unknown methods {unknown}; the campaign has "
-                f"{', '.join(m.name for m in campaign.methods)}"
-            )
-    skipped: dict[str, str] = {}
-    active = []
-    for m in campaign.methods:
-        if methods is not None and m.name not in methods:
-            skipped[m.name] = "not selected with --methods"
-        elif (var := m.missing_key(env)) is not None:
-            skipped[m.name] = f"needs an API key in ${var} (set it, or leave the method out)"
-        else:
-            active.append(m)
+    active, skipped = _active_methods(campaign, methods, os.environ if environ is None else environ)
     budget = campaign.batch_budget()
     progressive_work = sum(_stage_work(s.evaluations, i) for i in range(1, s.stages + 1))
     progressive, batch = [], []
     for rep, seed in enumerate(s.rep_seeds(), start=1):
         for m in active:
             run_dir = out_dir / "runs" / m.name / f"rep_{rep:02d}"
+            key = f"{m.name}/rep_{rep:02d}"
             config = campaign.run_config(m, seed)
             progressive.append(
                 RunJob(
-                    f"{m.name}/rep_{rep:02d}",
+                    key,
                     m.name,
                     "progressive",
                     rep,
@@ -117,12 +127,12 @@ def plan_jobs(
                     str(run_dir),
                     config,
                     work=progressive_work,
-                )
+                )  # fmt: skip
             )
             if budget is not None:
                 batch.append(
                     RunJob(
-                        f"{m.name}/rep_{rep:02d}_batch",
+                        f"{key}_batch",
                         m.name,
                         "batch",
                         rep,
@@ -132,7 +142,7 @@ def plan_jobs(
                         source_dir=str(run_dir),
                         batch_budget=budget,
                         work=float(budget * s.stages),
-                    )
+                    )  # fmt: skip
                 )
     return progressive, batch, skipped
 
@@ -151,6 +161,110 @@ def _done_work(job: RunJob, campaign: Campaign) -> float:
     return sum(_stage_work(campaign.campaign.evaluations, i) for i in range(1, n + 1))
 
 
+class _CampaignBar:
+    """The campaign progress bar, in episodes, with the count of finished and failed runs."""
+
+    def __init__(self, console: Console, *, enabled: bool, total: float, runs: int) -> None:
+        columns = (
+            TextColumn("{task.description}"),
+            BarColumn(),
+            TaskProgressColumn(),
+            TimeElapsedColumn(),
+            TextColumn("eta"),
+            TimeRemainingColumn(),
+        )
+        self._progress = Progress(*columns, console=console, disable=not enabled)
+        self._total = total or 1.0
+        self._runs = runs
+        self._task = self._progress.add_task("campaign", total=self._total)
+
+    def __enter__(self) -> _CampaignBar:
+        self._progress.__enter__()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._progress.__exit__(*exc)
+
+    def update(self, work: float, done: int, failed: int) -> None:
+        text = f"campaign {done}/{self._runs} runs" + (f", {failed} failed" if failed else "")
+        self._progress.update(self._task, completed=work, description=text)
+
+    def finish(self) -> None:
+        self._progress.update(self._task, completed=self._total)
+
+
+class _Scheduler:
+    """Submits jobs to an executor, records their outcome and chains each batch job.
+
+    A batch job starts when its progressive run completes (or is already complete); when the
+    progressive run fails, the batch job is recorded as failed without running.
+    """
+
+    def __init__(
+        self,
+        pool: Executor,
+        *,
+        backend: str,
+        backend_name: str,
+        single_thread: bool,
+        state: CampaignState,
+        outcome: CampaignOutcome,
+        batch: list[RunJob],
+        console: Console,
+    ) -> None:
+        self.pool, self.backend, self.backend_name = pool, backend, backend_name
+        self.single_thread, self.state, self.outcome = single_thread, state, outcome
+        self.console = console
+        self.running: dict[cf.Future, RunJob] = {}
+        self.finished_work = 0.0
+        self._batch_of = {j.source_dir: j for j in batch}
+
+    def submit(self, job: RunJob) -> None:
+        """Run ``job``, or record it as skipped when its directory is already complete."""
+        if run_status(job.out_dir) == "complete" and not _jobs.backend_mismatch(
+            job, self.backend_name
+        ):
+            self.outcome.results[job.key] = JobResult(job.key, "skipped")
+            self.state.record(job, "complete")
+            self.finished_work += job.work
+            self._follow(job, ok=True)
+            return
+        self.state.record(job, "queued")
+        future = self.pool.submit(execute_job, job, self.backend, self.single_thread)
+        self.running[future] = job
+
+    def collect(self, timeout: float) -> None:
+        """Record every job that finished within ``timeout`` seconds, and start followers."""
+        done, _ = cf.wait(self.running, timeout=timeout, return_when=cf.FIRST_COMPLETED)
+        for future in done:
+            job = self.running.pop(future)
+            try:
+                result = future.result()
+            except Exception as error:  # a crashed worker process, a lost ray task
+                result = JobResult(job.key, "failed", f"{type(error).__name__}: {error}")
+            self.outcome.results[job.key] = result
+            ok = result.status in ("complete", "skipped")
+            status = "complete" if ok else "failed"
+            self.state.record(job, status, result.error, result.wall_time_s)
+            self.finished_work += job.work
+            if not ok:
+                first = (result.error or "").splitlines()[0] if result.error else ""
+                self.console.print(f"[red]run {job.key} failed:[/red] {first}")
+            self._follow(job, ok=ok)
+
+    def _follow(self, job: RunJob, *, ok: bool) -> None:
+        follower = self._batch_of.get(job.out_dir)
+        if follower is None:
+            return
+        if ok:
+            self.submit(follower)
+            return
+        message = f"not run: its progressive run {job.key} failed"
+        self.outcome.results[follower.key] = JobResult(follower.key, "failed", message)
+        self.state.record(follower, "failed", message)
+        self.finished_work += follower.work
+
+
 def run_campaign(
     campaign: Campaign,
     out_dir: str | Path,
@@ -159,7 +273,7 @@ def run_campaign(
     executor: str = "local",
     address: str | None = None,
     methods: list[str] | None = None,
-    backend: str = DEFAULT_BACKEND,
+    backend: str | None = None,
     console: Console | None = None,
     progress: bool = True,
     analyse: bool = True,
@@ -173,99 +287,51 @@ def run_campaign(
         executor: ``local`` (process pool), ``ray`` or ``serial`` (in this process).
         address: Ray cluster address; None starts a local ray instance.
         methods: Only these methods; None for all.
-        backend: Module that runs a curriculum (tests pass a synthetic one).
+        backend: Module that runs one curriculum; None for the real one. A test-only hook:
+            the command line cannot set it, and a campaign directory refuses a second backend.
         console: Where messages and the progress bar go.
         progress: Show the progress bar.
         analyse: Write results, statistics and figures at the end.
 
     Returns:
         The outcome of every job and the skipped methods.
+
+    Raises:
+        CampaignError: ``out_dir`` holds a campaign of another backend.
     """
     out = Path(out_dir).resolve()
     out.mkdir(parents=True, exist_ok=True)
     console = console or Console(stderr=True)
+    backend = backend or _jobs.DEFAULT_BACKEND
+    backend_name = _jobs.load_backend(backend).NAME
     progressive, batch, skipped = plan_jobs(campaign, out, methods=methods)
     for name, reason in skipped.items():
         console.print(f"[yellow]skipping method {name!r}: {reason}[/yellow]")
-    write_json(
-        out / "campaign.json",
-        {
-            **campaign.model_dump(mode="json"),
-            "rep_seeds": campaign.campaign.rep_seeds(),
-            "batch_budget": campaign.batch_budget(),
-        },
-    )
-    state = CampaignState(out, campaign, skipped)
+    record_campaign(out, campaign, backend_name)
     outcome = CampaignOutcome(skipped_methods=skipped)
-    batch_of = {j.source_dir: j for j in batch}
     pool = make_executor(executor, workers=workers, address=address)
-    single = workers > 1 and executor != "serial"  # serial runs in this very process
-    columns = (
-        TextColumn("{task.description}"),
-        BarColumn(),
-        TaskProgressColumn(),
-        TimeElapsedColumn(),
-        TextColumn("eta"),
-        TimeRemainingColumn(),
+    scheduler = _Scheduler(
+        pool,
+        backend=backend,
+        backend_name=backend_name,
+        single_thread=workers > 1 and executor != "serial",  # serial runs in this very process
+        state=CampaignState(out, campaign, skipped),
+        outcome=outcome,
+        batch=batch,
+        console=console,
     )
-    total = sum(j.work for j in progressive + batch)
-    with Progress(*columns, console=console, disable=not progress) as bar:
-        task = bar.add_task("campaign", total=total or 1.0)
-        running: dict[cf.Future, RunJob] = {}
-        finished_work = 0.0
-
-        def submit(job: RunJob) -> None:
-            nonlocal finished_work
-            if run_status(job.out_dir) == "complete":  # no worker needed to skip it
-                outcome.results[job.key] = JobResult(job.key, "skipped")
-                state.record(job, "complete")
-                finished_work += job.work
-                if job.out_dir in batch_of:
-                    submit(batch_of[job.out_dir])
-                return
-            state.record(job, "queued")
-            running[pool.submit(execute_job, job, backend, single)] = job
-
+    jobs = progressive + batch
+    bar = _CampaignBar(console, enabled=progress, total=sum(j.work for j in jobs), runs=len(jobs))
+    with bar:
         try:
             for job in progressive:
-                submit(job)
-            while running:
-                done, _ = cf.wait(running, timeout=_POLL_S, return_when=cf.FIRST_COMPLETED)
-                for future in done:
-                    job = running.pop(future)
-                    try:
-                        result = future.result()
-                    except Exception as error:  # a crashed worker process, a lost ray task
-                        result = JobResult(job.key, "failed", f"{type(error).__name__}: {error}")
-                    outcome.results[job.key] = result
-                    ok = result.status in ("complete", "skipped")
-                    state.record(
-                        job, "complete" if ok else "failed", result.error, result.wall_time_s
-                    )
-                    finished_work += job.work
-                    if not ok:
-                        console.print(
-                            f"[red]run {job.key} failed:[/red] "
-                            f"{(result.error or '').splitlines()[0]}"
-                        )
-                    if job.out_dir in batch_of:
-                        follower = batch_of[job.out_dir]
-                        if ok:
-                            submit(follower)
-                        else:
-                            msg = f"not run: its progressive run {job.key} failed"
-                            outcome.results[follower.key] = JobResult(follower.key, "failed", msg)
-                            state.record(follower, "failed", msg)
-                            finished_work += follower.work
-                partial = sum(_done_work(j, campaign) for j in running.values())
-                n_done = len(outcome.results)
-                bar.update(
-                    task,
-                    completed=finished_work + partial,
-                    description=f"campaign {n_done}/{len(progressive) + len(batch)} runs"
-                    + (f", {len(outcome.failed)} failed" if outcome.failed else ""),
-                )
-            bar.update(task, completed=total or 1.0)
+                scheduler.submit(job)
+            while scheduler.running:
+                scheduler.collect(_POLL_S)
+                partial = sum(_done_work(j, campaign) for j in scheduler.running.values())
+                failed = len(outcome.failed)
+                bar.update(scheduler.finished_work + partial, len(outcome.results), failed)
+            bar.finish()
         finally:
             pool.shutdown()
     if analyse:

@@ -1,9 +1,15 @@
 """Tidy results: one row per method x variant x repetition x stage, read from run directories.
 
-Columns: ``method, variant, rep, seed, stage, n_cases, f_train, f_test, archive_best_test``,
-``test_<arena>_final_distance`` and ``test_<arena>_reached`` for every test arena,
+Columns: ``method, variant, rep, seed, stage, n_cases, f_train, f_test, archive_best_test``;
+for every held-out case ``test_<case>_quality`` and ``test_<case>_solved`` (the metrics
+contract) and one ``test_<case>_<extra>`` per extra the domain records (navigation:
+``final_distance``, ``mean_distance``, ``min_distance``, ``collisions``); then
 ``evaluations, wall_time_s, input_tokens, output_tokens, cost_usd, batch_budget`` (batch rows
 only) and ``status`` (of the run: ``complete``, ``running`` or ``failed``).
+
+Run directories of format 1 are read through the typed records, which upgrade them.
+:func:`read_results` reads a ``results.csv`` or ``.parquet`` of either format (format 1 had only
+``test_<case>_final_distance`` and ``test_<case>_reached``) into the current columns.
 """
 
 from __future__ import annotations
@@ -14,6 +20,9 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from pydantic import ValidationError
+
+from currigen.curriculum import RunDirectory, StageRecord
 
 METRICS = ("f_train", "f_test", "archive_best_test")
 _LEADING = ["method", "variant", "rep", "seed", "stage", "n_cases", *METRICS]
@@ -29,42 +38,46 @@ _TRAILING = [
 _RUN_DIR = re.compile(r"^rep_(\d+)(_batch)?$")
 
 
-def _stage_row(stage: dict, base: dict) -> dict:
-    metrics = stage.get("metrics", {})
-    usage = stage.get("usage") or {}
+def _stage_row(stage: StageRecord, base: dict) -> dict:
+    metrics = stage.metrics
     row = {
         **base,
-        "stage": stage["stage"],
-        "n_cases": len(metrics.get("train", [])) or None,
-        **{m: metrics.get(m, np.nan) for m in METRICS},
-        "evaluations": stage.get("evaluations"),
-        "wall_time_s": stage.get("wall_time_s"),
-        "input_tokens": usage.get("input_tokens"),
-        "output_tokens": usage.get("output_tokens"),
-        "cost_usd": usage.get("cost_usd"),
+        "stage": stage.stage,
+        "n_cases": len(metrics.train) or None,
+        **{m: np.nan if getattr(metrics, m) is None else getattr(metrics, m) for m in METRICS},
+        "evaluations": stage.evaluations,
+        "wall_time_s": stage.wall_time_s,
+        "input_tokens": stage.usage.input_tokens,
+        "output_tokens": stage.usage.output_tokens,
+        "cost_usd": stage.usage.cost_usd,
     }
-    for t in metrics.get("test", []):
-        row[f"test_{t['name']}_final_distance"] = t.get("final_distance")
-        row[f"test_{t['name']}_reached"] = t.get("reached")
+    for t in metrics.test:
+        row[f"test_{t.name}_quality"] = t.quality
+        row[f"test_{t.name}_solved"] = t.solved
+        for key, value in t.extras.items():
+            row[f"test_{t.name}_{key}"] = value
     return row
 
 
 def read_run(run_dir: str | Path, *, method: str, rep: int, variant: str) -> list[dict]:
     """The rows of one run directory (empty when it has no summary yet)."""
-    path = Path(run_dir) / "summary.json"
-    if not path.exists():
+    try:
+        summary = RunDirectory(Path(run_dir)).read_summary()
+    except ValidationError as error:
+        raise ValueError(
+            f"{Path(run_dir) / 'summary.json'} is not a run summary currigen can read: {error}"
+        ) from None
+    if summary is None:
         return []
-    summary = json.loads(path.read_text(encoding="utf-8"))
-    config = summary.get("config") or {}
     base = {
         "method": method,
         "variant": variant,
         "rep": rep,
-        "seed": config.get("seed"),
-        "batch_budget": config.get("batch_evaluations") if variant == "batch" else None,
-        "status": summary.get("status", "running"),
+        "seed": summary.config.get("seed"),
+        "batch_budget": summary.config.get("batch_evaluations") if variant == "batch" else None,
+        "status": summary.status,
     }
-    return [_stage_row(stage, base) for stage in summary.get("stages", [])]
+    return [_stage_row(stage, base) for stage in summary.stages]
 
 
 def tidy_results(campaign_dir: str | Path) -> pd.DataFrame:
@@ -99,11 +112,38 @@ def tidy_results(campaign_dir: str | Path) -> pd.DataFrame:
     frame["variant"] = frame["variant"].astype(str)
     for col in ("input_tokens", "output_tokens", "n_cases", "batch_budget", "evaluations"):
         frame[col] = pd.array(frame[col], dtype="Int64")
-    for col in [c for c in tests if c.endswith("_reached")]:
-        frame[col] = pd.array(frame[col], dtype="boolean")
-    for col in ("cost_usd", "wall_time_s", *METRICS, *[c for c in tests if "distance" in c]):
+    return _typed(frame, tests)
+
+
+def _typed(frame: pd.DataFrame, tests: list[str]) -> pd.DataFrame:
+    for col in tests:
+        values = frame[col].dropna()
+        if len(values) and values.map(lambda v: isinstance(v, (bool, np.bool_))).all():
+            frame[col] = pd.array(frame[col], dtype="boolean")
+        elif col.endswith("_quality") or pd.api.types.is_numeric_dtype(values):
+            frame[col] = pd.to_numeric(frame[col], errors="coerce").astype(float)
+    for col in ("cost_usd", "wall_time_s", *METRICS):
         frame[col] = pd.to_numeric(frame[col], errors="coerce").astype(float)
     return frame
+
+
+def read_results(path: str | Path) -> pd.DataFrame:
+    """A ``results.csv`` or ``results.parquet`` in the current columns (see the module doc).
+
+    Tables of format 1 gain ``test_<case>_quality`` and ``test_<case>_solved`` from their
+    ``test_<case>_final_distance`` and ``test_<case>_reached`` columns, which stay as extras.
+    """
+    path = Path(path)
+    frame = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
+    for col in [c for c in frame.columns if c.startswith("test_")]:
+        for old, new in (("_final_distance", "_quality"), ("_reached", "_solved")):
+            stem = col[: -len(old)]
+            if col.endswith(old) and f"{stem}{new}" not in frame:
+                frame[f"{stem}{new}"] = frame[col]
+    leading = [c for c in _LEADING if c in frame]
+    trailing = [c for c in _TRAILING if c in frame]
+    tests = sorted(c for c in frame.columns if c.startswith("test_"))
+    return _typed(frame[leading + tests + trailing].copy(), tests)
 
 
 def method_order(campaign_dir: str | Path) -> list[str]:

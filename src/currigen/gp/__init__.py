@@ -21,6 +21,7 @@ from currigen.gp._formula import (
     to_python,
     to_sympy,
 )
+from currigen.gp._genotype import TreeGenotype
 from currigen.gp._inputs import (
     CONVENTIONS,
     INPUTS,
@@ -63,7 +64,7 @@ __all__ = [
     "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
     "CONVENTIONS", "DEFAULT_TIME_LIMIT", "INPUTS", "INPUT_DOMAINS", "SCALES",
     "Formula", "FormulaError", "InputInfo", "MutationConfig", "POLICY_FORMAT", "PolicyFile",
-    "Tree", "TreeFormatError", "TreeShape",
+    "Tree", "TreeFormatError", "TreeGenotype", "TreeShape",
     "apply_op", "constant_mutation", "full_tree", "glossary_lines", "glossary_markdown",
     "grow_tree", "input_glossary", "load_policy", "mutate",
     "node_depths", "save_policy",

@@ -1,32 +1,50 @@
-"""MAP-Elites over GP trees on a bag of cases (SPEC §5).
+"""MAP-Elites on a bag of cases (SPEC §5), for any domain and any genotype.
 
-The archive is a pyribs :class:`~ribs.archives.GridArchive` over two descriptors (the mean
-final x and y gap to the target across the bag), with the method's ``f(new) <= f(old)``
-replacement rule. :func:`run_stage` runs one curriculum stage: ramped half-and-half or a warm
-start from the previous stage's :class:`ArchiveSnapshot`, then batches of mutants of uniformly
-drawn elites until the evaluation budget is spent, recording the best-so-far policy on every
-case after each iteration.
+Evaluation belongs to the caller, as in pyribs: :class:`MapElitesStage` hands out solutions
+with ``ask()`` and takes their :class:`BagEvaluation` (per-case fitness, quality, "solved" and
+descriptors) with ``tell()``; :func:`run_stage` is that loop around an evaluation callback. The
+archive is a pyribs :class:`~ribs.archives.GridArchive` with the method's ``f(new) <= f(old)``
+replacement rule. A stage starts from fresh solutions or warm-starts from the previous stage's
+:class:`ArchiveSnapshot`, then evaluates batches of mutants of uniformly drawn elites until the
+budget is spent, recording the best-so-far solution on every case after each iteration.
+
+For the curriculum loop, a domain describes its side as a :class:`BagProblem` (evaluation,
+genotype, descriptor ranges, pictures, policy format) and plugs in
+:class:`MapElitesOptimizer` and :class:`MapElitesAssessor` unchanged. Navigation does so in
+:mod:`currigen.domains.navigation`; GP trees are :class:`currigen.gp.TreeGenotype`.
 """
 
-from currigen.qd._archive import ArchiveSnapshot, BagArchive, Elite, atomic_write_text
+from currigen.qd._archive import ARCHIVE_FORMAT, ArchiveSnapshot, BagArchive, Elite
+from currigen.qd._assessor import MapElitesAssessor
 from currigen.qd._config import MapElitesConfig
+from currigen.qd._evaluation import BagEvaluation, EvaluateBag
+from currigen.qd._genotype import Genotype
+from currigen.qd._optimizer import MapElitesOptimizer, MapElitesState
+from currigen.qd._problem import BagProblem
 from currigen.qd._stage import (
     IterationInfo,
-    Progression,
+    MapElitesStage,
     StageResult,
     run_stage,
     warm_start_population,
 )
 
 __all__ = [
+    "ARCHIVE_FORMAT",
     "ArchiveSnapshot",
     "BagArchive",
+    "BagEvaluation",
+    "BagProblem",
     "Elite",
+    "EvaluateBag",
+    "Genotype",
     "IterationInfo",
+    "MapElitesAssessor",
     "MapElitesConfig",
-    "Progression",
+    "MapElitesOptimizer",
+    "MapElitesStage",
+    "MapElitesState",
     "StageResult",
-    "atomic_write_text",
     "run_stage",
     "warm_start_population",
 ]

@@ -1,44 +1,24 @@
-"""One MAP-Elites stage on a bag of cases, optionally warm-started (SPEC §5)."""
+"""One MAP-Elites stage on a bag of cases, optionally warm-started (SPEC §5), in ask/tell form.
+
+The stage never evaluates: :meth:`MapElitesStage.ask` hands out solutions, the caller evaluates
+them on its bag (any domain, any simulator) and passes the :class:`BagEvaluation` to
+:meth:`MapElitesStage.tell`. :func:`run_stage` is that loop with an evaluation callback.
+"""
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from currigen.gp import Tree, mutate, ramped_half_and_half
-from currigen.qd._archive import ArchiveSnapshot, BagArchive
+from currigen.curriculum import Progression
+from currigen.qd._archive import ArchiveSnapshot, BagArchive, Elite, _rank_key
 from currigen.qd._config import MapElitesConfig
-from currigen.sim import Evaluator
-
-
-@dataclass(frozen=True)
-class Progression:
-    """Per-iteration record of the best-so-far policy ``s*`` on every case.
-
-    Attributes:
-        evaluations: ``(I,)`` fitness evaluations used after each iteration (the initial
-            population counts as iteration 0).
-        fitness: ``(I, C)`` ``f_single`` of ``s*`` on each case.
-        final_distance: ``(I, C)`` final distance of ``s*`` on each case, metres.
-        best_fitness: ``(I,)`` ``f(s*; C)``.
-        archive_size: ``(I,)`` occupied cells.
-    """
-
-    evaluations: np.ndarray
-    fitness: np.ndarray
-    final_distance: np.ndarray
-    best_fitness: np.ndarray
-    archive_size: np.ndarray
-
-    def to_dict(self) -> dict:
-        return {k: getattr(self, k).tolist() for k in self.__dataclass_fields__}
-
-    @classmethod
-    def from_dict(cls, data: dict) -> Progression:
-        return cls(**{k: np.array(data[k]) for k in cls.__dataclass_fields__})
+from currigen.qd._evaluation import BagEvaluation, EvaluateBag
+from currigen.qd._genotype import Genotype
 
 
 @dataclass(frozen=True)
@@ -48,7 +28,7 @@ class IterationInfo:
     evaluations: int
     budget: int
     best_fitness: float
-    best_case_final_distance: np.ndarray
+    best_case_quality: np.ndarray
     archive_size: int
 
 
@@ -59,122 +39,212 @@ class StageResult:
     Attributes:
         best: ``s*``, the elite with the lowest ``f`` on the bag.
         best_fitness: ``f(s*; C)``.
-        per_case_fitness: ``(C,)`` ``f_single(s*; c)``.
-        per_case_final_distance: ``(C,)`` final distance of ``s*``, metres.
-        descriptors: ``(2,)`` of ``s*``.
-        evaluations: Fitness evaluations used (each is |C| episodes).
-        wall_time_s: Seconds spent in the stage.
-        progression: Per-iteration record.
+        per_case_fitness: ``(C,)`` per-case fitness of ``s*``.
+        per_case_quality: ``(C,)`` per-case quality of ``s*``.
+        descriptors: ``(D,)`` of ``s*``.
+        evaluations: Fitness evaluations used (each is one evaluation on every case).
+        wall_time_s: Seconds spent in the stage, evaluation included.
+        progression: Per-iteration record of ``s*``.
         archive: Snapshot of the final archive.
-        episodes_simulated: Episodes actually simulated (the rest came from the cache).
     """
 
-    best: Tree
+    best: Any
     best_fitness: float
     per_case_fitness: np.ndarray
-    per_case_final_distance: np.ndarray
+    per_case_quality: np.ndarray
     descriptors: np.ndarray
     evaluations: int
     wall_time_s: float
     progression: Progression
     archive: ArchiveSnapshot
-    episodes_simulated: int
 
 
 def warm_start_population(
-    previous: ArchiveSnapshot, rng: np.random.Generator, config: MapElitesConfig
-) -> list[Tree]:
+    previous: ArchiveSnapshot,
+    rng: np.random.Generator,
+    config: MapElitesConfig,
+    genotype: Genotype,
+) -> list[Any]:
     """The initial population of a warm-started stage.
 
-    The best ``n_pop/4`` previous elites, one mutant of each, then fresh ramped
-    half-and-half trees up to ``n_pop``.
+    The best ``n_pop/4`` previous elites, one mutant of each, then fresh solutions up to
+    ``n_pop``.
     """
     k = int(config.n_pop * config.warm_elite_fraction)
-    elites = [e.tree for e in previous.best_k(k)]
-    mutants = [mutate(rng, t, config.shape, config.mutation) for t in elites]
-    fresh = ramped_half_and_half(rng, config.n_pop - len(elites) - len(mutants), config.shape)
+    elites = [e.solution for e in previous.best_k(k)]
+    mutants = [genotype.mutate(rng, s) for s in elites]
+    fresh = genotype.random(rng, config.n_pop - len(elites) - len(mutants))
     return elites + mutants + fresh
 
 
+class MapElitesStage:
+    """MAP-Elites on one bag, driven by the caller: ``ask`` solutions, ``tell`` their results.
+
+    Args:
+        genotype: Makes, mutates and saves solutions.
+        case_names: The C cases of the bag, in the order of the evaluation columns.
+        descriptor_ranges: ``(low, high)`` of each of the D descriptors.
+        evaluations: Budget of evaluations, the initial population included.
+        seed: Seed, ``SeedSequence`` or ``Generator`` of this stage's randomness.
+        config: MAP-Elites settings.
+        warm_start: The previous stage's archive; None (or an empty one) starts afresh.
+
+    The first ``ask`` returns the initial population (fresh, or the warm start); every later
+    one returns ``n_batch`` mutants of elites drawn uniformly with replacement (fewer at the end
+    of the budget). Every random draw comes from the stage's generator, in that order.
+    """
+
+    def __init__(
+        self,
+        *,
+        genotype: Genotype,
+        case_names: Sequence[str],
+        descriptor_ranges: Sequence[tuple[float, float]],
+        evaluations: int,
+        seed: int | np.random.SeedSequence | np.random.Generator,
+        config: MapElitesConfig | None = None,
+        warm_start: ArchiveSnapshot | None = None,
+    ) -> None:
+        if evaluations < 1:
+            raise ValueError(f"evaluations must be >= 1, got {evaluations}")
+        if not case_names:
+            raise ValueError("the bag of cases is empty; give at least one case")
+        self.config = config or MapElitesConfig()
+        self.genotype = genotype
+        self.case_names = tuple(case_names)
+        self.budget = int(evaluations)
+        self.used = 0
+        self._rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+        self._warm_start = warm_start
+        self._archive = BagArchive(
+            len(self.case_names), bins=self.config.bins, ranges=descriptor_ranges
+        )
+        self._asked: list[Any] | None = None
+        self._best: Elite | None = None
+        self._records: dict[str, list] = {k: [] for k in Progression.__dataclass_fields__}
+        self._started = time.perf_counter()
+
+    @property
+    def done(self) -> bool:
+        """Whether the budget is spent."""
+        return self.used >= self.budget
+
+    def ask(self) -> list[Any]:
+        """The next solutions to evaluate on the bag.
+
+        Raises:
+            RuntimeError: ``ask`` was called twice without ``tell``, or the budget is spent.
+        """
+        if self._asked is not None:
+            raise RuntimeError(
+                "ask() was called twice without tell(); evaluate the solutions of the first "
+                "ask() and pass their BagEvaluation to tell()"
+            )
+        if self.done:
+            raise RuntimeError(f"the budget of {self.budget} evaluations is spent; read result()")
+        cfg, rng = self.config, self._rng
+        if self.used == 0:
+            warm = self._warm_start
+            if warm is None or not warm.elites:
+                population = self.genotype.random(rng, cfg.n_pop)
+            else:
+                population = warm_start_population(warm, rng, cfg, self.genotype)
+            population = population[: self.budget]
+        else:
+            parents = self._archive.sample(rng, min(cfg.n_batch, self.budget - self.used))
+            population = [self.genotype.mutate(rng, p) for p in parents]
+        self._asked = population
+        return list(population)
+
+    def tell(self, evaluation: BagEvaluation) -> IterationInfo:
+        """Insert the evaluated solutions of the last ``ask`` and record ``s*``.
+
+        Raises:
+            RuntimeError: ``tell`` was called without ``ask``.
+            ValueError: the evaluation does not have one row per solution and one column per
+                case of the bag.
+        """
+        if self._asked is None:
+            raise RuntimeError(
+                "tell() was called without calling ask(); ask() for solutions, evaluate them "
+                "and tell() their BagEvaluation"
+            )
+        expected = (len(self._asked), len(self.case_names))
+        if evaluation.shape != expected:
+            raise ValueError(
+                f"the evaluation is {evaluation.shape} but ask() gave {expected[0]} solutions "
+                f"for a bag of {expected[1]} cases; evaluate every solution on every case"
+            )
+        fitness = evaluation.fitness.mean(axis=1)
+        descriptors = evaluation.descriptors.mean(axis=1)
+        self._archive.insert(
+            self._asked, fitness, descriptors, evaluation.fitness, evaluation.quality
+        )
+        self.used += len(self._asked)
+        self._asked = None
+        best = min(self._archive.elites(), key=_rank_key)
+        self._best = best
+        for key, value in (
+            ("evaluations", self.used),
+            ("fitness", best.case_fitness),
+            ("quality", best.case_quality),
+            ("best_fitness", best.fitness),
+            ("archive_size", len(self._archive)),
+        ):
+            self._records[key].append(value)
+        return IterationInfo(
+            self.used, self.budget, best.fitness, best.case_quality, len(self._archive)
+        )
+
+    def result(self) -> StageResult:
+        """The stage's outcome so far (at least one ``tell`` is needed)."""
+        best = self._best
+        if best is None:
+            raise RuntimeError("no solution was evaluated yet; ask(), evaluate and tell() first")
+        return StageResult(
+            best=best.solution,
+            best_fitness=best.fitness,
+            per_case_fitness=best.case_fitness,
+            per_case_quality=best.case_quality,
+            descriptors=best.descriptors,
+            evaluations=self.used,
+            wall_time_s=time.perf_counter() - self._started,
+            progression=Progression(**{k: np.array(v) for k, v in self._records.items()}),
+            archive=self._archive.snapshot(self.case_names),
+        )
+
+
 def run_stage(
-    arenas: Sequence,
+    evaluate: EvaluateBag,
     *,
+    genotype: Genotype,
+    case_names: Sequence[str],
+    descriptor_ranges: Sequence[tuple[float, float]],
     evaluations: int,
     seed: int | np.random.SeedSequence | np.random.Generator,
     config: MapElitesConfig | None = None,
     warm_start: ArchiveSnapshot | None = None,
-    evaluator: Evaluator | None = None,
     on_iteration: Callable[[IterationInfo], None] | None = None,
-    case_names: Sequence[str] | None = None,
 ) -> StageResult:
-    """Runs MAP-Elites on the bag ``arenas`` for a budget of fitness evaluations.
+    """Runs MAP-Elites on a bag for a budget of evaluations (see :class:`MapElitesStage`).
 
     Args:
-        arenas: The bag C (objects with ``segments``, ``start``, ``target``).
-        evaluations: Budget, the initial population included.
-        seed: Seed, ``SeedSequence`` or ``Generator`` of this stage's randomness.
-        config: MAP-Elites settings.
-        warm_start: The previous stage's archive; None starts from scratch.
-        evaluator: Evaluator to reuse (its cache spans stages); a new one by default.
+        evaluate: ``evaluate(solutions) -> BagEvaluation`` on the bag ``case_names`` names.
         on_iteration: Called after every iteration, e.g. for a progress bar.
-        case_names: Names of the cases, stored in the snapshot.
+
+    The other arguments are those of :class:`MapElitesStage`.
     """
-    config = config or MapElitesConfig()
-    if evaluations < 1:
-        raise ValueError(f"evaluations must be >= 1, got {evaluations}")
-    if not arenas:
-        raise ValueError("the bag of cases is empty; give at least one arena")
-    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
-    evaluator = evaluator or Evaluator(config=config.sim)
-    simulated_before = evaluator.stats.episodes_simulated
-    t_start = time.perf_counter()
-    n_cases = len(arenas)
-    targets = np.array([a.target for a in arenas], dtype=np.float64)
-    archive = BagArchive(n_cases, bins=config.bins, descriptor_range=config.descriptor_range)
-
-    if warm_start is None or not warm_start.elites:
-        population = ramped_half_and_half(rng, config.n_pop, config.shape)
-    else:
-        population = warm_start_population(warm_start, rng, config)
-    population = population[:evaluations]
-
-    records: dict[str, list] = {k: [] for k in Progression.__dataclass_fields__}
-    used = 0
-    best_elite = None
-    while True:
-        batch = evaluator.evaluate(population, arenas)
-        fitness = batch.fitness.mean(axis=1)
-        descriptors = (batch.final_position - targets[None, :, :]).mean(axis=1)
-        archive.insert(population, fitness, descriptors, batch.fitness, batch.final_distance)
-        used += len(population)
-        best_elite = min(archive.elites(), key=lambda e: (e.fitness, e.cell))
-        records["evaluations"].append(used)
-        records["fitness"].append(best_elite.case_fitness)
-        records["final_distance"].append(best_elite.case_final_distance)
-        records["best_fitness"].append(best_elite.fitness)
-        records["archive_size"].append(len(archive))
-        if on_iteration is not None:
-            on_iteration(
-                IterationInfo(used, evaluations, best_elite.fitness,
-                              best_elite.case_final_distance, len(archive))
-            )  # fmt: skip
-        if used >= evaluations:
-            break
-        n = min(config.n_batch, evaluations - used)
-        parents = archive.sample_trees(rng, n)
-        population = [mutate(rng, p, config.shape, config.mutation) for p in parents]
-
-    progression = Progression(**{k: np.array(v) for k, v in records.items()})
-    snapshot = archive.snapshot(case_names or [f"s{i}" for i in range(n_cases)])
-    return StageResult(
-        best=best_elite.tree,
-        best_fitness=best_elite.fitness,
-        per_case_fitness=best_elite.case_fitness,
-        per_case_final_distance=best_elite.case_final_distance,
-        descriptors=best_elite.descriptors,
-        evaluations=used,
-        wall_time_s=time.perf_counter() - t_start,
-        progression=progression,
-        archive=snapshot,
-        episodes_simulated=evaluator.stats.episodes_simulated - simulated_before,
+    stage = MapElitesStage(
+        genotype=genotype,
+        case_names=case_names,
+        descriptor_ranges=descriptor_ranges,
+        evaluations=evaluations,
+        seed=seed,
+        config=config,
+        warm_start=warm_start,
     )
+    while not stage.done:
+        info = stage.tell(evaluate(stage.ask()))
+        if on_iteration is not None:
+            on_iteration(info)
+    return stage.result()

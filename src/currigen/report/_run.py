@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from currigen.curriculum import RunDirectory
 from currigen.report._html import (
     esc,
     grid_html,
@@ -87,12 +88,15 @@ def _size_note(size: dict | None) -> str | None:
 
 
 def _scores(rows: list[dict], caption: str) -> str:
+    """Per-case scores: the contract's columns, then every extra the domain recorded."""
+    extras = list(dict.fromkeys(k for r in rows for k in (r.get("extras") or {})))
     return table(
         (
-            [r.get("name"), r.get("fitness"), r.get("final_distance"), r.get("reached")]
+            [r.get("name"), r.get("fitness"), r.get("quality"), r.get("solved")]
+            + [(r.get("extras") or {}).get(k) for k in extras]
             for r in rows
         ),
-        ["case", "f", "final distance (m)", "reached"],
+        ["case", "f", "quality", "solved", *(k.replace("_", " ") for k in extras)],
         caption=caption,
     )
 
@@ -200,7 +204,11 @@ def _best(run_dir: Path) -> str:
 
 def run_report(run_dir: Path) -> tuple[str, str, str]:
     """``(title, subtitle, body)`` of a run's report."""
-    summary = json.loads((run_dir / "summary.json").read_text(encoding="utf-8"))
+    # Through the typed records, so that run directories of every format read alike.
+    record = RunDirectory(run_dir).read_summary()
+    if record is None:
+        raise FileNotFoundError(f"{run_dir} holds no summary.json")
+    summary = record.model_dump(mode="json")
     config_path = run_dir / "config.json"
     config = (
         json.loads(config_path.read_text(encoding="utf-8"))

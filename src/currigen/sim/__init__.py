@@ -7,7 +7,13 @@ episode, kept as the test oracle. :class:`NavigationEnv` exposes the same physic
 Gymnasium API (``gymnasium.make("currigen/Navigation-v0", arena=...)``).
 """
 
-from currigen.sim._config import SimConfig
+from currigen.sim._config import (
+    FINAL_WEIGHT,
+    REACH_THRESHOLD,
+    SimConfig,
+    episode_fitness,
+    episode_reached,
+)
 from currigen.sim._evaluate import EpisodeBatch, Evaluator, EvaluatorStats, evaluate_trees
 from currigen.sim._geometry_pack import ArenaPack, pack_arenas, split_segments
 
@@ -24,11 +30,15 @@ def __getattr__(name: str):
 __all__ = [
     "NavigationEnv",
     "register_env",
+    "FINAL_WEIGHT",
+    "REACH_THRESHOLD",
     "ArenaPack",
     "EpisodeBatch",
     "Evaluator",
     "EvaluatorStats",
     "SimConfig",
+    "episode_fitness",
+    "episode_reached",
     "evaluate_trees",
     "pack_arenas",
     "split_segments",

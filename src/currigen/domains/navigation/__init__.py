@@ -1,9 +1,9 @@
-"""The navigation plug-in: arenas, MAP-Elites over GP trees and the simulator, for the loop.
+"""The navigation plug-in: arenas as cases, GP policies optimized by the generic MAP-Elites.
 
 :class:`NavigationDomain` reads, checks, repairs, generates and draws arenas;
-:class:`NavigationOptimizer` runs :func:`currigen.qd.run_stage` on the bag and keeps its state in
-the stage folder; :class:`NavigationAssessor` alone holds the held-out test arenas and computes
-``f(s*; C_train)``, ``f(s*; C_test)`` and ``min over the archive of f(s; C_test)``.
+:class:`NavigationProblem` is navigation's evaluation (trees through the simulator) in the form
+the generic :class:`currigen.qd.MapElitesOptimizer` and :class:`currigen.qd.MapElitesAssessor`
+take. The assessor alone holds the held-out test arenas, with its own evaluator (and cache).
 """
 
 from __future__ import annotations
@@ -12,13 +12,15 @@ from collections.abc import Mapping
 from typing import Any
 
 from currigen.curriculum import DomainPlugin
-from currigen.domains.navigation._assess import NavigationAssessor
 from currigen.domains.navigation._domain import QUALITY_SCALE, NavigationDomain
 from currigen.domains.navigation._optimizer import (
-    NavigationOptimizer,
-    NavigationState,
-    map_elites_config,
+    EXTRAS,
+    NavigationOptions,
+    NavigationProblem,
+    bag_evaluation,
+    train_stage,
 )
+from currigen.qd import MapElitesAssessor, MapElitesOptimizer
 
 
 def make_plugin(test_cases: str = "builtin:test", options: Mapping[str, Any] | None = None):
@@ -26,20 +28,23 @@ def make_plugin(test_cases: str = "builtin:test", options: Mapping[str, Any] | N
 
     Args:
         test_cases: ``"builtin:test"`` or the path of an arena file.
-        options: Top-level :class:`currigen.qd.MapElitesConfig` fields, e.g. ``{"n_pop": 50}``.
+        options: :meth:`NavigationOptions.from_mapping` fields, e.g. ``{"n_pop": 50}``.
     """
     domain = NavigationDomain()
-    config = map_elites_config(options or {})
-    optimizer = NavigationOptimizer(config)
-    assessor = NavigationAssessor(domain.load_cases(test_cases), sim=config.sim)
+    settings = NavigationOptions.from_mapping(options or {})
+    optimizer = MapElitesOptimizer(NavigationProblem(settings), settings.map_elites)
+    # A problem of its own, so that no test-arena episode ever sits in the optimizer's cache.
+    assessor = MapElitesAssessor(NavigationProblem(settings), domain.load_cases(test_cases))
     return DomainPlugin(domain=domain, optimizer=optimizer, assessor=assessor)
 
 
 __all__ = [
+    "EXTRAS",
     "QUALITY_SCALE",
-    "NavigationAssessor",
     "NavigationDomain",
-    "NavigationOptimizer",
-    "NavigationState",
+    "NavigationOptions",
+    "NavigationProblem",
+    "bag_evaluation",
     "make_plugin",
+    "train_stage",
 ]

@@ -1,162 +1,200 @@
-"""MAP-Elites (``currigen.qd``) as the loop's optimizer, with its state in the stage folder.
+"""Navigation as a :class:`currigen.qd.BagProblem`: GP trees driven through the simulator.
 
-A stage folder holds ``archive.json`` (the archive snapshot, the warm start of the next
-stage), ``progression.json`` (s* on every case after every iteration) and ``best.json`` (s* as
-a policy file, the format ``currigen train`` writes). Floats are written so that they read back
-exactly, and the loop warm-starts only from what it reads back, so a resumed run is identical.
+This is where navigation's evaluation lives. :class:`NavigationProblem` runs P trees on the C
+arenas of a bag with the batch :class:`~currigen.sim.Evaluator` and reports, per tree and arena,
+the fitness ``f_single`` (:func:`currigen.sim.episode_fitness`), the quality (the final
+distance ``d(600)``, metres), whether the target was reached, the descriptors (the final
+``x - x_target`` and ``y - y_target``; MAP-Elites averages them over the bag) and the rest of the
+episode record as extras. The generic :class:`~currigen.qd.MapElitesOptimizer` and
+:class:`~currigen.qd.MapElitesAssessor` do everything else.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import json
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from currigen.arena import Arena
-from currigen.curriculum import CaseProbe, OnProgress, ProbeResult, Progression, StageOutcome
-from currigen.gp import save_policy
-from currigen.qd import ArchiveSnapshot, MapElitesConfig, StageResult, atomic_write_text, run_stage
-from currigen.qd import Progression as QdProgression
-from currigen.sim import Evaluator
+from currigen.curriculum import Progression
+from currigen.gp import MutationConfig, Tree, TreeGenotype, TreeShape, save_policy
+from currigen.qd import (
+    ArchiveSnapshot,
+    BagEvaluation,
+    Elite,
+    IterationInfo,
+    MapElitesConfig,
+    StageResult,
+    run_stage,
+)
+from currigen.sim import EpisodeBatch, Evaluator, SimConfig
+
+#: Per-episode numbers kept in the per-case scores besides fitness, quality and "solved".
+EXTRAS = ("final_distance", "mean_distance", "min_distance", "collisions")
 
 
 @dataclass(frozen=True)
-class NavigationState:
-    """A saved stage, read back: the archive and the progression record."""
+class NavigationOptions:
+    """What a run's ``optimizer`` options may set for navigation.
 
-    archive: ArchiveSnapshot
-    progression: QdProgression
-    evaluations: int
+    Attributes:
+        map_elites: MAP-Elites settings (``n_pop``, ``n_batch``, ``bins``,
+            ``warm_elite_fraction``).
+        descriptor_range: Domain of both descriptors (the final x and y gap to the target,
+            averaged over the bag), metres; values outside fall in the edge bins.
+        shape: Tree language and builder parameters.
+        mutation: Mutation operator parameters.
+        sim: Simulation parameters.
+    """
 
-    @property
-    def case_names(self) -> tuple[str, ...]:
-        return self.archive.case_names
+    map_elites: MapElitesConfig = field(default_factory=MapElitesConfig)
+    descriptor_range: tuple[float, float] = (-0.5, 0.5)
+    shape: TreeShape = field(default_factory=TreeShape)
+    mutation: MutationConfig = field(default_factory=MutationConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
 
+    @classmethod
+    def from_mapping(cls, options: Mapping[str, Any]) -> NavigationOptions:
+        """Options from a run configuration: MAP-Elites fields, ``descriptor_range``,
+        ``shape``, ``mutation`` and ``sim`` (the last three as mappings of their fields).
 
-def map_elites_config(options: Mapping[str, Any]) -> MapElitesConfig:
-    """``MapElitesConfig`` from the run's ``optimizer`` options (top-level fields only)."""
-    fields = {f.name for f in dataclasses.fields(MapElitesConfig)}
-    unknown = sorted(set(options) - fields)
-    if unknown:
-        raise ValueError(
-            f"unknown optimizer option(s) {', '.join(unknown)}; valid: {', '.join(sorted(fields))}"
-        )
-    return MapElitesConfig(**options)
-
-
-class NavigationOptimizer:
-    """Runs MAP-Elites stages; one result cache spans the stages of a run."""
-
-    def __init__(self, config: MapElitesConfig | None = None):
-        self.config = config or MapElitesConfig()
-        self.evaluator = Evaluator(config=self.config.sim)
-
-    def run_stage(
-        self,
-        cases: Sequence[Arena],
-        *,
-        evaluations: int,
-        seed: int,
-        warm_start: NavigationState | None,
-        on_progress: OnProgress | None = None,
-    ) -> StageOutcome:
-        callback = None
-        if on_progress is not None:
-
-            def callback(info) -> None:
-                on_progress(info.evaluations, info.best_case_final_distance.tolist())
-
-        names = [a.name for a in cases]
-        result = run_stage(
-            list(cases),
-            evaluations=evaluations,
-            seed=seed,
-            config=self.config,
-            warm_start=warm_start.archive if warm_start is not None else None,
-            evaluator=self.evaluator,
-            on_iteration=callback,
-            case_names=names,
-        )
-        best = result.archive.best()
-        prog = result.progression
-        return StageOutcome(
-            quality=tuple(best.case_final_distance.tolist()),
-            fitness=tuple(best.case_fitness.tolist()),
-            best_fitness=float(best.fitness),
-            evaluations=int(result.evaluations),
-            wall_time_s=float(result.wall_time_s),
-            progression=Progression(prog.evaluations, prog.final_distance, prog.fitness),
-            reached=tuple(
-                bool(d < self.config.sim.reach_threshold) for d in best.case_final_distance
-            ),  # fmt: skip
-            state=result,
-        )
-
-    def save_state(self, outcome: StageOutcome, folder: Path) -> None:
-        result: StageResult = outcome.state
-        folder.mkdir(parents=True, exist_ok=True)
-        result.archive.save(folder / "archive.json")
-        progression = {"case_names": list(result.archive.case_names),
-                       **result.progression.to_dict()}  # fmt: skip
-        atomic_write_text(folder / "progression.json", json.dumps(progression))
-        state = NavigationState(result.archive, result.progression, int(result.evaluations))
-        self.save_best(state, folder / "best.json")
-
-    def load_state(self, folder: Path) -> NavigationState:
-        archive = ArchiveSnapshot.load(folder / "archive.json")
-        data = json.loads((folder / "progression.json").read_text())
-        progression = QdProgression.from_dict(data)
-        evaluations = int(progression.evaluations[-1]) if len(progression.evaluations) else 0
-        return NavigationState(archive, progression, evaluations)
-
-    def save_best(self, state: NavigationState, path: Path) -> None:
-        """s* as a policy file, written by :func:`currigen.gp.save_policy` like ``train``."""
-        best = state.archive.best()
-        meta = {
-            "fitness": best.fitness,
-            "case_names": list(state.case_names),
-            "case_fitness": best.case_fitness.tolist(),
-            "case_final_distance": best.case_final_distance.tolist(),
-            "descriptors": best.descriptors.tolist(),
-            "evaluations": state.evaluations,
-            "source": "currigen run",
+        Raises:
+            ValueError: an unknown option, naming the valid ones.
+        """
+        me_fields = {f.name for f in dataclasses.fields(MapElitesConfig)}
+        nested = {"shape": TreeShape, "mutation": MutationConfig, "sim": SimConfig}
+        valid = sorted(me_fields | set(nested) | {"descriptor_range"})
+        unknown = sorted(set(options) - set(valid))
+        if unknown:
+            raise ValueError(
+                f"unknown optimizer option(s) {', '.join(unknown)}; valid: {', '.join(valid)}"
+            )
+        parts: dict[str, Any] = {
+            "map_elites": MapElitesConfig(**{k: v for k, v in options.items() if k in me_fields})
         }
-        save_policy(path, best.tree, **meta)
+        for key, kind in nested.items():
+            if key in options:
+                value = options[key]
+                parts[key] = value if isinstance(value, kind) else kind(**dict(value))
+        if "descriptor_range" in options:
+            lo, hi = options["descriptor_range"]
+            parts["descriptor_range"] = (float(lo), float(hi))
+        return cls(**parts)
+
+
+class NavigationProblem:
+    """GP navigation policies on arenas, for the generic MAP-Elites optimizer and assessor.
+
+    Args:
+        options: Tree, mutation, simulation and descriptor settings.
+        evaluator: The batch evaluator (its cache spans the stages of a run); a new one by
+            default.
+    """
+
+    def __init__(
+        self, options: NavigationOptions | None = None, *, evaluator: Evaluator | None = None
+    ) -> None:
+        self.options = options or NavigationOptions()
+        self.evaluator = evaluator or Evaluator(config=self.options.sim)
+        self.genotype = TreeGenotype(self.options.shape, self.options.mutation)
+        self.descriptor_ranges = (self.options.descriptor_range,) * 2
+
+    def evaluate(self, solutions: Sequence[Tree], cases: Sequence[Arena]) -> BagEvaluation:
+        """Every tree on every arena (one episode each, cached by the evaluator)."""
+        arenas = list(cases)
+        return bag_evaluation(self.evaluator.evaluate(list(solutions), arenas), arenas)
 
     def render_progression(
-        self, state: NavigationState, case_names: Sequence[str], *, max_side_px=None
+        self, progression: Progression, case_names: Sequence[str], *, max_side_px=None
     ) -> bytes:
         from currigen.domains.navigation._plots import progression_png
 
-        prog = state.progression
         return progression_png(
-            prog.evaluations, prog.final_distance, list(case_names), max_side_px=max_side_px
+            progression.evaluations, progression.quality, list(case_names), max_side_px=max_side_px
         )
 
     def render_behaviour(
-        self,
-        state: NavigationState,
-        cases: Sequence[Arena],
-        case_names: Sequence[str],
-        *,
-        max_side_px=None,
+        self, solution: Tree, cases: Sequence[Arena], case_names: Sequence[str], *, max_side_px=None
     ) -> bytes:
         from currigen.domains.navigation._plots import behaviour_png
 
-        best = state.archive.best().tree
-        batch = self.evaluator.evaluate([best], list(cases), trajectories=True)
+        batch = self.evaluator.evaluate([solution], list(cases), trajectories=True)
         return behaviour_png(list(cases), batch, list(case_names), max_side_px=max_side_px)
 
-    def probe(self, state: NavigationState, *, top_k: int = 8) -> CaseProbe:
-        trees = [e.tree for e in state.archive.best_k(top_k)]  # s* first
+    def save_best(
+        self, elite: Elite, path: Path, *, case_names: Sequence[str], evaluations: int
+    ) -> None:
+        """s* as a policy file, written by :func:`currigen.gp.save_policy` like ``train``."""
+        meta = {
+            "fitness": elite.fitness,
+            "case_names": list(case_names),
+            "case_fitness": elite.case_fitness.tolist(),
+            "case_final_distance": elite.case_quality.tolist(),
+            "descriptors": elite.descriptors.tolist(),
+            "evaluations": evaluations,
+            "source": "currigen run",
+        }
+        save_policy(path, elite.solution, **meta)
 
-        def score(cases: Sequence[Arena]) -> ProbeResult:
-            distances = self.evaluator.evaluate(trees, list(cases)).final_distance
-            return ProbeResult(best=np.array(distances[0]), elites=np.array(distances))
 
-        return score
+def bag_evaluation(batch: EpisodeBatch, arenas: Sequence[Arena]) -> BagEvaluation:
+    """An episode batch in the MAP-Elites contract (the descriptors are the final gaps)."""
+    targets = np.array([a.target for a in arenas], dtype=np.float64)
+    return BagEvaluation(
+        fitness=batch.fitness,
+        quality=batch.final_distance,
+        solved=batch.reached,
+        descriptors=batch.final_position - targets[None, :, :],
+        extras={name: getattr(batch, name) for name in EXTRAS},
+    )
+
+
+def train_stage(
+    arenas: Sequence[Arena],
+    *,
+    evaluations: int,
+    seed: int | np.random.SeedSequence | np.random.Generator,
+    options: NavigationOptions | None = None,
+    warm_start: ArchiveSnapshot | None = None,
+    evaluator: Evaluator | None = None,
+    on_iteration=None,
+    case_names: Sequence[str] | None = None,
+) -> StageResult:
+    """One MAP-Elites stage of GP navigation policies on the bag ``arenas``.
+
+    Args:
+        arenas: The bag C.
+        evaluations: Budget, the initial population included.
+        seed: Seed, ``SeedSequence`` or ``Generator`` of the stage.
+        options: Navigation and MAP-Elites settings.
+        warm_start: The previous stage's archive; None starts from scratch.
+        evaluator: Evaluator to reuse (its cache spans stages); a new one by default.
+        on_iteration: Called with an :class:`~currigen.qd.IterationInfo` after every iteration.
+        case_names: Names of the arenas in the snapshot; default ``s0, s1, ...``.
+    """
+    from currigen.curriculum import case_name
+
+    if not arenas:
+        raise ValueError("the bag of cases is empty; give at least one arena")
+    problem = NavigationProblem(options, evaluator=evaluator)
+    bag = list(arenas)
+    names = list(case_names) if case_names else [case_name(i) for i in range(len(bag))]
+    return run_stage(
+        lambda trees: problem.evaluate(trees, bag),
+        genotype=problem.genotype,
+        case_names=names,
+        descriptor_ranges=problem.descriptor_ranges,
+        evaluations=evaluations,
+        seed=seed,
+        config=problem.options.map_elites,
+        warm_start=warm_start,
+        on_iteration=on_iteration,
+    )
+
+
+__all__ = ["EXTRAS", "IterationInfo", "NavigationOptions", "NavigationProblem", "bag_evaluation",
+           "train_stage"]  # fmt: skip

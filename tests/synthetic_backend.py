@@ -1,11 +1,13 @@
-"""Synthetic run directories in the documented format, without running the optimizer.
+"""A test-only campaign backend: made-up run directories in the documented format.
 
 The campaign runner, the tidy tables, the statistics, the figures and the report only *read* run
-directories. This module writes realistic ones in milliseconds (summary, transcript, images,
-per-stage files, archive), so those parts can be tested and demonstrated on their own. It is also
-a campaign backend (``start``/``resume``), selected with ``backend=
-"currigen.experiments._synthetic"``; the metrics depend only on the config (seed, teacher,
-feedback, administration), so any executor gives the same files.
+directories. This module writes realistic-looking ones in milliseconds (summary, transcript,
+images, per-stage files, archive) with invented numbers, so those parts can be tested on their
+own. It lives with the tests because its numbers are fabricated: nothing a user can run reaches
+it. A test selects it with ``run_campaign(..., backend="synthetic_backend")``; every run it
+writes records ``backend = "synthetic (tests)"`` in ``config.json``, so neither a real campaign
+nor ``currigen resume`` will ever take such a run for a real one. The metrics depend only on the
+config (seed, teacher, feedback, administration), so any executor gives the same files.
 
 Test-only config keys: ``synthetic_fail_at`` (raise after that many stages, leaving a run that
 ``resume`` can finish) and ``synthetic_error`` (always raise).
@@ -14,13 +16,20 @@ Test-only config keys: ``synthetic_fail_at`` (raise after that many stages, leav
 from __future__ import annotations
 
 import hashlib
+import io
 import json
-import struct
 import zlib
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from PIL import Image
+
+from currigen import __version__
+from currigen.curriculum import RUN_FORMAT
+
+#: What this backend records as the ``backend`` of its campaigns and runs.
+NAME = "synthetic (tests)"
 
 TEST_ARENAS = ("open", "wall", "u_trap", "corridor", "maze", "rooms")
 _QUALITY = {"expert": 0.14, "procedural": 0.16, "random": 0.34, "llm-static": 0.24}
@@ -29,20 +38,10 @@ _FIELDS = ("feedback", "stages", "evaluations", "seed", "administration")
 
 
 def png_bytes(rgb: np.ndarray) -> bytes:
-    """Encode a ``(H, W, 3)`` uint8 array as PNG (no matplotlib: this must be fast)."""
-    h, w, _ = rgb.shape
-    raw = b"".join(b"\x00" + rgb[y].tobytes() for y in range(h))
-
-    def chunk(tag: bytes, data: bytes) -> bytes:
-        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
-
-    header = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)
-    return (
-        b"\x89PNG\r\n\x1a\n"
-        + chunk(b"IHDR", header)
-        + chunk(b"IDAT", zlib.compress(raw))
-        + chunk(b"IEND", b"")
-    )
+    """Encode a ``(H, W, 3)`` uint8 array as PNG with Pillow (fast; no figure needed)."""
+    buffer = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8), "RGB").save(buffer, "PNG")
+    return buffer.getvalue()
 
 
 def random_grid(rng: np.random.Generator) -> str:
@@ -120,8 +119,9 @@ def _metrics(level: float, k: int, n: int, cases: list[str], rng: np.random.Gene
         {
             "name": f"s{i}",
             "fitness": f_train,
-            "final_distance": 0.9 * f_train,
-            "reached": f_train < 0.05,
+            "quality": 0.9 * f_train,
+            "solved": f_train < 0.05,
+            "extras": {"final_distance": 0.9 * f_train},
         }
         for i in range(len(cases))
     ]
@@ -130,8 +130,9 @@ def _metrics(level: float, k: int, n: int, cases: list[str], rng: np.random.Gene
         {
             "name": name,
             "fitness": float(x),
-            "final_distance": float(0.9 * x),
-            "reached": bool(x < 0.1),
+            "quality": float(0.9 * x),
+            "solved": bool(x < 0.1),
+            "extras": {"final_distance": float(0.9 * x)},
         }
         for name, x in zip(TEST_ARENAS, d, strict=True)
     ]
@@ -154,13 +155,18 @@ def start(config: dict[str, Any], out_dir: Path, *, hostile_text: bool = False) 
         hostile_text: Put HTML/script in the teacher's text, to test escaping.
     """
     out_dir.mkdir(parents=True, exist_ok=True)
-    (out_dir / "config.json").write_text(json.dumps(config, indent=2), encoding="utf-8")
+    provenance = {"format": RUN_FORMAT, "currigen_version": __version__, "backend": NAME}
+    document = {**provenance, **config}
+    (out_dir / "config.json").write_text(json.dumps(document, indent=2), encoding="utf-8")
     _continue(config, out_dir, hostile_text=hostile_text)
 
 
 def resume(out_dir: Path) -> None:
     """Finish an interrupted synthetic run (campaign backend entry point)."""
-    config = json.loads((out_dir / "config.json").read_text(encoding="utf-8"))
+    document = json.loads((out_dir / "config.json").read_text(encoding="utf-8"))
+    config = {k: v for k, v in document.items() if k not in ("format", "currigen_version")}
+    if config.pop("backend", None) != NAME:
+        raise RuntimeError(f"{out_dir} was not written by the synthetic backend; not resuming it")
     config.pop("synthetic_fail_at", None)
     _continue(config, out_dir, hostile_text=False)
 
@@ -216,7 +222,9 @@ def _continue(config: dict[str, Any], out: Path, *, hostile_text: bool) -> None:
             }
             for _ in range(40)
         ]
-        (sdir / "archive.json").write_text(json.dumps({"elites": elites}), encoding="utf-8")
+        archive = {"format": "currigen-archive/2", "bins": [10, 10],
+                   "descriptor_ranges": [[-0.5, 0.5], [-0.5, 0.5]], "elites": elites}  # fmt: skip
+        (sdir / "archive.json").write_text(json.dumps(archive), encoding="utf-8")
         (sdir / "metrics.json").write_text(json.dumps(metrics), encoding="utf-8")
         if k < n:
             sent = [w.image(imgs["progression"]), w.image(imgs["behaviour"])]
@@ -252,6 +260,7 @@ def _summary(out: Path, config: dict, stages: list[dict], status: str) -> None:
         "cost_usd": sum(s["usage"]["cost_usd"] for s in stages),
     }
     summary = {
+        "format": RUN_FORMAT,
         "status": status,
         "error": None,
         "config": config,
@@ -259,13 +268,3 @@ def _summary(out: Path, config: dict, stages: list[dict], status: str) -> None:
         "totals": totals,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
-
-
-def write_synthetic_campaign(out_dir: Path, campaign: Any, *, analyse: bool = True) -> Path:
-    """Run ``campaign`` serially with this backend (fast fixture for tests and demos)."""
-    from currigen.experiments._runner import run_campaign
-
-    run_campaign(
-        campaign, out_dir, executor="serial", backend=__name__, progress=False, analyse=analyse
-    )
-    return Path(out_dir)

@@ -1,0 +1,68 @@
+"""Generalization metrics on held-out cases (SPEC §6), for any :class:`BagProblem`.
+
+Only this object holds the held-out cases. The loop stores what it returns in ``metrics.json``
+and ``test.png`` and never passes any of it to the teacher or the optimizer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from currigen.curriculum import Assessment, StageMetrics
+from currigen.qd._optimizer import MapElitesState
+from currigen.qd._problem import BagProblem
+
+
+class MapElitesAssessor:
+    """Scores s* on train and held-out cases, and every archive elite on the held-out cases.
+
+    Args:
+        problem: The domain's problem. Give the assessor its own instance, so that no held-out
+            result ever sits in a cache the optimizer reads.
+        test_cases: The held-out cases (each with a ``name``).
+    """
+
+    def __init__(self, problem: BagProblem, test_cases: Sequence[Any]) -> None:
+        self.problem = problem
+        self._test = list(test_cases)
+
+    @property
+    def n_test(self) -> int:
+        return len(self._test)
+
+    def assess(
+        self, state: MapElitesState, cases: Sequence[Any], case_names: Sequence[str]
+    ) -> Assessment:
+        """``f(s*; C_train)``, ``f(s*; C_test)``, ``min_s f(s; C_test)`` and per-case scores.
+
+        ``f`` is the fitness (the mean per-case fitness); ``quality_mean`` is the mean quality
+        of s* on the training bag, the number the teacher sees.
+        """
+        best = state.archive.best().solution
+        train = self.problem.evaluate([best], list(cases))
+        if not self._test:
+            metrics = StageMetrics(
+                f_train=float(train.fitness[0].mean()),
+                f_test=None,
+                archive_best_test=None,
+                quality_mean=float(train.quality[0].mean()),
+                train=train.case_scores(case_names),
+                test=[],
+            )
+            return Assessment(metrics=metrics, test_png=None)
+        names = [c.name for c in self._test]
+        test = self.problem.evaluate([best], self._test)
+        archive = self.problem.evaluate([e.solution for e in state.archive.elites], self._test)
+        metrics = StageMetrics(
+            f_train=float(train.fitness[0].mean()),
+            f_test=float(test.fitness[0].mean()),
+            archive_best_test=float(np.min(archive.fitness.mean(axis=1))),
+            quality_mean=float(train.quality[0].mean()),
+            train=train.case_scores(case_names),
+            test=test.case_scores(names),
+        )
+        png = self.problem.render_behaviour(best, self._test, names)
+        return Assessment(metrics=metrics, test_png=png)

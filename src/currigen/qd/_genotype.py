@@ -1,0 +1,33 @@
+"""How the solutions of a MAP-Elites stage are made, varied and saved."""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+
+@runtime_checkable
+class Genotype(Protocol):
+    """The variation operators and the JSON codec of one kind of solution.
+
+    The stage draws every random choice from the generator it passes in, so a stage is
+    reproducible from its seed whatever the genotype. :class:`currigen.gp.TreeGenotype`
+    implements this for GP trees.
+    """
+
+    def random(self, rng: np.random.Generator, n: int) -> list[Any]:
+        """``n`` fresh solutions (the initial population of a stage)."""
+        ...
+
+    def mutate(self, rng: np.random.Generator, parent: Any) -> Any:
+        """One mutant of ``parent`` (``parent`` itself is left unchanged)."""
+        ...
+
+    def to_json(self, solution: Any) -> Any:
+        """A JSON-ready form of ``solution`` that :meth:`from_json` reads back exactly."""
+        ...
+
+    def from_json(self, data: Any) -> Any:
+        """The solution that :meth:`to_json` wrote."""
+        ...
