@@ -8,6 +8,7 @@ every finished stage; ``currigen resume DIR`` continues it.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 import click
@@ -84,14 +85,56 @@ def _teacher_spec(teacher: str | None, provider: dict | None) -> str:
         return "llm" if provider else "procedural"
     from currigen.teachers import check_spec, split_spec
 
-    check_spec(teacher)
+    plugin = check_spec(teacher)
     name, arg = split_spec(teacher)
-    if name == "file" and arg:
+    if plugin.path_argument and arg:
         # Absolute, so that `currigen resume` works from any directory.
-        return f"file:{Path(arg).expanduser().resolve()}"
-    if name == "replay" and arg:
-        return f"replay:{Path(arg).expanduser().resolve()}"
+        return f"{name}:{Path(arg).expanduser().resolve()}"
     return teacher
+
+
+class _Registered(click.ParamType):
+    """A name from one of the registries: checked when parsed, listed lazily in ``--help``."""
+
+    def __init__(self, kind: str, names: Callable[[], list[str]]) -> None:
+        self.kind, self._names = kind, names
+        self.name = kind
+
+    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
+        return "[" + "|".join(self._names()) + "]"
+
+    def convert(self, value, param, ctx):
+        names = self._names()
+        if value not in names:
+            self.fail(
+                f"unknown {self.kind} {value!r}; choose one of: {', '.join(names)}", param, ctx
+            )
+        return value
+
+
+def _providers() -> list[str]:
+    from currigen.llm import available_providers
+
+    return available_providers()
+
+
+def _domains() -> list[str]:
+    from currigen.domains import available_domains
+
+    return available_domains()
+
+
+def _teacher_help() -> str:
+    from currigen.teachers._registry import _names, teacher_plugin
+
+    names = []
+    for name in _names():
+        plugin = teacher_plugin(name)
+        names.append(f"{name}:ARG" if plugin and plugin.argument == "required" else name)
+    return (
+        f"Teacher: {', '.join(names)}. Default: llm if --provider is given, else procedural "
+        "(offline)."
+    )
 
 
 def _execute(action, out_dir: Path, progress: RichProgress, report: bool = True) -> None:
@@ -137,9 +180,7 @@ def _write_report(out_dir: Path) -> None:
     default=None,
     metavar="SPEC",
     is_eager=True,  # read before --help, so `--teacher manual --help` shows the manual guide
-    help="procedural (default offline), expert, random, file:PATH, llm, llm-static, "
-    "manual, replay:DIR. Default: llm if --provider is given, else procedural. "
-    "`--teacher manual --help` explains the copy-and-paste loop.",
+    help=_teacher_help() + " `--teacher manual --help` explains the copy-and-paste loop.",
 )
 @click.option(
     "--feedback",
@@ -158,7 +199,7 @@ def _write_report(out_dir: Path) -> None:
 )
 @click.option(
     "--provider",
-    type=click.Choice(["anthropic", "openai"]),
+    type=_Registered("provider", _providers),
     default=None,
     help="LLM provider (openai covers any OpenAI-compatible endpoint).",
 )
@@ -184,11 +225,20 @@ def _write_report(out_dir: Path) -> None:
 )
 @click.option("--seed", default=0, show_default=True, type=int, help="Run seed.")
 @click.option(
+    "--domain",
+    type=_Registered("domain", _domains),
+    default="navigation",
+    show_default=True,
+    help="The problem the curriculum is for (installed packages may add domains).",
+)
+@click.option(
     "--test-arenas",
+    "--test-cases",
+    "test_arenas",
     default="builtin:test",
     show_default=True,
     metavar="FILE",
-    help="Held-out arenas for the test metrics (never shown to the teacher).",
+    help="Held-out cases for the test metrics (never shown to the teacher).",
 )
 @click.option(
     "--administration",
@@ -228,7 +278,7 @@ def _write_report(out_dir: Path) -> None:
 @click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
 @click.option("--no-report", is_flag=True, help="Do not write DIR/report.html at the end.")
 def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, image_size,
-        stages, evals, seed, test_arenas, administration, batch_evals, repair_tries,
+        stages, evals, seed, domain, test_arenas, administration, batch_evals, repair_tries,
         on_invalid, out_dir, quiet, no_report) -> None:  # fmt: skip
     """Run a curriculum: a teacher proposes arenas, MAP-Elites trains on them stage by stage.
 
@@ -248,6 +298,7 @@ def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, image
             stages=stages,
             evaluations=evals,
             seed=seed,
+            domain=domain,
             test_cases=test_arenas,
             administration=administration,
             batch_evaluations=batch_evals,

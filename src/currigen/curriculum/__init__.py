@@ -12,7 +12,7 @@ Entry points:
 """
 
 from currigen.curriculum._accept import CurriculumStopped
-from currigen.curriculum._config import RunConfig
+from currigen.curriculum._config import RunConfig, equal_episode_budget
 from currigen.curriculum._feedback import case_name
 from currigen.curriculum._progress import NullProgress, ProgressSink
 from currigen.curriculum._protocols import (
@@ -109,6 +109,7 @@ __all__ = [
     "TranscriptLog",
     "Usage",
     "case_name",
+    "equal_episode_budget",
     "stage_seed",
     "teacher_rng",
     "teacher_seed",

@@ -6,6 +6,17 @@ from typing import Any, Literal
 
 from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
 
+
+def equal_episode_budget(evaluations: int, stages: int) -> int:
+    """Evaluations of a batch stage that cost as many episodes as the progressive schedule.
+
+    A progressive run of ``stages`` x ``evaluations`` spends ``sum_{k=1..n} evaluations * k``
+    episodes; one batch evaluation costs ``n`` episodes, hence ``evaluations * (n + 1) / 2``
+    (45,000 for 8 x 10,000), rounded half up. The one definition of the batch budget.
+    """
+    return (evaluations * (stages + 1) + 1) // 2
+
+
 # Keys that must never reach disk, whatever provider settings hold.
 _SECRET_KEYS = frozenset({"api_key", "apikey", "key", "token", "secret", "password"})
 
@@ -93,10 +104,8 @@ class RunConfig(BaseModel):
     @model_validator(mode="after")
     def _resolve_batch(self) -> RunConfig:
         if self.administration == "batch" and self.batch_evaluations is None:
-            # Same number of episodes as progressive: sum_k evaluations*k = batch*stages.
-            object.__setattr__(
-                self, "batch_evaluations", (self.evaluations * (self.stages + 1) + 1) // 2
-            )
+            budget = equal_episode_budget(self.evaluations, self.stages)
+            object.__setattr__(self, "batch_evaluations", budget)
         return self
 
     @property

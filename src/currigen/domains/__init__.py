@@ -1,9 +1,10 @@
-"""Domain plug-ins for the curriculum loop, by name.
+"""Domain plug-ins for the curriculum loop, by name, in one place.
 
 A plug-in is a :class:`currigen.curriculum.DomainPlugin` (domain, optimizer, assessor) built by
-a factory ``factory(test_cases, options)``. Factories are registered by ``"module:attribute"``
-path and imported on first use, so adding a domain needs one :func:`register_domain` call and
-no change to the loop.
+a factory ``factory(test_cases, options)``. The built-in ones are listed here by
+``"module:attribute"`` path and imported on first use; a separately installed package adds one
+through the ``currigen.domains`` entry point (see :mod:`currigen._plugins` and
+docs/extending.md), and :func:`register_domain` adds one in-process. No change to the loop.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import importlib
 from collections.abc import Mapping
 from typing import Any
 
+from currigen._plugins import DOMAINS, installed, load
 from currigen.curriculum import DomainPlugin, PluginFactory
 
 _REGISTRY: dict[str, str | PluginFactory] = {
@@ -20,15 +22,30 @@ _REGISTRY: dict[str, str | PluginFactory] = {
 
 
 def register_domain(name: str, factory: str | PluginFactory, *, replace: bool = False) -> None:
-    """Make a domain selectable by ``name`` (``RunConfig.domain``)."""
+    """Make a domain selectable by ``name`` (``RunConfig.domain``) in this process."""
     if name in _REGISTRY and not replace:
         raise ValueError(f"domain {name!r} is already registered; pass replace=True to override")
     _REGISTRY[name] = factory
 
 
 def available_domains() -> list[str]:
-    """Registered domain names."""
-    return list(_REGISTRY)
+    """Every domain name: built-ins, then installed ones."""
+    return [*_REGISTRY, *(n for n in installed(DOMAINS) if n not in _REGISTRY)]
+
+
+def _factory(name: str) -> PluginFactory:
+    factory = _REGISTRY.get(name)
+    if factory is None:
+        point = installed(DOMAINS).get(name)
+        if point is None:
+            raise ValueError(
+                f"unknown domain {name!r}; choose one of: {', '.join(available_domains())}"
+            )
+        return load(point, "domain")
+    if isinstance(factory, str):
+        module_name, _, attr = factory.partition(":")
+        factory = getattr(importlib.import_module(module_name), attr)
+    return factory
 
 
 def make_plugin(
@@ -39,13 +56,7 @@ def make_plugin(
     Raises:
         ValueError: unknown domain name (the message lists the known ones).
     """
-    factory = _REGISTRY.get(name)
-    if factory is None:
-        raise ValueError(f"unknown domain {name!r}; choose one of: {', '.join(_REGISTRY)}")
-    if isinstance(factory, str):
-        module_name, _, attr = factory.partition(":")
-        factory = getattr(importlib.import_module(module_name), attr)
-    return factory(test_cases, dict(options or {}))
+    return _factory(name)(test_cases, dict(options or {}))
 
 
 __all__ = ["available_domains", "make_plugin", "register_domain"]

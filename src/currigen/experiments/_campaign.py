@@ -32,9 +32,6 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-#: Environment variable that holds the key of each provider, when the method names none.
-_KEY_ENV: dict[str, str] = {"anthropic": "ANTHROPIC_API_KEY", "openai": "OPENAI_API_KEY"}
-
 #: Evaluations of the paper's batch runs (its §4 says 40,000).
 PAPER_BATCH_EVALUATIONS = 40_000
 
@@ -56,7 +53,8 @@ class MethodSpec(_Strict):
         teacher: Teacher spec as ``currigen run`` takes it (``expert``, ``random``,
             ``procedural``, ``llm``, ``llm-static``, ``file:PATH``).
         feedback: Feedback modality for interactive teachers (``n``, ``np``, ``npb``).
-        provider: LLM provider (``anthropic`` or ``openai``), for LLM teachers.
+        provider: LLM provider, for LLM teachers: a registered name
+            (``currigen.llm.available_providers()``); default ``anthropic``.
         model: Provider model name.
         base_url: OpenAI-compatible endpoint; a local endpoint needs no key.
         api_key_env: Environment variable holding the key; defaults to the provider's usual one.
@@ -100,15 +98,20 @@ class MethodSpec(_Strict):
 
     @property
     def uses_llm(self) -> bool:
-        """Whether the teacher calls a language model (and so may need a key)."""
-        return self.teacher.split(":", 1)[0] in {"llm", "llm-static"}
+        """Whether the teacher calls a language model (and so may need a key); the teacher
+        registry knows, so a teacher from an installed package answers for itself."""
+        from currigen.teachers import teacher_uses_llm
+
+        return teacher_uses_llm(self.teacher)
 
     def provider_settings(self) -> dict[str, Any] | None:
         """``RunConfig.provider`` for an LLM teacher (provider defaults to anthropic), else None."""
+        from currigen.llm import DEFAULT_PROVIDER
+
         if not self.uses_llm:
             return None
         settings = {
-            "provider": self.provider or "anthropic",
+            "provider": self.provider or DEFAULT_PROVIDER,
             "model": self.model,
             "base_url": self.base_url,
             "api_key_env": self.api_key_env,
@@ -121,17 +124,17 @@ class MethodSpec(_Strict):
         Args:
             environ: Environment to look in; defaults to ``os.environ``.
         """
-        if not self.uses_llm:
+        from currigen.llm import provider_class
+
+        settings = self.provider_settings()
+        if settings is None:
             return None
         env = os.environ if environ is None else environ
-        var = self.api_key_env
-        if var is None:
-            if self.base_url is not None:  # local OpenAI-compatible servers need no key
-                return None
-            var = _KEY_ENV.get(self.provider or "anthropic")
-        if var is None or env.get(var):
-            return None
-        return var
+        kind = provider_class(settings["provider"])
+        if self.api_key_env is None and not kind.needs_key(settings):
+            return None  # e.g. a local OpenAI-compatible server
+        var = self.api_key_env or kind.default_key_env
+        return None if env.get(var) else var
 
 
 class BatchSpec(_Strict):
@@ -156,14 +159,15 @@ class BatchSpec(_Strict):
     def budget(self, *, stages: int, evaluations: int) -> int:
         """Evaluations of one batch run for a progressive design of ``stages`` x ``evaluations``.
 
-        Equal episodes: the progressive run spends ``sum_{i=1..n} evaluations * i`` episodes; a
-        batch evaluation costs ``n`` episodes, hence ``evaluations * (n + 1) / 2`` (45,000 for
-        8 x 10,000), rounded half up.
+        Equal episodes: :func:`currigen.curriculum.equal_episode_budget` (the definition a
+        batch ``RunConfig`` uses too).
         """
+        from currigen.curriculum import equal_episode_budget
+
         if self.evaluations == "paper":
             return PAPER_BATCH_EVALUATIONS
         if self.evaluations == "equal-episodes":
-            return (evaluations * (stages + 1) + 1) // 2  # half up, as RunConfig rounds
+            return equal_episode_budget(evaluations, stages)
         return int(self.evaluations)
 
 
@@ -276,10 +280,15 @@ class Campaign(_Strict):
         Raises:
             CampaignError: naming ``source``, the method and the field.
         """
-        from currigen.curriculum import RunConfig
+        from currigen.curriculum import RunConfig, TeacherError
+        from currigen.teachers import check_spec
 
         seed = self.campaign.rep_seeds()[0]
         for m in self.methods:
+            try:
+                check_spec(m.teacher)
+            except TeacherError as error:
+                raise CampaignError(f"{source}: method {m.name!r}: {error}") from None
             try:
                 RunConfig.model_validate(self.run_config(m, seed))
             except ValidationError as error:

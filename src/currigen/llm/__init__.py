@@ -13,7 +13,9 @@ The curriculum teacher talks to a language model through one small interface::
 - :class:`ProviderSettings` is a validated pydantic model that never holds the key; only the
   *name* of its environment variable (``api_key_env``).
 - :class:`AnthropicProvider` and :class:`OpenAIProvider` (any OpenAI-compatible ``base_url``,
-  e.g. Ollama) implement :class:`ChatProvider`; :data:`PROVIDERS` maps names to classes.
+  e.g. Ollama) implement :class:`ChatProvider`; :data:`PROVIDERS` maps names to classes, and a
+  separately installed package adds a provider through the ``currigen.providers`` entry point.
+  A provider class owns its name, key variable, options and their validation.
 - Retries (429, 5xx, timeouts, connection errors) use capped exponential backoff with jitter
   from an explicit generator and honour ``Retry-After``; 401/403 fail at once with
   :class:`AuthenticationFailed`.
@@ -36,13 +38,19 @@ from currigen.llm._errors import (
 from currigen.llm._keys import resolve_api_key
 from currigen.llm._messages import Completion, ImagePart, Message
 from currigen.llm._openai import OpenAIProvider
-from currigen.llm._registry import PROVIDERS, make_provider
+from currigen.llm._registry import (
+    DEFAULT_PROVIDER,
+    PROVIDERS,
+    available_providers,
+    make_provider,
+    provider_class,
+)
 from currigen.llm._retry import RetryPolicy, backoff_delay, retry_after
-from currigen.llm._settings import DEFAULT_KEY_ENV, ProviderSettings
+from currigen.llm._settings import ProviderSettings
 from currigen.llm._usage import PRICES, Prices, Usage, price_for
 
 __all__ = [
-    "DEFAULT_KEY_ENV",
+    "DEFAULT_PROVIDER",
     "PRICES",
     "PROVIDERS",
     "AnthropicProvider",
@@ -64,9 +72,11 @@ __all__ = [
     "ResponseTooLarge",
     "RetryPolicy",
     "Usage",
+    "available_providers",
     "backoff_delay",
     "make_provider",
     "price_for",
+    "provider_class",
     "resolve_api_key",
     "retry_after",
 ]

@@ -13,21 +13,58 @@ from contextlib import AbstractContextManager
 from types import ModuleType
 from typing import Any
 
+from pydantic import BaseModel, ConfigDict
+
 from currigen.llm._base import BaseProvider, ParsedReply
 from currigen.llm._errors import InvalidResponse
 from currigen.llm._messages import Message
+from currigen.llm._settings import ProviderSettings
 from currigen.llm._usage import Usage
 from currigen.llm._wire import count, require
 
-__all__ = ["AnthropicProvider"]
+__all__ = ["AnthropicOptions", "AnthropicProvider"]
+
+# Anthropic rejects smaller thinking budgets.
+MIN_THINKING_BUDGET = 1024
+
+
+class AnthropicOptions(BaseModel):
+    """Anthropic's own settings.
+
+    Attributes:
+        thinking_budget: Extended-thinking budget in tokens (>= 1024, < max_tokens); ``None``
+            disables thinking.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    thinking_budget: int | None = None
 
 
 class AnthropicProvider(BaseProvider):
     """Claude models (``provider="anthropic"``). See :class:`BaseProvider` for arguments."""
 
     name = "anthropic"
+    default_key_env = "ANTHROPIC_API_KEY"
     supports_images = True
     sdk_module = "anthropic"
+    Options = AnthropicOptions
+
+    @classmethod
+    def check_settings(cls, settings: ProviderSettings) -> None:
+        budget = settings.options.thinking_budget
+        if budget is None:
+            return
+        if not MIN_THINKING_BUDGET <= budget < settings.max_tokens:
+            raise ValueError(
+                f"thinking_budget ({budget}) must be >= {MIN_THINKING_BUDGET} and < max_tokens "
+                f"({settings.max_tokens}); raise max_tokens or lower the budget"
+            )
+        if settings.temperature is not None and settings.temperature != 1:
+            raise ValueError(
+                "extended thinking requires temperature 1 (or unset); "
+                f"got temperature={settings.temperature}"
+            )
 
     def _make_client(self, sdk: ModuleType, api_key: str) -> Any:
         s = self.settings
@@ -44,8 +81,8 @@ class AnthropicProvider(BaseProvider):
         }
         if system:
             kwargs["system"] = system
-        if s.thinking_budget is not None:
-            kwargs["thinking"] = {"type": "enabled", "budget_tokens": s.thinking_budget}
+        if self.options.thinking_budget is not None:
+            kwargs["thinking"] = {"type": "enabled", "budget_tokens": self.options.thinking_budget}
         if s.temperature is not None:
             # Recent SDK releases dropped the keyword, but the API still takes the field.
             kwargs["extra_body"] = {"temperature": s.temperature}

@@ -1,6 +1,9 @@
 """The provider contract and the shared single-attempt machinery.
 
-A provider is one small class (as in simonw/llm's ``Model.execute``): capability attributes plus
+A provider is one small class (as in simonw/llm's ``Model.execute``) that owns its facts: its
+``name``, the environment variable of its key (``default_key_env``), whether it needs a key at
+all (``needs_key``), its own options (an ``Options`` pydantic model, unknown keys rejected) and
+their validation (``check_settings``), its capabilities (``supports_images``), plus
 ``complete(system, messages)``. :class:`BaseProvider` implements ``complete`` as a template
 method: it validates the conversation, runs the retry loop, times the call and logs it, and asks
 the subclass only for the wire format (``_request_kwargs``, ``_open``, ``_parse``).
@@ -24,6 +27,7 @@ from types import ModuleType
 from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict
 
 from currigen.llm._errors import (
     AuthenticationFailed,
@@ -37,13 +41,19 @@ from currigen.llm._settings import ProviderSettings
 from currigen.llm._usage import Usage
 from currigen.llm._wire import read_bounded, transport_errors
 
-__all__ = ["BaseProvider", "ChatProvider", "ParsedReply", "import_sdk"]
+__all__ = ["BaseProvider", "ChatProvider", "NoOptions", "ParsedReply", "import_sdk"]
 
 logger = logging.getLogger("currigen.llm")
 
 # The same statuses the SDKs themselves retry: timeout, lock conflict, rate limit, server side.
 RETRYABLE_STATUS = frozenset({408, 409, 429})
 MAX_DETAIL_CHARS = 500
+
+
+class NoOptions(BaseModel):
+    """A provider without options of its own: any extra setting is an error."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
 
 
 @runtime_checkable
@@ -102,8 +112,21 @@ class BaseProvider(ABC):
     """
 
     name: ClassVar[str]
+    #: The environment variable the key is read from unless ``api_key_env`` names another.
+    default_key_env: ClassVar[str]
     supports_images: ClassVar[bool] = True
     sdk_module: ClassVar[str]
+    #: The provider's own settings beyond the common ones of :class:`ProviderSettings`.
+    Options: ClassVar[type[BaseModel]] = NoOptions
+
+    @classmethod  # noqa: B027 (an optional hook: most providers have nothing to check)
+    def check_settings(cls, settings: ProviderSettings) -> None:
+        """Reject combinations of settings this provider cannot serve (raise ``ValueError``)."""
+
+    @classmethod
+    def needs_key(cls, settings: Mapping[str, Any]) -> bool:
+        """Whether the settings (as a mapping) need an API key; a local server may not."""
+        return True
 
     def __init__(
         self,
@@ -119,6 +142,7 @@ class BaseProvider(ABC):
                 f"{settings.provider!r}; use make_provider(settings) to pick the class."
             )
         self.settings = settings
+        self.options = settings.options
         self.key_env_var: str = settings.key_env_var
         self._rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
         self._sleep = time.sleep if sleep is None else sleep

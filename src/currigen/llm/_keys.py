@@ -26,9 +26,10 @@ LOCAL_PLACEHOLDER_KEY = "not-needed"
 def resolve_api_key(settings: ProviderSettings, environ: Mapping[str, str] | None = None) -> str:
     """Read the API key for ``settings`` from the environment.
 
-    Resolution order: the variable named by ``settings.api_key_env`` (which defaults to
-    ``ANTHROPIC_API_KEY`` or ``OPENAI_API_KEY``). If it is unset or empty and the provider is
-    ``openai`` with an explicit ``base_url`` (a local server), a placeholder key is used.
+    Resolution order: the variable named by ``settings.api_key_env`` (which defaults to the
+    provider's own, ``ANTHROPIC_API_KEY``, ``OPENAI_API_KEY``, ...). If it is unset or empty and
+    the provider needs no key for these settings (``openai`` with an explicit ``base_url``, a
+    local server), a placeholder key is used.
 
     Args:
         settings: The provider settings.
@@ -45,7 +46,9 @@ def resolve_api_key(settings: ProviderSettings, environ: Mapping[str, str] | Non
     key = env.get(var, "").strip()
     if key:
         return key
-    if settings.provider == "openai" and settings.base_url is not None:
+    from currigen.llm._registry import provider_class
+
+    if not provider_class(settings.provider).needs_key(settings.model_dump()):
         return LOCAL_PLACEHOLDER_KEY
     raise MissingAPIKey(
         f"No API key for provider {settings.provider!r}: the environment variable {var} is "

@@ -9,10 +9,12 @@ turns, and ``image_url`` parts with ``data:`` URLs for images.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from contextlib import AbstractContextManager
 from types import ModuleType
-from typing import Any
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict
 
 from currigen.llm._base import BaseProvider, ParsedReply
 from currigen.llm._errors import InvalidResponse
@@ -20,7 +22,21 @@ from currigen.llm._messages import Message
 from currigen.llm._usage import Usage
 from currigen.llm._wire import count, require
 
-__all__ = ["OpenAIProvider"]
+__all__ = ["OpenAIOptions", "OpenAIProvider"]
+
+
+class OpenAIOptions(BaseModel):
+    """The OpenAI provider's own settings.
+
+    Attributes:
+        token_limit_field: The request field that carries ``max_tokens``. ``"max_tokens"``
+            works with every OpenAI-compatible server; OpenAI's reasoning models (o-series,
+            gpt-5) accept only ``"max_completion_tokens"``.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    token_limit_field: Literal["max_tokens", "max_completion_tokens"] = "max_tokens"
 
 
 class OpenAIProvider(BaseProvider):
@@ -30,8 +46,15 @@ class OpenAIProvider(BaseProvider):
     """
 
     name = "openai"
+    default_key_env = "OPENAI_API_KEY"
     supports_images = True
     sdk_module = "openai"
+    Options = OpenAIOptions
+
+    @classmethod
+    def needs_key(cls, settings: Mapping[str, Any]) -> bool:
+        # A local OpenAI-compatible server (an explicit base_url) ignores the key.
+        return settings.get("base_url") is None
 
     def _make_client(self, sdk: ModuleType, api_key: str) -> Any:
         s = self.settings
@@ -44,7 +67,7 @@ class OpenAIProvider(BaseProvider):
         kwargs: dict[str, Any] = {
             "model": s.model,
             "messages": wire,
-            s.token_limit_field: s.max_tokens,
+            self.options.token_limit_field: s.max_tokens,
         }
         if s.temperature is not None:
             kwargs["temperature"] = s.temperature

@@ -3,28 +3,33 @@
 The settings hold everything needed to build a provider except the secret: the API key is read
 from the environment variable named by ``api_key_env`` when the client is created (see
 :func:`currigen.llm.resolve_api_key`), so settings are safe to print, log and save.
+
+The fields below are common to every provider. Everything else is a provider's own option: the
+provider class declares them in its ``Options`` model and checks their combination in
+``check_settings`` (see :class:`currigen.llm.BaseProvider`), so a new provider brings its
+options with it and nothing here changes.
 """
 
 from __future__ import annotations
 
 import re
-from typing import Literal
+from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PrivateAttr,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from currigen.llm._usage import Prices, price_for
 
-__all__ = ["DEFAULT_KEY_ENV", "ProviderSettings"]
-
-DEFAULT_KEY_ENV: dict[str, str] = {
-    "anthropic": "ANTHROPIC_API_KEY",
-    "openai": "OPENAI_API_KEY",
-}
+__all__ = ["ProviderSettings"]
 
 _ENV_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-
-# Anthropic rejects smaller thinking budgets.
-MIN_THINKING_BUDGET = 1024
 
 
 class ProviderSettings(BaseModel):
@@ -34,31 +39,30 @@ class ProviderSettings(BaseModel):
     key pasted into the wrong field does not end up in a traceback).
 
     Attributes:
-        provider: ``"anthropic"`` or ``"openai"`` (any OpenAI-compatible endpoint).
+        provider: A registered provider name (``"anthropic"``, ``"openai"``, or one an
+            installed package adds; see :func:`currigen.llm.available_providers`).
         model: Model name, e.g. ``"claude-sonnet-4-5"`` or ``"llama3.2-vision"``.
         base_url: Endpoint override (Ollama: ``http://localhost:11434/v1``). ``None`` uses the
             vendor's default.
-        api_key_env: Name of the environment variable holding the key. Defaults to
-            ``ANTHROPIC_API_KEY`` / ``OPENAI_API_KEY``.
+        api_key_env: Name of the environment variable holding the key. Defaults to the
+            provider's own (``ANTHROPIC_API_KEY``, ``OPENAI_API_KEY``, ...).
         timeout_s: Per-request timeout in seconds.
         max_retries: Retries after the first attempt on transient errors (so at most
             ``max_retries + 1`` requests).
         backoff_base_s: First backoff delay in seconds; it doubles on each retry.
         backoff_max_s: Cap on any single wait in seconds, ``Retry-After`` included.
         max_tokens: Output token limit per answer (thinking included for Anthropic).
-        token_limit_field: OpenAI only: the request field that carries ``max_tokens``.
-            ``"max_tokens"`` works with every OpenAI-compatible server; OpenAI's reasoning
-            models (o-series, gpt-5) accept only ``"max_completion_tokens"``.
-        thinking_budget: Anthropic extended-thinking budget in tokens (>= 1024, < max_tokens);
-            ``None`` disables thinking.
         temperature: Sampling temperature; ``None`` leaves the server default.
         max_response_chars: A response body longer than this raises ``ResponseTooLarge``.
         prices: USD per million tokens; ``None`` uses the built-in table (if the model is in it).
+
+    Provider options (validated by the provider class, read through :attr:`options`), e.g.
+    ``thinking_budget`` (anthropic) and ``token_limit_field`` (openai).
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True, hide_input_in_errors=True)
+    model_config = ConfigDict(extra="allow", frozen=True, hide_input_in_errors=True)
 
-    provider: Literal["anthropic", "openai"]
+    provider: str = Field(min_length=1)
     model: str = Field(min_length=1)
     base_url: str | None = None
     api_key_env: str | None = None
@@ -67,11 +71,19 @@ class ProviderSettings(BaseModel):
     backoff_base_s: float = Field(default=1.0, ge=0)
     backoff_max_s: float = Field(default=60.0, ge=0)
     max_tokens: int = Field(default=4096, ge=1)
-    token_limit_field: Literal["max_tokens", "max_completion_tokens"] = "max_tokens"
-    thinking_budget: int | None = None
     temperature: float | None = Field(default=None, ge=0, le=2)
     max_response_chars: int = Field(default=200_000, ge=1)
     prices: Prices | None = None
+
+    _options: BaseModel | None = PrivateAttr(default=None)
+
+    @field_validator("provider")
+    @classmethod
+    def _registered(cls, value: str) -> str:
+        from currigen.llm._registry import provider_class
+
+        provider_class(value)  # a ValueError naming the registered providers
+        return value
 
     @field_validator("base_url")
     @classmethod
@@ -96,33 +108,29 @@ class ProviderSettings(BaseModel):
 
     @model_validator(mode="after")
     def _check_combination(self) -> ProviderSettings:
+        from currigen.llm._registry import provider_class
+
         if self.backoff_max_s < self.backoff_base_s:
             raise ValueError(
                 f"backoff_max_s ({self.backoff_max_s}) must be >= backoff_base_s "
                 f"({self.backoff_base_s})"
             )
-        if self.thinking_budget is not None:
-            if self.provider != "anthropic":
-                raise ValueError(
-                    "thinking_budget is only supported by provider 'anthropic'; remove it for "
-                    f"provider {self.provider!r}"
-                )
-            if not MIN_THINKING_BUDGET <= self.thinking_budget < self.max_tokens:
-                raise ValueError(
-                    f"thinking_budget ({self.thinking_budget}) must be >= {MIN_THINKING_BUDGET} "
-                    f"and < max_tokens ({self.max_tokens}); raise max_tokens or lower the budget"
-                )
-            if self.temperature is not None and self.temperature != 1:
-                raise ValueError(
-                    "extended thinking requires temperature 1 (or unset); "
-                    f"got temperature={self.temperature}"
-                )
+        kind = provider_class(self.provider)
+        self._options = _provider_options(self.provider, kind, self.model_extra or {})
+        kind.check_settings(self)
         return self
+
+    @property
+    def options(self) -> Any:
+        """The provider's own options, validated by its ``Options`` model."""
+        return self._options
 
     @property
     def key_env_var(self) -> str:
         """The environment variable the key is read from."""
-        return self.api_key_env or DEFAULT_KEY_ENV[self.provider]
+        from currigen.llm._registry import provider_class
+
+        return self.api_key_env or provider_class(self.provider).default_key_env
 
     @property
     def max_attempts(self) -> int:
@@ -133,3 +141,29 @@ class ProviderSettings(BaseModel):
     def effective_prices(self) -> Prices | None:
         """``prices`` if given, else the built-in price of ``model``, else ``None``."""
         return self.prices if self.prices is not None else price_for(self.model)
+
+
+def _provider_options(name: str, kind: type, extras: dict[str, Any]) -> BaseModel:
+    """``extras`` validated by ``kind.Options``; an error names every field and its owner."""
+    try:
+        return kind.Options.model_validate(extras)
+    except ValidationError as error:
+        from currigen.llm._registry import PROVIDERS
+
+        own = ", ".join(kind.Options.model_fields) or "none"
+        problems = []
+        for e in error.errors(include_input=False):
+            field = ".".join(str(p) for p in e["loc"]) or "options"
+            if e["type"] != "extra_forbidden":
+                problems.append(f"{field}: {e['msg']}")
+                continue
+            owners = [n for n, c in PROVIDERS.items() if field in c.Options.model_fields]
+            where = ""
+            if owners:
+                plural = "s" if len(owners) > 1 else ""
+                names = ", ".join(map(repr, owners))
+                where = f"; it is only supported by provider{plural} {names}"
+            problems.append(
+                f"{field} is not a setting of provider {name!r} (its own options: {own}){where}"
+            )
+        raise ValueError("; ".join(problems)) from None

@@ -7,8 +7,10 @@ teacher implements :class:`currigen.curriculum.Teacher`. The offline ones (``pro
 
 Writing a teacher:
     Subclass :class:`TeacherBase` (or implement :class:`currigen.curriculum.Teacher`), give it a
-    ``name``, and register a factory ``make(argument, options) -> Teacher`` with
-    :func:`register_teacher` (built-ins are registered by module path in ``_registry.py``).
+    ``name`` and a factory ``make(argument, options) -> Teacher``, and register it: from a
+    separate package with a ``currigen.teachers`` entry point naming a :class:`TeacherPlugin`
+    (docs/extending.md walks through it), or in-process with :func:`register_teacher`. The
+    built-ins are listed by module path in ``_registry.py``.
 
     * ``first_case(context)`` gets the :class:`~currigen.curriculum.TeacherContext`: the domain
       and its :class:`~currigen.curriculum.DomainDescription` (task, quality, format,
@@ -31,18 +33,24 @@ Writing a teacher:
 
 from currigen.teachers._base import TeacherBase
 from currigen.teachers._registry import (
+    TeacherPlugin,
     available_teachers,
     check_spec,
     make_teacher,
     register_teacher,
     split_spec,
+    teacher_plugin,
+    teacher_uses_llm,
 )
 
 __all__ = [
     "TeacherBase",
+    "TeacherPlugin",
     "available_teachers",
     "check_spec",
     "make_teacher",
     "register_teacher",
     "split_spec",
+    "teacher_plugin",
+    "teacher_uses_llm",
 ]

@@ -1,56 +1,97 @@
-"""Teachers by short name.
+"""Teachers by short name, in one place.
 
 A teacher spec is ``NAME`` or ``NAME:ARGUMENT`` (``file:curriculum.txt``, ``replay:runs/a``).
-Factories are registered by ``"module:attribute"`` path and imported only when used, so a
-teacher module (and its heavy dependencies, such as an LLM SDK) loads only if a run needs it,
-and a new teacher plugs in with one :func:`register_teacher` call and no edit here.
+Every teacher is a :class:`TeacherPlugin`: its factory, whether it takes an argument, a summary
+for help texts, and whether it calls a language model (the campaign runner asks this to know
+which methods need an API key). The built-ins are listed below by ``"module:attribute"`` path,
+so a teacher module (and its heavy dependencies, such as an LLM SDK) loads only if a run needs
+it. A separately installed package adds one through the ``currigen.teachers`` entry point (see
+:mod:`currigen._plugins` and docs/extending.md); :func:`register_teacher` adds one in-process.
 """
 
 from __future__ import annotations
 
 import importlib
 from dataclasses import dataclass
+from typing import Literal
 
+from currigen._plugins import TEACHERS, PluginError, installed, load
 from currigen.curriculum._protocols import Teacher, TeacherError, TeacherFactory, TeacherOptions
+
+Argument = Literal["none", "required", "optional"]
 
 
 @dataclass(frozen=True)
-class _Entry:
-    target: str | TeacherFactory
-    argument: str  # "none", "required" or "optional"
-    summary: str
+class TeacherPlugin:
+    """A registered teacher (also what a ``currigen.teachers`` entry point names).
+
+    Attributes:
+        factory: ``factory(argument, options) -> Teacher``, or its ``"module:attribute"`` path.
+        argument: ``"none"``, ``"required"`` or ``"optional"``: whether the spec takes ``:ARG``.
+        summary: One line for ``--help`` texts.
+        uses_llm: Whether the teacher calls a language model (and so may need an API key).
+        path_argument: Whether the argument is a path (the command line makes it absolute, so
+            that a run resumes from any directory).
+    """
+
+    factory: str | TeacherFactory
+    argument: Argument = "none"
+    summary: str = ""
+    uses_llm: bool = False
+    path_argument: bool = False
+
+    def __post_init__(self) -> None:
+        if self.argument not in ("none", "required", "optional"):
+            raise ValueError(
+                f"argument must be 'none', 'required' or 'optional', not {self.argument!r}"
+            )
 
 
-_REGISTRY: dict[str, _Entry] = {}
+_REGISTRY: dict[str, TeacherPlugin] = {}
 
 
 def register_teacher(
     name: str,
     factory: str | TeacherFactory,
     *,
-    argument: str = "none",
+    argument: Argument = "none",
     summary: str = "",
+    uses_llm: bool = False,
     replace: bool = False,
 ) -> None:
-    """Make a teacher selectable by ``name``.
-
-    Args:
-        name: Short name used in specs (``"procedural"``).
-        factory: ``factory(argument, options) -> Teacher``, or its ``"module:attribute"`` path.
-        argument: ``"none"``, ``"required"`` or ``"optional"``: whether the spec takes ``:ARG``.
-        summary: One line for ``--help`` texts.
-        replace: Allow replacing an existing registration.
-    """
-    if argument not in ("none", "required", "optional"):
-        raise ValueError(f"argument must be 'none', 'required' or 'optional', not {argument!r}")
+    """Make a teacher selectable by ``name`` in this process (see :class:`TeacherPlugin`)."""
     if name in _REGISTRY and not replace:
         raise ValueError(f"teacher {name!r} is already registered; pass replace=True to override")
-    _REGISTRY[name] = _Entry(factory, argument, summary)
+    _REGISTRY[name] = TeacherPlugin(factory, argument, summary, uses_llm)
+
+
+def _installed(name: str) -> TeacherPlugin | None:
+    point = installed(TEACHERS).get(name)
+    if point is None:
+        return None
+    obj = load(point, "teacher")
+    if isinstance(obj, TeacherPlugin):
+        return obj
+    if callable(obj):
+        return TeacherPlugin(obj)
+    raise PluginError(
+        f"the teacher entry point {name!r} names a {type(obj).__name__}; it must name a "
+        "currigen.teachers.TeacherPlugin or a factory(argument, options) -> Teacher"
+    )
+
+
+def teacher_plugin(name: str) -> TeacherPlugin | None:
+    """The registration of ``name`` (built-in first, then installed packages), or None."""
+    return _REGISTRY.get(name) or _installed(name)
+
+
+def _names() -> list[str]:
+    return [*_REGISTRY, *(n for n in installed(TEACHERS) if n not in _REGISTRY)]
 
 
 def available_teachers() -> dict[str, str]:
-    """Registered names and their one-line summaries, in registration order."""
-    return {name: entry.summary for name, entry in _REGISTRY.items()}
+    """Every teacher name and its one-line summary: built-ins, then installed ones."""
+    return {name: teacher_plugin(name).summary for name in _names()}  # type: ignore[union-attr]
 
 
 def split_spec(spec: str) -> tuple[str, str | None]:
@@ -59,25 +100,33 @@ def split_spec(spec: str) -> tuple[str, str | None]:
     return name.strip(), (arg if sep else None)
 
 
-def check_spec(spec: str) -> None:
-    """Raise :class:`TeacherError` if ``spec`` names no teacher or misuses its argument."""
+def check_spec(spec: str) -> TeacherPlugin:
+    """The registration ``spec`` names; :class:`TeacherError` if there is none or the argument
+    is misused."""
     name, arg = split_spec(spec)
-    entry = _REGISTRY.get(name)
+    entry = teacher_plugin(name)
     if entry is None:
-        known = ", ".join(
-            f"{n}:ARG" if e.argument == "required" else n for n, e in _REGISTRY.items()
-        )
-        raise TeacherError(f"unknown teacher {spec!r}; choose one of: {known}")
+        known = []
+        for n in _names():
+            plugin = teacher_plugin(n)
+            known.append(f"{n}:ARG" if plugin and plugin.argument == "required" else n)
+        raise TeacherError(f"unknown teacher {spec!r}; choose one of: {', '.join(known)}")
     if entry.argument == "required" and not arg:
         raise TeacherError(f"teacher {name!r} needs an argument: write it as '{name}:VALUE'")
     if entry.argument == "none" and arg is not None:
         raise TeacherError(f"teacher {name!r} takes no argument; write just '{name}'")
+    return entry
 
 
-def _resolve(name: str, entry: _Entry) -> TeacherFactory:
-    if callable(entry.target):
-        return entry.target
-    module_name, _, attr = entry.target.partition(":")
+def teacher_uses_llm(spec: str) -> bool:
+    """Whether the teacher of ``spec`` calls a language model (raises for an unknown spec)."""
+    return check_spec(spec).uses_llm
+
+
+def _resolve(name: str, entry: TeacherPlugin) -> TeacherFactory:
+    if callable(entry.factory):
+        return entry.factory
+    module_name, _, attr = entry.factory.partition(":")
     try:
         module = importlib.import_module(module_name)
     except ModuleNotFoundError as exc:
@@ -103,56 +152,36 @@ def make_teacher(spec: str, options: TeacherOptions) -> Teacher:
     Raises:
         TeacherError: unknown name, bad argument, or the teacher cannot be built.
     """
-    check_spec(spec)
+    entry = check_spec(spec)
     name, arg = split_spec(spec)
-    return _resolve(name, _REGISTRY[name])(arg, options)
+    return _resolve(name, entry)(arg, options)
 
 
-_BUILTINS: tuple[tuple[str, str, str, str], ...] = (
-    (
-        "procedural",
+_BUILTINS: tuple[tuple[str, TeacherPlugin], ...] = (
+    ("procedural", TeacherPlugin(
         "currigen.teachers.procedural:make",
-        "none",
-        "offline adaptive teacher: picks the candidate case that is learnable now",
-    ),
-    (
-        "expert",
-        "currigen.teachers.expert:make",
-        "none",
-        "fixed hand-designed curriculum (navigation)",
-    ),
-    (
-        "random",
+        summary="offline adaptive teacher: picks the candidate case that is learnable now")),
+    ("expert", TeacherPlugin(
+        "currigen.teachers.expert:make", summary="fixed hand-designed curriculum (navigation)")),
+    ("random", TeacherPlugin(
         "currigen.teachers.random_teacher:make",
-        "none",
-        "random valid cases from the domain's generator",
-    ),
-    (
-        "file",
-        "currigen.teachers.file_teacher:make",
-        "required",
-        "fixed curriculum read from a case file, in order",
-    ),
-    ("llm", "currigen.teachers.llm:make", "none", "interactive LLM teacher with stage feedback"),
-    (
-        "llm-static",
-        "currigen.teachers.llm_static:make",
-        "none",
-        "one LLM request for the whole curriculum, no feedback",
-    ),
-    (
-        "manual",
+        summary="random valid cases from the domain's generator")),
+    ("file", TeacherPlugin(
+        "currigen.teachers.file_teacher:make", argument="required", path_argument=True,
+        summary="fixed curriculum read from a case file, in order")),
+    ("llm", TeacherPlugin(
+        "currigen.teachers.llm:make", uses_llm=True,
+        summary="interactive LLM teacher with stage feedback")),
+    ("llm-static", TeacherPlugin(
+        "currigen.teachers.llm_static:make", uses_llm=True,
+        summary="one LLM request for the whole curriculum, no feedback")),
+    ("manual", TeacherPlugin(
         "currigen.teachers.manual:make",
-        "none",
-        "you carry the messages to a chat window and paste the answers back",
-    ),
-    (
-        "replay",
-        "currigen.teachers.replay:make",
-        "required",
-        "play back the responses recorded in a run directory",
-    ),
-)
+        summary="you carry the messages to a chat window and paste the answers back")),
+    ("replay", TeacherPlugin(
+        "currigen.teachers.replay:make", argument="required", path_argument=True,
+        summary="play back the responses recorded in a run directory")),
+)  # fmt: skip
 
-for _name, _target, _argument, _summary in _BUILTINS:
-    register_teacher(_name, _target, argument=_argument, summary=_summary)
+for _name, _plugin in _BUILTINS:
+    _REGISTRY[_name] = _plugin
