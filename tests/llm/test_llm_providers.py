@@ -215,13 +215,13 @@ def test_the_key_travels_only_in_a_header(
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_cache_tokens_are_counted_apart_and_cost_uses_the_price_table(
+def test_cache_tokens_are_counted_within_the_input_and_priced_at_their_rate(
     fake_llm: FakeLLMServer, secret_key: str, name: str
 ) -> None:
     fake_llm.script(Reply("ok", input_tokens=1000, output_tokens=200, cache_read_tokens=5000))
     prices = Prices(input=3.0, output=15.0, cache_read=0.3)
     done = provider_for(fake_llm, name, prices=prices).complete("sys", HELLO)
-    assert done.usage == Usage(input_tokens=1000, output_tokens=200, cache_read_tokens=5000)
+    assert done.usage == Usage(input_tokens=6000, output_tokens=200, cache_read_tokens=5000)
     assert done.usage.cost(prices) == pytest.approx((1000 * 3 + 200 * 15 + 5000 * 0.3) / 1e6)
 
 

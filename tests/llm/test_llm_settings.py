@@ -88,9 +88,19 @@ def test_local_openai_servers_get_a_placeholder_key_but_anthropic_does_not() -> 
 
 def test_cost_uses_per_million_prices_and_cache_rates() -> None:
     prices = Prices(input=3.0, output=15.0, cache_read=0.3)
-    usage = Usage(input_tokens=1_000_000, output_tokens=100_000, cache_read_tokens=1_000_000)
+    # 2 M input tokens of which 1 M came from the cache: 1 M at the input rate, 1 M cached.
+    usage = Usage(input_tokens=2_000_000, output_tokens=100_000, cache_read_tokens=1_000_000)
     assert usage.cost(prices) == pytest.approx(3.0 + 1.5 + 0.3)
-    assert Usage(1_000_000, 0, 0, 1_000_000).cost({"input": 2, "output": 8}) == pytest.approx(4)
+    assert Usage(2_000_000, 0, 0, 1_000_000).cost({"input": 2, "output": 8}) == pytest.approx(4)
+    assert usage.priced(prices).cost_usd == usage.cost(prices) and usage.cost_usd is None
+
+
+def test_one_usage_class_serves_providers_teachers_and_the_loop() -> None:
+    from currigen.curriculum import Usage as LoopUsage
+
+    assert LoopUsage is Usage
+    total = Usage(10, 2, 4, 0, 0.5) + Usage(5, 1, 0, 1, None)
+    assert total == Usage(15, 3, 4, 1, 0.5)
 
 
 def test_unknown_models_have_no_price_and_no_cost() -> None:

@@ -112,12 +112,10 @@ def test_currigen_run_takes_the_installed_domain_teacher_and_provider(
           for a in answers)
     )  # fmt: skip
     out = tmp_path / "run"
-    result = CliRunner().invoke(
-        cli,
-        ["run", "--domain", "function", "--provider", "example-local", "--model", "m",
-         "--base-url", fake_llm.openai_base_url, "--feedback", "n", "--stages", "3",
-         "--evals", "60", "--out", str(out), "--quiet", "--no-report"],
-    )  # fmt: skip
+    args = ["run", "--domain", "function", "--provider", "example-local", "--model", "m",
+            "--base-url", fake_llm.openai_base_url, "--feedback", "n", "--prompt", "guided",
+            "--stages", "3", "--evals", "60", "--out", str(out), "-q", "--no-report"]  # fmt: skip
+    result = CliRunner().invoke(cli, args)
     assert result.exit_code == 0, result.output
     summary = json.loads((out / "summary.json").read_text())
     assert [s["case"] for s in summary["stages"]] == answers

@@ -27,6 +27,9 @@ from currigen.cli._common import (
     stage_progress,
 )
 
+#: Fields of result.json that measure time, so they differ between identical runs.
+TIMING_FIELDS = ("wall_time_s",)
+
 # A folder holding any of these already has a train result in it.
 _RESULT_FILES = ("best.json", "result.json", "archive.json", "progression.json")
 
@@ -133,7 +136,10 @@ def _write_outputs(out_dir: Path, result, summary: dict, arenas, trajectories) -
     ]
     png = render_arenas(arenas, trajectories=list(trajectories), titles=titles)
     atomic_write_bytes(out_dir / "trajectories.png", png)
-    save_policy(out_dir / "best.json", result.best, source="currigen train", **summary)
+    # The policy file holds only what the seed determines, so the same command writes the same
+    # bytes; the timing is in result.json (docs/architecture.md, "Reproducible artifacts").
+    facts = {k: v for k, v in summary.items() if k not in TIMING_FIELDS}
+    save_policy(out_dir / "best.json", result.best, source="currigen train", **facts)
     # result.json last: its presence means every other file is complete.
     atomic_write_text(out_dir / "result.json", json.dumps(summary, indent=1))
 

@@ -30,6 +30,7 @@ from currigen.curriculum._records import (
     CurriculumCase,
     RunSummary,
     StageImages,
+    StageMetrics,
     StageRecord,
     UsageRecord,
 )
@@ -207,10 +208,22 @@ class CurriculumLoop:
         return CaseRecord.model_validate(read_json(self.rd.stage_dir(stage) / "case.json"))
 
     def _run_stage(self, k: int, cases: list, known: list[CaseRecord], budget: int) -> None:
+        """Optimize stage ``k``, write its files, then commit it to the summary."""
         started = time.perf_counter()
-        opt, folder = self.plugin.optimizer, self.rd.stage_dir(k)
         names = [r.case_name for r in known]
         self.progress.stage_started(k, names, budget)
+        state, evaluations = self._optimize(k, cases, names, budget)
+        metrics, images = self._write_stage_files(k, state, cases, names)
+        record = self._stage_record(
+            k, known, metrics, images, evaluations, time.perf_counter() - started
+        )
+        self.summary = self.summary.model_copy(update={"stages": [*self.summary.stages, record]})
+        self.rd.write_summary(self.summary)
+        self.progress.stage_finished(record)
+
+    def _optimize(self, k: int, cases: list, names: list[str], budget: int) -> tuple[Any, int]:
+        """Run the optimizer, save its state and read it back; ``(state, evaluations)``."""
+        opt, folder = self.plugin.optimizer, self.rd.stage_dir(k)
         outcome = opt.run_stage(
             cases,
             case_names=names,
@@ -222,7 +235,13 @@ class CurriculumLoop:
         opt.save_state(outcome, folder)
         # Everything downstream reads the saved state, exactly as a resumed run would.
         self._states = {k: opt.load_state(folder)}
-        state = self._states[k]
+        return self._states[k], int(outcome.evaluations)
+
+    def _write_stage_files(
+        self, k: int, state: Any, cases: list, names: list[str]
+    ) -> tuple[StageMetrics, StageImages]:
+        """The feedback pictures, the held-out assessment and the run's best policy."""
+        opt, folder = self.plugin.optimizer, self.rd.stage_dir(k)
         # The size limit is passed only when set, so optimizers without it keep working.
         size = {} if self.config.image_size is None else {"max_side_px": self.config.image_size}
         progression = opt.render_progression(state, names, **size)
@@ -235,13 +254,39 @@ class CurriculumLoop:
         if assessment.test_png is not None:
             atomic_write_bytes(folder / "test.png", assessment.test_png)
             test_rel = self.rd.relative(folder / "test.png")
-        metrics = assessment.metrics
-        atomic_write_json(folder / "metrics.json", metrics.model_dump(mode="json"))
+        atomic_write_json(folder / "metrics.json", assessment.metrics.model_dump(mode="json"))
         opt.save_best(state, self.rd.best_path)
+        images = StageImages(
+            progression=self.rd.relative(folder / "progression.png"),
+            behaviour=self.rd.relative(folder / "behaviour.png"),
+            test=test_rel,
+        )
+        return assessment.metrics, images
+
+    def _stage_record(
+        self,
+        k: int,
+        known: list[CaseRecord],
+        metrics: StageMetrics,
+        images: StageImages,
+        evaluations: int,
+        wall_time_s: float,
+    ) -> StageRecord:
+        """The summary entry of stage ``k``: its newest case (or batch curriculum) and results."""
         newest = known[-1]
         batch = self.config.administration == "batch"
         usage = sum((r.usage.to_usage() for r in known), start=Usage())
-        record = StageRecord(
+        curriculum = [
+            CurriculumCase(
+                case_name=r.case_name,
+                case=r.case,
+                understood=r.understood,
+                reasoning=r.reasoning,
+                source=r.source,
+            )
+            for r in known
+        ]
+        return StageRecord(
             stage=k,
             case_name=newest.case_name,
             case=newest.case,
@@ -249,27 +294,9 @@ class CurriculumLoop:
             reasoning=newest.reasoning,
             source=newest.source,
             metrics=metrics,
-            evaluations=int(outcome.evaluations),
-            wall_time_s=time.perf_counter() - started,
+            evaluations=evaluations,
+            wall_time_s=wall_time_s,
             usage=UsageRecord.of(usage) if batch else newest.usage,
-            images=StageImages(
-                progression=self.rd.relative(folder / "progression.png"),
-                behaviour=self.rd.relative(folder / "behaviour.png"),
-                test=test_rel,
-            ),
-            curriculum=[
-                CurriculumCase(
-                    case_name=r.case_name,
-                    case=r.case,
-                    understood=r.understood,
-                    reasoning=r.reasoning,
-                    source=r.source,
-                )
-                for r in known
-            ]
-            if batch
-            else None,
+            images=images,
+            curriculum=curriculum if batch else None,
         )
-        self.summary = self.summary.model_copy(update={"stages": [*self.summary.stages, record]})
-        self.rd.write_summary(self.summary)
-        self.progress.stage_finished(record)

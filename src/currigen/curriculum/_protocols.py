@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Protocol, runtime_checkable
 
+from currigen._usage import Usage
 from currigen.curriculum._cases import (
     CaseError,
     CaseGenerator,
@@ -89,23 +90,6 @@ Feedback = Literal["n", "np", "npb"]
 Role = Literal["system", "user", "assistant"]
 MessageKind = Literal["context", "feedback", "repair", "response", "static"]
 CaseSource = Literal["teacher", "repaired", "fallback"]
-
-
-@dataclass(frozen=True)
-class Usage:
-    """Tokens and money a teacher spent (zeros for offline teachers)."""
-
-    input_tokens: int = 0
-    output_tokens: int = 0
-    cost_usd: float | None = None
-
-    def __add__(self, other: Usage) -> Usage:
-        cost = None
-        if self.cost_usd is not None or other.cost_usd is not None:
-            cost = (self.cost_usd or 0.0) + (other.cost_usd or 0.0)
-        return Usage(
-            self.input_tokens + other.input_tokens, self.output_tokens + other.output_tokens, cost
-        )
 
 
 @dataclass(frozen=True)

@@ -46,7 +46,9 @@ class UsageRecord(_Record):
         )
 
     def to_usage(self) -> Usage:
-        return Usage(self.input_tokens, self.output_tokens, self.cost_usd)
+        return Usage(
+            input_tokens=self.input_tokens, output_tokens=self.output_tokens, cost_usd=self.cost_usd
+        )
 
 
 class StageImages(_Record):

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from currigen._atomic import atomic_write_text
+
 _LATEX_SPECIAL = {
     "\\": r"\textbackslash{}",
     "&": r"\&",
@@ -78,10 +80,10 @@ def write_table(
     """Write ``stem.csv``, ``stem.md`` (with title and notes) and ``stem.tex``."""
     stem.parent.mkdir(parents=True, exist_ok=True)
     csv, md, tex = (stem.with_suffix(s) for s in (".csv", ".md", ".tex"))
-    frame.to_csv(csv, index=index)
+    atomic_write_text(csv, frame.to_csv(index=index))
     text = f"# {title}\n\n" + to_markdown(frame, index=index)
     if notes:
         text += f"\n{notes}\n"
-    md.write_text(text, encoding="utf-8")
-    tex.write_text(to_latex(frame, index=index, caption=title), encoding="utf-8")
+    atomic_write_text(md, text)
+    atomic_write_text(tex, to_latex(frame, index=index, caption=title))
     return [csv, md, tex]

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 from pydantic import ValidationError
 
+from currigen._atomic import atomic_write_bytes, atomic_write_text
 from currigen.curriculum import RunDirectory, StageRecord
 
 METRICS = ("f_train", "f_test", "archive_best_test")
@@ -176,6 +177,6 @@ def write_results(campaign_dir: str | Path, results: pd.DataFrame | None = None)
     """Write ``results.csv`` and ``results.parquet`` into ``campaign_dir``; return the table."""
     root = Path(campaign_dir)
     results = tidy_results(root) if results is None else results
-    results.to_csv(root / "results.csv", index=False)
-    results.to_parquet(root / "results.parquet", index=False)
+    atomic_write_text(root / "results.csv", results.to_csv(index=False))
+    atomic_write_bytes(root / "results.parquet", results.to_parquet(index=False))
     return results

@@ -104,13 +104,16 @@ class AnthropicProvider(BaseProvider):
             if isinstance(b, dict) and b.get("type") == "thinking"
         ]
         usage = data.get("usage") or {}
+        read = count(usage, "cache_read_input_tokens")
+        write = count(usage, "cache_creation_input_tokens")
         return ParsedReply(
             text="".join(texts),
             usage=Usage(
-                input_tokens=count(usage, "input_tokens"),
+                # Anthropic's input_tokens leaves the cached ones out; Usage counts all input.
+                input_tokens=count(usage, "input_tokens") + read + write,
                 output_tokens=count(usage, "output_tokens"),
-                cache_read_tokens=count(usage, "cache_read_input_tokens"),
-                cache_write_tokens=count(usage, "cache_creation_input_tokens"),
+                cache_read_tokens=read,
+                cache_write_tokens=write,
             ),
             model=data.get("model"),
             thinking="\n\n".join(thoughts) if thoughts else None,

@@ -87,8 +87,8 @@ class OpenAIProvider(BaseProvider):
         return ParsedReply(
             text=_text(message.get("content")),
             usage=Usage(
-                # prompt_tokens includes cached tokens; Usage counts them apart.
-                input_tokens=max(count(usage, "prompt_tokens") - cached, 0),
+                # prompt_tokens includes the cached tokens, as Usage.input_tokens does.
+                input_tokens=max(count(usage, "prompt_tokens"), cached),
                 output_tokens=count(usage, "completion_tokens"),
                 cache_read_tokens=cached,
             ),

@@ -1,32 +1,14 @@
-"""Token usage, prices and cost.
+"""Prices of the models currigen knows, and the usage record providers return.
 
-Token counts follow the Anthropic convention: ``input_tokens`` excludes cached tokens, which are
-counted in ``cache_read_tokens`` and ``cache_write_tokens``. The OpenAI provider converts to it
-(OpenAI's ``prompt_tokens`` include cached tokens).
+:class:`~currigen.Usage` and :class:`Prices` are currigen's single usage record and price
+model (:mod:`currigen._usage`); this module adds the built-in price table.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass
-
-from pydantic import BaseModel, ConfigDict, Field
+from currigen._usage import Prices, Usage
 
 __all__ = ["PRICES", "Prices", "Usage", "price_for"]
-
-
-class Prices(BaseModel):
-    """Prices in USD per million tokens.
-
-    Cache prices default to the input price when not given.
-    """
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-    input: float = Field(ge=0, description="USD per million (non-cached) input tokens")
-    output: float = Field(ge=0, description="USD per million output tokens (thinking included)")
-    cache_read: float | None = Field(default=None, ge=0)
-    cache_write: float | None = Field(default=None, ge=0)
 
 
 # List prices (USD / Mtok) as published by the vendors in 2025. They change: pass
@@ -51,49 +33,3 @@ def price_for(model: str) -> Prices | None:
         return PRICES[model]
     matches = [name for name in PRICES if model.startswith(name + "-")]
     return PRICES[max(matches, key=len)] if matches else None
-
-
-@dataclass(frozen=True)
-class Usage:
-    """Token counts of one completion.
-
-    Attributes:
-        input_tokens: Non-cached input tokens.
-        output_tokens: Output tokens, thinking included.
-        cache_read_tokens: Input tokens read from the prompt cache.
-        cache_write_tokens: Input tokens written to the prompt cache.
-    """
-
-    input_tokens: int
-    output_tokens: int
-    cache_read_tokens: int = 0
-    cache_write_tokens: int = 0
-
-    def __add__(self, other: Usage) -> Usage:
-        return Usage(
-            self.input_tokens + other.input_tokens,
-            self.output_tokens + other.output_tokens,
-            self.cache_read_tokens + other.cache_read_tokens,
-            self.cache_write_tokens + other.cache_write_tokens,
-        )
-
-    def cost(self, prices: Prices | Mapping[str, float] | None) -> float | None:
-        """Cost in USD under ``prices``, or ``None`` when the price is unknown.
-
-        Args:
-            prices: USD per million tokens, as :class:`Prices` or a mapping with the same keys
-                (``{"input": 3, "output": 15}``).
-        """
-        if prices is None:
-            return None
-        if not isinstance(prices, Prices):
-            prices = Prices.model_validate(prices)
-        read = prices.input if prices.cache_read is None else prices.cache_read
-        write = prices.input if prices.cache_write is None else prices.cache_write
-        total = (
-            self.input_tokens * prices.input
-            + self.output_tokens * prices.output
-            + self.cache_read_tokens * read
-            + self.cache_write_tokens * write
-        )
-        return total / 1_000_000

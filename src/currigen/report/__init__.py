@@ -13,6 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Literal
 
+from currigen._atomic import atomic_write_text
 from currigen.report._html import page
 
 __all__ = ["ReportError", "detect_kind", "render_report", "write_report"]
@@ -66,5 +67,5 @@ def write_report(path: str | Path, *, analyse: bool = True) -> Path:
     """Write ``path/report.html`` and return its path (see ``render_report``)."""
     path = Path(path)
     out = path / "report.html"
-    out.write_text(render_report(path, analyse=analyse), encoding="utf-8")
+    atomic_write_text(out, render_report(path, analyse=analyse))
     return out

@@ -16,6 +16,7 @@ from currigen.curriculum import (
     DomainDescription,
     Feedback,
     StageFeedback,
+    case_name,
 )
 from currigen.teachers._presets import DEFAULT_PRESET, PromptPreset, load_preset
 
@@ -38,11 +39,6 @@ def row_separator(description: DomainDescription) -> str:
     Navigation writes rows joined by ``|``; a domain without one gets newlines.
     """
     return "|" if "|" in description.example else "\n"
-
-
-def case_name(index: int) -> str:
-    """``s0`` for the first case (the loop's names)."""
-    return f"s{index}"
 
 
 class PromptBook:

@@ -1,7 +1,8 @@
-"""The expert teacher: the built-in hand-designed navigation curriculum, in order.
+"""The expert teacher: the domain's built-in hand-designed curriculum, in order.
 
-It serves ``currigen.arena.load_builtin("expert")``: open field, single barrier, offset
-barriers, U-trap, corridor, zigzag, hidden room, maze. Each adds one navigation skill; the
+It serves the cases the domain loads for ``"builtin:expert"``, exactly as the file teacher
+serves a file. Navigation's (``arena/data/expert.txt``) are open field, single barrier, offset
+barriers, U-trap, corridor, zigzag, hidden room, maze; each adds one navigation skill, and the
 reasoning of each proposal says which. The order is fixed; the feedback is only read back in
 ``understood``.
 """
@@ -33,34 +34,45 @@ _WHY: dict[str, str] = {
 
 
 class ExpertTeacher(TeacherBase):
-    """Serves the expert arenas in their fixed order."""
+    """Serves the domain's expert cases in their fixed order."""
 
     name = "expert"
 
+    #: The case set the domain is asked for.
+    SPEC = "builtin:expert"
+
     def __init__(self, *, seed: int = 0):
         super().__init__(seed=seed)
-        from currigen.arena import load_builtin  # the expert curriculum is navigation-only
+        self._cases: list | None = None
 
-        self._arenas = load_builtin("expert")
+    def _load(self) -> list:
+        assert self.context is not None
+        if self._cases is None:
+            domain = self.context.domain
+            try:
+                self._cases = list(domain.load_cases(self.SPEC))
+            except (OSError, ValueError, LookupError) as exc:
+                raise TeacherError(
+                    f"the {domain.name!r} domain has no expert curriculum ({self.SPEC}: {exc}); "
+                    "use file:PATH for a fixed curriculum there"
+                ) from exc
+        return self._cases
 
     def _propose(self, stage: int) -> CaseProposal:
         assert self.context is not None
-        if self.context.domain.name != "navigation":
+        cases = self._load()
+        if self.context.n_stages > len(cases):
             raise TeacherError(
-                f"the expert curriculum is made of arenas; the run's domain is "
-                f"{self.context.domain.name!r}. Use file:PATH for a fixed curriculum there"
+                f"the expert curriculum has {len(cases)} cases but the run has "
+                f"{self.context.n_stages} stages; run with --stages {len(cases)} or fewer"
             )
-        if self.context.n_stages > len(self._arenas):
-            raise TeacherError(
-                f"the expert curriculum has {len(self._arenas)} arenas but the run has "
-                f"{self.context.n_stages} stages; run with --stages {len(self._arenas)} or fewer"
-            )
-        arena = self._arenas[stage - 1]
-        why = _WHY.get(arena.name, f"Arena {arena.name} of the expert curriculum.")
+        case = cases[stage - 1]
+        label = getattr(case, "name", "") or f"#{stage}"
+        why = _WHY.get(label, f"Case {label} of the expert curriculum.")
         return CaseProposal(
-            case_text=arena.grid,
+            case_text=self.context.domain.case_text(case),
             understood=self._understood(),
-            reasoning=f"Stage {stage} ({arena.name}). {why}",
+            reasoning=f"Stage {stage} ({label}). {why}",
             source=self.name,
         )
 

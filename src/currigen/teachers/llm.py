@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
-from currigen.curriculum import CaseProblem, TeacherError, TeacherOptions, Usage
+from currigen.curriculum import CaseProblem, TeacherError, TeacherOptions
 from currigen.llm import (
     ChatProvider,
     LLMError,
@@ -63,12 +63,7 @@ class ProviderAnswerer:
                 f"({type(exc).__name__}: {exc}). Everything up to the last completed stage is "
                 "saved; continue with `currigen resume RUN_DIR` once the provider answers"
             ) from exc
-        u = done.usage
-        usage = Usage(
-            input_tokens=u.input_tokens + u.cache_read_tokens + u.cache_write_tokens,
-            output_tokens=u.output_tokens,
-            cost_usd=u.cost(s.effective_prices),
-        )
+        usage = done.usage.priced(s.effective_prices)
         return Answer(done.text, usage, done.latency_s, finish_reason=done.finish_reason)
 
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from currigen.curriculum import CaseProposal, StageFeedback, TeacherOptions
+from currigen.curriculum import CaseProposal, StageFeedback, TeacherOptions, case_name
 from currigen.teachers._base import TeacherBase
 
 _TIER_NAMES = {2: "learnable now", 1: "a stretch", 0: "already solved"}
@@ -61,7 +61,7 @@ class ProceduralTeacher(TeacherBase):
     def _propose(self, stage: int) -> CaseProposal:
         assert self.context is not None
         domain, rng = self.context.domain, self.rng(stage)
-        name = f"s{stage - 1}"
+        name = case_name(stage - 1)
         if stage == 1 or self.feedback is None:
             case = domain.random_case(rng, name=name)
             return self._proposal(

@@ -7,7 +7,7 @@ generator derived from the seed and the stage alone, so a curriculum is reproduc
 
 from __future__ import annotations
 
-from currigen.curriculum import CaseProposal, TeacherOptions
+from currigen.curriculum import CaseProposal, TeacherOptions, case_name
 from currigen.teachers._base import TeacherBase
 
 
@@ -19,7 +19,7 @@ class RandomTeacher(TeacherBase):
     def _propose(self, stage: int) -> CaseProposal:
         assert self.context is not None
         domain = self.context.domain
-        case = domain.random_case(self.rng(stage), name=f"s{stage - 1}")
+        case = domain.random_case(self.rng(stage), name=case_name(stage - 1))
         return CaseProposal(
             case_text=domain.case_text(case),
             understood="The random teacher does not read the feedback.",
