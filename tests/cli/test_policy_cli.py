@@ -185,8 +185,8 @@ def test_a_policy_with_an_infinite_folded_constant_still_prints_formula_and_late
 
 def _run_dir(tmp_path) -> Path:
     """A run-shaped folder: a final best.json and two stages with archives."""
-    from currigen.qd import ArchiveSnapshot
-    from currigen.qd._archive import Elite
+    from currigen.gp import TreeGenotype
+    from currigen.qd import ArchiveSnapshot, Elite
 
     trees = real_trees()
     root = tmp_path / "run"
@@ -198,7 +198,7 @@ def _run_dir(tmp_path) -> Path:
         save_policy(folder / "best.json", trees[stage])
         zero = np.zeros(1)
         elites = tuple(Elite(trees[3 + i], 0.1 * i, np.zeros(2), i, zero, zero) for i in range(3))
-        ArchiveSnapshot(elites=elites).save(folder / "archive.json")
+        ArchiveSnapshot(elites=elites).save(folder / "archive.json", TreeGenotype())
     return root
 
 

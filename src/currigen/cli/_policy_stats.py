@@ -40,7 +40,7 @@ class FormulaRecord:
 
 def find_policies(paths: list[str], elites: int) -> Iterator[tuple[str, str, object]]:
     """``(source, kind, tree)`` for every policy under ``paths``, in a stable order."""
-    from currigen.gp import load_policy
+    from currigen.gp import TreeGenotype, load_policy
     from currigen.qd import ArchiveSnapshot
 
     for raw in paths:
@@ -50,9 +50,9 @@ def find_policies(paths: list[str], elites: int) -> Iterator[tuple[str, str, obj
         files = [path] if path.is_file() else sorted(path.rglob("*.json"))
         for file in files:
             if file.name == "archive.json" and elites > 0:
-                snapshot = ArchiveSnapshot.load(file)
+                snapshot = ArchiveSnapshot.load(file, TreeGenotype())
                 for rank, elite in enumerate(snapshot.best_k(elites)):
-                    yield f"{file}#elite{rank}", "elite", elite.tree
+                    yield f"{file}#elite{rank}", "elite", elite.solution
             elif file.name == "best.json" or path.is_file():
                 kind = _kind(file)
                 yield str(file), kind, load_policy(file).tree
