@@ -330,7 +330,8 @@ def run_config_ok(data) -> bool:
         "candidates": (2, 16), "image_size": (640, 8192),
     }  # fmt: skip
     choices = {
-        "feedback": ("n", "np", "npb"),
+        # None is what an offline teacher's run records (it is sent no feedback).
+        "feedback": ("n", "np", "npb", "nv", "npv", "npbv", None),
         "administration": ("progressive", "batch"),
         "repair_fallback": ("repair", "stop"),
     }
@@ -365,7 +366,23 @@ _RUN_FIELDS = [
 _run_values = st.one_of(
     st.integers(-5, 20_000),
     st.sampled_from([2**63, 2**64 + 3, -(2**80), 640, 8192, 8193, None]),
-    st.sampled_from(["n", "np", "npb", "batch", "stop", "repair", "progressive", "", "  ", "x"]),
+    st.sampled_from(
+        [
+            "n",
+            "np",
+            "npb",
+            "npbv",
+            "v",
+            "vn",
+            "batch",
+            "stop",
+            "repair",
+            "progressive",
+            "",
+            "  ",
+            "x",
+        ]
+    ),
     st.sampled_from([{"provider": "openai"}, {"api_key": "sk-1"}, {"Token": ""}, [], "p"]),
 )
 
@@ -375,7 +392,7 @@ _valid_run_values = {
     "seed": st.integers(0, 2**64), "repair_tries": st.integers(0, 10),
     "top_k": st.integers(1, 50), "batch_evaluations": st.integers(1, 10**6),
     "candidates": st.integers(2, 16), "image_size": st.integers(640, 8192),
-    "feedback": st.sampled_from(["n", "np", "npb"]),
+    "feedback": st.sampled_from(["n", "np", "npb", "nv", "npv", "npbv", None]),
     "administration": st.sampled_from(["progressive", "batch"]),
     "repair_fallback": st.sampled_from(["repair", "stop"]), "teacher": st.just("expert"),
     "prompt": st.just("paper"), "provider": st.just({"provider": "openai"}), "colour": _run_values,

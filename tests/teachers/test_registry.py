@@ -35,6 +35,19 @@ def test_an_unknown_teacher_names_the_available_ones():
         make_teacher("oracle", OPTIONS)
 
 
+@pytest.mark.parametrize("name", ["llm", "llm-static", "hybrid", "manual", "replay:runs/x"])
+def test_a_teacher_that_is_sent_feedback_refuses_a_run_without_a_modality(name):
+    # None is what an offline run records; an edited config.json may hand it to an LLM teacher.
+    options = TeacherOptions(feedback=None, n_stages=3, seed=1)
+    with pytest.raises(TeacherError, match="needs a feedback modality.*npbv"):
+        make_teacher(name, options)
+
+
+@pytest.mark.parametrize("name", ["procedural", "expert", "random"])
+def test_offline_teachers_take_no_modality(name):
+    assert make_teacher(name, TeacherOptions(feedback=None, n_stages=3, seed=1)).name == name
+
+
 def test_argument_rules_are_explained():
     with pytest.raises(TeacherError, match="'file:VALUE'"):
         make_teacher("file", OPTIONS)

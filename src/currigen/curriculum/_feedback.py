@@ -12,7 +12,7 @@ from typing import Any
 
 from currigen.curriculum._protocols import CaseProbe, CaseProposal, Feedback, StageFeedback
 from currigen.curriculum._records import StageRecord
-from currigen.curriculum._rundir import RunDirectory, read_json
+from currigen.curriculum._rundir import RunDirectory, read_record
 from currigen.curriculum._validation import (
     VALIDATION_JSON,
     VALIDATION_PNG,
@@ -44,7 +44,7 @@ def build_feedback(
     behaviour = folder / "behaviour.png"
     validation, validation_png = None, None
     if wants_validation(feedback):
-        validation = ValidationRecord.model_validate(read_json(folder / VALIDATION_JSON))
+        validation = read_record(folder / VALIDATION_JSON, ValidationRecord)
         if "b" in feedback:
             validation_png = (folder / VALIDATION_PNG).read_bytes()
     return StageFeedback(

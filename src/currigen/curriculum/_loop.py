@@ -38,7 +38,8 @@ from currigen.curriculum._rundir import (
     RunDirectory,
     atomic_write_bytes,
     atomic_write_json,
-    read_json,
+    read_record,
+    read_records,
 )
 from currigen.curriculum._seeding import stage_seed, validation_seed
 from currigen.curriculum._transcript import Transcript
@@ -120,7 +121,7 @@ class CurriculumLoop:
         known = [self._case_record(k) for k in range(1, committed + 1)]
         pending = self.rd.stage_dir(committed + 1) / "case.json"
         if committed < n and pending.exists():
-            known.append(CaseRecord.model_validate(read_json(pending)))
+            known.append(read_record(pending, CaseRecord))
         # Messages of an exchange that produced no committed case are asked again.
         entries = self.transcript.keep_only(lambda e: e.stage <= len(known) - 1)
         if known:
@@ -146,7 +147,7 @@ class CurriculumLoop:
             return
         path = self.rd.stage_dir(1) / "curriculum.json"
         if path.exists():
-            known = [CaseRecord.model_validate(r) for r in read_json(path)]
+            known = read_records(path, CaseRecord)
         else:
             self.transcript.keep_only(lambda e: False)
             known, cases = [], []
@@ -226,7 +227,7 @@ class CurriculumLoop:
         return self._states[stage]
 
     def _case_record(self, stage: int) -> CaseRecord:
-        return CaseRecord.model_validate(read_json(self.rd.stage_dir(stage) / "case.json"))
+        return read_record(self.rd.stage_dir(stage) / "case.json", CaseRecord)
 
     def _run_stage(self, k: int, cases: list, known: list[CaseRecord], budget: int) -> None:
         """Optimize stage ``k``, write its files, then commit it to the summary."""

@@ -17,15 +17,17 @@ import hashlib
 import json
 import os
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
 from currigen import __version__
 from currigen import _safe_json as safe_json
 from currigen._atomic import atomic_write_bytes, atomic_write_json
 from currigen.curriculum._config import RunConfig
 from currigen.curriculum._records import RUN_FORMAT, RunSummary
+
+RecordT = TypeVar("RecordT", bound=BaseModel)
 
 #: The backend name this loop records; a run directory written by any other is refused.
 BACKEND = "currigen"
@@ -57,6 +59,41 @@ def read_json(path: Path) -> Any:
             f"{path} is damaged ({detail}); it was edited or cut off. Restore it from a "
             "backup, or start the run again in a new directory"
         ) from None
+
+
+def read_record(path: Path, model: type[RecordT]) -> RecordT:
+    """A run file read into its typed record (``case.json``, ``validation.json``, ...); a file
+    that parses but does not hold the record raises :class:`RunDirectoryError` naming it."""
+    data = read_json(path)
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise RunDirectoryError(_not_a_record(path, exc)) from None
+
+
+def read_records(path: Path, model: type[RecordT]) -> list[RecordT]:
+    """A run file that holds a JSON list of ``model`` records (a batch ``curriculum.json``)."""
+    data = read_json(path)
+    if not isinstance(data, list):
+        raise RunDirectoryError(
+            f"{path} is damaged (a list of records was expected); it was edited or written by "
+            "another version: restore it, or start the run again in a new directory"
+        )
+    try:
+        return [model.model_validate(item) for item in data]
+    except ValidationError as exc:
+        raise RunDirectoryError(_not_a_record(path, exc)) from None
+
+
+def _not_a_record(path: Path, exc: ValidationError) -> str:
+    first = exc.errors()[0]
+    where = ".".join(map(str, first["loc"])) or "(top level)"
+    more = f" and {exc.error_count() - 1} more" if exc.error_count() > 1 else ""
+    return (
+        f"{path} is not a record this version reads ({where}: {first['msg']}{more}); it was "
+        "edited or written by another version: restore it, or start the run again in a new "
+        "directory"
+    )
 
 
 def config_document(config: RunConfig) -> dict[str, Any]:

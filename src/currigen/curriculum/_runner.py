@@ -15,7 +15,7 @@ from typing import Any
 from currigen.curriculum._config import RunConfig
 from currigen.curriculum._loop import CurriculumLoop
 from currigen.curriculum._progress import ProgressSink
-from currigen.curriculum._protocols import DomainPlugin, Teacher, TeacherOptions
+from currigen.curriculum._protocols import DomainPlugin, Teacher, TeacherError, TeacherOptions
 from currigen.curriculum._records import RunSummary
 from currigen.curriculum._rundir import RunDirectory, RunDirectoryError
 from currigen.curriculum._seeding import teacher_seed
@@ -146,5 +146,13 @@ def resume_run(
     summary = run_dir.read_summary()
     if summary is not None and summary.status == "complete":
         return summary
+    try:
+        plugin = plugin or resolve_plugin(config)
+        teacher = teacher or resolve_teacher(config, run_dir.root)
+    except TeacherError as exc:
+        # The teacher comes from config.json here, so name the file the user has to look at.
+        raise RunDirectoryError(
+            f"{run_dir.config_path}: the run's teacher cannot start: {exc}"
+        ) from None
     run_dir.remove_stale_temporaries()  # of a run killed while writing
     return _loop(config, run_dir, plugin, teacher, progress).run()

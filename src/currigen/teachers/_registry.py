@@ -172,6 +172,12 @@ def make_teacher(spec: str, options: TeacherOptions) -> Teacher:
     """
     entry = check_spec(spec)
     name, arg = split_spec(spec)
+    if entry.feedback_modality and options.feedback is None:
+        # None is what an offline run records; a teacher that is sent feedback cannot run on it.
+        raise TeacherError(
+            f"the {name!r} teacher is sent stage feedback, so it needs a feedback modality, "
+            "not none; set feedback to n, np, npb, nv, npv or npbv (--feedback)"
+        )
     return _resolve(name, entry)(arg, options)
 
 
