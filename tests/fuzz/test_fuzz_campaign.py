@@ -265,7 +265,7 @@ def campaign_ok(data, files) -> bool:
         run_stages = {**defaults, **overrides}.get("stages", stages)
         if not _teacher_ok(m, run_stages, files):
             return False
-        if m.get("feedback", "npb") not in ("n", "np", "npb"):
+        if m.get("feedback", "npb") not in ("n", "np", "npb", "nv", "npv", "npbv"):
             return False
         for key in ("provider", "model"):
             if key in m and not isinstance(m[key], str):

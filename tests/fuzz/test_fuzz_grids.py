@@ -122,6 +122,10 @@ def test_an_arena_file_yields_exactly_its_valid_lines_or_names_every_bad_one(
         if bad_bytes is not None:
             data += line_break.encode() + b"# " + bad_bytes
         path.write_bytes(data)
+        if not bom and lines and lines[0][0].startswith("\ufeff"):
+            # A first line that starts with U+FEFF starts the file with the UTF-8 byte-order
+            # mark, which the reader drops (a second one, after a real mark, stays).
+            lines = [(lines[0][0][1:], *lines[0][1:]), *lines[1:]]
         expected, bad = _expected(lines, "set")
         try:
             arenas = load_arenas(path)

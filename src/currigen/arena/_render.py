@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from currigen._atomic import atomic_write_bytes
 from currigen.arena._arena import Arena
 from currigen.arena._grid import SIZE
 
@@ -160,7 +161,7 @@ def render_arenas(
     fig.savefig(buf, format="png", dpi=dpi, metadata=metadata)
     data = buf.getvalue()
     if path is not None:
-        Path(path).write_bytes(data)
+        atomic_write_bytes(Path(path), data)
     return data
 
 

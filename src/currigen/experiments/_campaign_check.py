@@ -236,6 +236,12 @@ def run_problems(campaign: Campaign, source: str | Path) -> list[str]:
             f"campaign.seeds: {', '.join(map(str, repeated[:5]))} repeated; repetitions with "
             "one seed are the same run, give each its own seed"
         )
+    if campaign.defaults:
+        # A bad default is a mistake in the file even where every method overrides it.
+        try:
+            RunConfig.model_validate(campaign.defaults)
+        except ValidationError as exc:
+            problems += [f"defaults: {p}" for p in schema_problems(exc)]
     plugins: dict[tuple, Any] = {}
     for i, m in enumerate(campaign.methods):
         where = f"method {m.name!r} (methods[{i}])"

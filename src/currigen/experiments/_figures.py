@@ -6,6 +6,7 @@ Methods keep their campaign colour in every figure (``method_colors``).
 
 from __future__ import annotations
 
+import io
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -16,6 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from currigen._atomic import atomic_write_bytes  # noqa: E402
 from currigen.experiments._palette import method_colors  # noqa: E402
 from currigen.experiments._tidy import METRICS, final_rows, method_labels  # noqa: E402
 
@@ -27,11 +29,16 @@ AXIS_LABELS = {
 
 
 def save(fig: plt.Figure, stem: Path) -> list[Path]:
-    """Write ``stem.png`` (150 dpi) and ``stem.pdf`` and close the figure."""
-    stem.parent.mkdir(parents=True, exist_ok=True)
+    """Write ``stem.png`` (150 dpi) and ``stem.pdf`` and close the figure.
+
+    Each file is rendered in memory and replaced atomically, so a campaign killed while its
+    figures are drawn leaves whole files (the report step draws them again on resume).
+    """
     paths = [stem.with_suffix(".png"), stem.with_suffix(".pdf")]
     for p in paths:
-        fig.savefig(p, dpi=150, bbox_inches="tight")
+        buf = io.BytesIO()
+        fig.savefig(buf, format=p.suffix[1:], dpi=150, bbox_inches="tight")
+        atomic_write_bytes(p, buf.getvalue())
     plt.close(fig)
     return paths
 

@@ -31,6 +31,8 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+from currigen._atomic import atomic_write_text
+
 BUILTIN_PRESETS = ("paper", "guided")
 """Names of the presets shipped in ``currigen/prompts/``; ``paper`` is the default."""
 
@@ -287,9 +289,9 @@ def save_preset(preset: PromptPreset, folder: Path) -> None:
     """Write the preset's files into ``folder`` (a run's snapshot, or a copy to edit)."""
     folder.mkdir(parents=True, exist_ok=True)
     for file, text in preset.sources.items():
-        (folder / file).write_text(text, encoding="utf-8")
+        atomic_write_text(folder / file, text)  # a run's snapshot: whole files only
     meta = {"description": preset.description, "domains": list(preset.domains)}
     lines = [f"description = {json.dumps(meta['description'])}"]
     if preset.domains:
         lines.append(f"domains = {json.dumps(meta['domains'])}")
-    (folder / "preset.toml").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    atomic_write_text(folder / "preset.toml", "\n".join(lines) + "\n")

@@ -23,6 +23,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TextIO
 
+from currigen._atomic import atomic_write_bytes, atomic_write_text
 from currigen.curriculum import TeacherError, TeacherOptions
 from currigen.llm import Message
 from currigen.teachers._chat import Answer, ChatTeacher, Turn
@@ -102,12 +103,12 @@ class FileAnswerer:
         if len(messages) == 1 and system.strip():
             text = f"{system.strip()}\n\n---\n\n{last.text}"
         prompt = self.folder / f"{prefix}_prompt.md"
-        prompt.write_text(text, encoding="utf-8")
+        atomic_write_text(prompt, text)
         images = []
         for i, image in enumerate(last.images, start=1):
             label = turn.image_labels[i - 1] if i <= len(turn.image_labels) else "image"
             path = self.folder / f"{prefix}_image_{i}_{label}.png"
-            path.write_bytes(image.png)
+            atomic_write_bytes(path, image.png)
             images.append(path)
         response = self.folder / f"{prefix}_response.txt"
         started = time.perf_counter()
