@@ -29,6 +29,7 @@ class ScreenWeights:
     hardness: float = 0.0
     alignment: float = 0.0
     lookahead: float = 0.0
+    transfer: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -106,10 +107,17 @@ class Screen:
         self.bag_mean = np.minimum(self.bag_sig, 1.0).mean(axis=1)
         self.alignment_now = rank_corr(self.bag_mean, self.val_elite_mean)
         self.star_val_now = float(self.val_elite_mean[int(np.argmin(self.bag_mean))])
+        # The elite that does best on the validation bag: the archive's best generalizer.
+        self.generalizer = int(np.argmin(self.val_elite_mean)) if self.n_validation else 0
         self._kind_gap: dict[str, float] = {}
         for kind in {k for k in validation_kinds if k is not None}:
             idx = [i for i, k in enumerate(validation_kinds) if k == kind]
             self._kind_gap[kind] = float(np.mean(np.minimum(self.val_star[idx], 1.0)))
+
+    @property
+    def kind_gaps(self) -> dict[str, float]:
+        """s*'s mean quality (clipped at 1) on the validation cases of each kind."""
+        return dict(self._kind_gap)
 
     @property
     def validation_star_mean(self) -> float | None:
@@ -146,10 +154,13 @@ class Screen:
             # much better does it do on the validation bag than today's s*?
             ahead = (self.star_val_now - float(self.val_elite_mean[int(np.argmin(with_c))])
                      if self.n_validation else 0.0)  # fmt: skip
+            # Transfer: how much better than s* the best generalizer does on c.
+            transfer = float(min(star[i], 1.0) - clipped[self.generalizer])
             total = (w.regret * regret + w.learnability * learn + w.novelty * novelty
                      + w.relevance * relevance + w.gap * gap
                      + w.hardness * min(float(star[i]), 1.0)
-                     + w.alignment * aligned + w.lookahead * ahead)  # fmt: skip
+                     + w.alignment * aligned + w.lookahead * ahead
+                     + w.transfer * transfer)  # fmt: skip
             out.append(Screened(cand, float(star[i]), float(col.min()), p, regret, learn,
                                 novelty, relevance, gap, float(total),
                                 bool(star[i] < self.scale.optimal_below), similar))  # fmt: skip
@@ -172,9 +183,16 @@ class Screen:
         ranked = sorted((s for s in scored if s is not pick), key=lambda s: -s.score)[:2]
         runners = "; ".join(f"{s.candidate.origin} ({s.score:.2f})" for s in ranked)
         parents = " and ".join(pool.parents)
+        focus = getattr(pool, "kinds", ())
+        across = (
+            f"of the {len(focus)} kinds s* does worst on in the validation bag "
+            f"({', '.join(focus)}) across difficulties"
+            if focus
+            else "across kinds and difficulties"
+        )
         text = (
             f"Screened {len(scored)} candidates after stage {stage} on s* and the top {k} "
-            f"elites: {pool.fresh} fresh cases across kinds and difficulties, {pool.edits} "
+            f"elites: {pool.fresh} fresh cases {across}, {pool.edits} "
             f"edits of {parents} (where s* does worst) and {replayed} re-edits of the two best. "
             f"s* already solves {n_solved} of them"
             + (f" and {n_similar} more are near-copies of a training case" if n_similar else "")

@@ -71,6 +71,7 @@ class _Pool:
     fresh: int = 0
     edits: int = 0
     parents: tuple[str, ...] = field(default_factory=tuple)
+    kinds: tuple[str, ...] = field(default_factory=tuple)  # the focus kinds, if any
 
 
 class ProceduralTeacher(TeacherBase):
@@ -99,12 +100,16 @@ class ProceduralTeacher(TeacherBase):
         n_replay: int = 8,
         validation_size: int = 24,
         first_difficulty: float = 0.3,
+        focus: int = 0,
+        min_distance: float = 0.2,
         weights: ScreenWeights | None = None,
     ):
         super().__init__(seed=seed)
         self.n_fresh, self.n_edits, self.n_replay = n_fresh, n_edits, n_replay
         self.validation_size = validation_size
         self.first_difficulty = first_difficulty
+        self.focus = focus
+        self.min_distance = min_distance
         self.weights = weights or ScreenWeights()
         self.scoring_time_s = 0.0
         self._validation: list | None = None
@@ -138,7 +143,6 @@ class ProceduralTeacher(TeacherBase):
         ]
         validation = self._validation_bag()
         taken = set(fb.case_texts) | {domain.case_text(v) for v in validation}
-        pool = self._pool(fb, bag, rng, name, taken)
         screen = Screen(
             probe=fb.probe,
             bag=bag,
@@ -147,7 +151,9 @@ class ProceduralTeacher(TeacherBase):
             scale=self.context.description.scale,
             weights=self.weights,
             distance=domain.case_distance if isinstance(domain, CaseGenerator) else None,
+            min_distance=self.min_distance,
         )
+        pool = self._pool(fb, bag, rng, name, taken, kinds=self._focus_kinds(screen))
         scored = screen.score(pool.candidates)
         # Edit-and-replay: edit the best few again and screen the edits too.
         best = sorted(range(len(scored)), key=lambda i: (-scored[i].score, i))[:2]
@@ -174,8 +180,19 @@ class ProceduralTeacher(TeacherBase):
         label = getattr(case, "name", "")
         return label.split("_", 1)[1] if label.startswith("v") and "_" in label else None
 
-    def _fresh(self, rng, name: str, n: int, *, level: float | None = None) -> list[Candidate]:
-        domain, kinds = self.context.domain, self._kinds()
+    def _focus_kinds(self, screen: Screen) -> tuple[str, ...] | None:
+        """The ``focus`` kinds on which s* does worst on the validation bag (None: all kinds)."""
+        gaps = screen.kind_gaps
+        if self.focus <= 0 or not gaps:
+            return None
+        order = [k for k in self._kinds() if k in gaps]
+        ranked = sorted(range(len(order)), key=lambda i: (-gaps[order[i]], i))
+        return tuple(order[i] for i in ranked[: self.focus])
+
+    def _fresh(
+        self, rng, name: str, n: int, *, level: float | None = None, kinds=None
+    ) -> list[Candidate]:
+        domain, kinds = self.context.domain, kinds or self._kinds()
         if not kinds:
             return [Candidate(domain.random_case(rng, name=name), "fresh random case", None)
                     for _ in range(n)]  # fmt: skip
@@ -188,9 +205,11 @@ class ProceduralTeacher(TeacherBase):
             out.append(Candidate(case, f"fresh {kind} (difficulty {d:.2f})", kind))
         return out
 
-    def _pool(self, fb: StageFeedback, bag: list, rng, name: str, taken: set[str]) -> _Pool:
+    def _pool(
+        self, fb: StageFeedback, bag: list, rng, name: str, taken: set[str], kinds=None
+    ) -> _Pool:
         domain = self.context.domain
-        raw = self._fresh(rng, name, self.n_fresh)
+        raw = self._fresh(rng, name, self.n_fresh, kinds=kinds)
         worst = sorted(range(len(bag)), key=lambda i: (-fb.quality[i], i))[:2]
         for j in range(self.n_edits):
             i = worst[j % len(worst)]
@@ -207,7 +226,8 @@ class ProceduralTeacher(TeacherBase):
                 taken.add(text)
                 unique.append(cand)
         parents = tuple(fb.case_names[i] for i in worst)
-        return _Pool(unique or raw[:1], fresh=self.n_fresh, edits=self.n_edits, parents=parents)
+        return _Pool(unique or raw[:1], fresh=self.n_fresh, edits=self.n_edits, parents=parents,
+                     kinds=tuple(kinds or ()))  # fmt: skip
 
     def _validation_bag(self) -> list:
         if self._validation is None:
@@ -240,7 +260,8 @@ class ProceduralTeacher(TeacherBase):
         )
 
 
-_INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size")
+_INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size", "focus")
+_FLOAT_OPTIONS = ("first_difficulty", "min_distance")
 _WEIGHTS = tuple(f"w_{name}" for name in ScreenWeights.__dataclass_fields__)
 
 
@@ -251,8 +272,8 @@ def _options(argument: str) -> dict:
     for item in filter(None, (part.strip() for part in argument.split(","))):
         key, sep, value = item.partition("=")
         key = key.strip().replace("-", "_")
-        if not sep or key not in (*_INT_OPTIONS, "first_difficulty", *_WEIGHTS):
-            known = ", ".join((*_INT_OPTIONS, "first_difficulty", *_WEIGHTS))
+        if not sep or key not in (*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS):
+            known = ", ".join((*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS))
             raise TeacherError(
                 f"procedural: cannot read option {item!r}; write KEY=VALUE with KEY one of {known}"
                 " (or use 'procedural:v1' for the first version)"
