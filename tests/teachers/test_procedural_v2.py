@@ -219,3 +219,17 @@ def test_min_distance_sets_how_close_a_candidate_may_come_to_a_training_case():
     options = TeacherOptions("npb", 8, seed=1)
     assert make_teacher("procedural", options).min_distance == 0.2
     assert make_teacher("procedural:min_distance=0.35", options).min_distance == 0.35
+
+
+def test_first_kind_sets_the_kind_of_the_first_case_and_an_unknown_kind_is_refused():
+    domain = KindRecordingDomain()
+    teacher = ProceduralTeacher(seed=8, first_kind="open", first_difficulty=0.3)
+    proposal = teacher.first_case(_context(domain))
+    assert domain.kinds == ["open"]
+    assert "fresh open (difficulty 0.30)" in proposal.reasoning
+    assert not domain.parse_case(proposal.case_text, name="s0").wall_mask.any()  # open field
+    with pytest.raises(TeacherError, match="first_kind='moat' is not a kind of this domain"):
+        ProceduralTeacher(seed=8, first_kind="moat").first_case(_context(NavigationDomain()))
+    options = TeacherOptions("npb", 8, seed=1)
+    assert make_teacher("procedural:first_kind=open", options).first_kind == "open"
+    assert make_teacher("procedural", options).first_kind is None

@@ -100,6 +100,7 @@ class ProceduralTeacher(TeacherBase):
         n_replay: int = 8,
         validation_size: int = 24,
         first_difficulty: float = 0.3,
+        first_kind: str | None = None,
         focus: int = 0,
         min_distance: float = 0.2,
         weights: ScreenWeights | None = None,
@@ -108,6 +109,7 @@ class ProceduralTeacher(TeacherBase):
         self.n_fresh, self.n_edits, self.n_replay = n_fresh, n_edits, n_replay
         self.validation_size = validation_size
         self.first_difficulty = first_difficulty
+        self.first_kind = first_kind
         self.focus = focus
         self.min_distance = min_distance
         self.weights = weights or ScreenWeights()
@@ -119,7 +121,9 @@ class ProceduralTeacher(TeacherBase):
         assert self.context is not None
         rng, name = self.rng(stage), case_name(stage - 1)
         if stage == 1 or self.feedback is None:
-            cand = self._fresh(rng, name, 1, level=self.first_difficulty)[0]
+            cand = self._fresh(
+                rng, name, 1, level=self.first_difficulty, kinds=self._first_kinds()
+            )[0]
             return self._proposal(
                 cand.case,
                 "No policy exists yet, so there is no feedback to read.",
@@ -179,6 +183,17 @@ class ProceduralTeacher(TeacherBase):
         # Validation cases are named "v<i>_<kind>" by the domain; others carry no kind.
         label = getattr(case, "name", "")
         return label.split("_", 1)[1] if label.startswith("v") and "_" in label else None
+
+    def _first_kinds(self) -> tuple[str, ...] | None:
+        """The kind of the first case (None: a kind drawn at random)."""
+        if self.first_kind is None or not self._kinds():
+            return None
+        if self.first_kind not in self._kinds():
+            raise TeacherError(
+                f"procedural: first_kind={self.first_kind!r} is not a kind of this domain; "
+                f"use one of {', '.join(self._kinds())}"
+            )
+        return (self.first_kind,)
 
     def _focus_kinds(self, screen: Screen) -> tuple[str, ...] | None:
         """The ``focus`` kinds on which s* does worst on the validation bag (None: all kinds)."""
@@ -262,6 +277,7 @@ class ProceduralTeacher(TeacherBase):
 
 _INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size", "focus")
 _FLOAT_OPTIONS = ("first_difficulty", "min_distance")
+_TEXT_OPTIONS = ("first_kind",)
 _WEIGHTS = tuple(f"w_{name}" for name in ScreenWeights.__dataclass_fields__)
 
 
@@ -272,12 +288,15 @@ def _options(argument: str) -> dict:
     for item in filter(None, (part.strip() for part in argument.split(","))):
         key, sep, value = item.partition("=")
         key = key.strip().replace("-", "_")
-        if not sep or key not in (*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS):
-            known = ", ".join((*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS))
+        if not sep or key not in (*_INT_OPTIONS, *_FLOAT_OPTIONS, *_TEXT_OPTIONS, *_WEIGHTS):
+            known = ", ".join((*_INT_OPTIONS, *_FLOAT_OPTIONS, *_TEXT_OPTIONS, *_WEIGHTS))
             raise TeacherError(
                 f"procedural: cannot read option {item!r}; write KEY=VALUE with KEY one of {known}"
                 " (or use 'procedural:v1' for the first version)"
             )
+        if key in _TEXT_OPTIONS:
+            kwargs[key] = value.strip()
+            continue
         try:
             number = int(value) if key in _INT_OPTIONS else float(value)
         except ValueError:
