@@ -42,6 +42,14 @@ sum (:class:`ScreenWeights`); the winner is the highest, ties going to the earli
 candidate. Every random choice comes from a generator derived from the seed and the stage,
 and the probe is deterministic, so a run and its resume make the same choices. The reasoning
 of every proposal is one paragraph listing the pool, the winner's numbers and the runners-up.
+
+**Lab options** (all off by default, so ``procedural`` makes v2's choices): ``focus=N`` draws
+the fresh candidates only from the N kinds s* does worst on in the validation bag;
+``min_distance`` sets the near-copy threshold; ``first_kind`` fixes the kind of the first case;
+``w_transfer`` adds how much better than s* the elite that does best on the validation bag does
+on the candidate; ``w_lookahead`` adds how much better on the validation bag the elite would be
+that the bag with the candidate makes s*. None of them beat the defaults on our lab set
+(``docs/reproduction/teachers/tuning/``).
 """
 
 from __future__ import annotations
