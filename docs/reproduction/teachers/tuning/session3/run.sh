@@ -14,6 +14,6 @@ lab --spec procedural:w_relevance=2 --tag rel2_10k --seeds 1-1
 lab --spec procedural:first_kind=open --tag open1_10k --seeds 1-4
 lab --spec procedural --tag k32_10k --seeds 1-1 --top-k 32
 lab --spec procedural:w_lookahead=5 --tag k32look5_10k --seeds 1-1 --top-k 32
-lab --spec procedural:w_lookahead=5 --tag look5_10k --seeds 1-6
+lab --spec procedural:w_lookahead=5 --tag look5_10k --seeds 1-10
 lab --spec procedural --tag v2more_10k --seeds 7-10
 lab --spec procedural:w_regret=0,w_novelty=0,w_relevance=0,w_gap=0 --tag learn_10k --seeds 1-2
