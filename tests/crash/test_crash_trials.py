@@ -177,6 +177,13 @@ def _instant(rng: random.Random, writes: int, duration: float) -> dict:
     return {"kill_at": rng.randint(1, writes), "when": kind}
 
 
+def _record_trial(suite: str, trial: int, instant: dict, problems: list[str], failures: list[str]):
+    """Count one trial of ``suite``; a trial with problems is listed in ``failures``."""
+    count(suite, trials=1, identical=int(not problems))
+    if problems:
+        failures.append(f"trial {trial} {instant}: {'; '.join(problems)}")
+
+
 # Runs --------------------------------------------------------------------------------------------
 @pytest.fixture
 def server(monkeypatch):
@@ -219,9 +226,7 @@ def test_a_run_killed_at_any_instant_resumes_to_the_uninterrupted_result(tmp_pat
             problems += truncated_files(run) + transcript_problems(run)
             if snapshot(run) != expected:
                 problems.append("the resumed run differs from the uninterrupted one")
-            count("crash.runs", trials=1, identical=int(not problems))
-            if problems:
-                failures.append(f"trial {trial} {instant}: {'; '.join(problems)}")
+            _record_trial("crash.runs", trial, instant, problems, failures)
         shutil.rmtree(run, ignore_errors=True)
     assert not failures, "\n".join(failures)
 
@@ -277,8 +282,6 @@ def test_a_campaign_killed_at_any_instant_resumes_to_the_uninterrupted_result(tm
                 problems += transcript_problems(run)
             if _campaign_view(out) != expected:
                 problems.append("the resumed campaign differs from the uninterrupted one")
-            count("crash.campaigns", trials=1, identical=int(not problems))
-            if problems:
-                failures.append(f"trial {trial} {instant}: {'; '.join(problems)}")
+            _record_trial("crash.campaigns", trial, instant, problems, failures)
         shutil.rmtree(out, ignore_errors=True)
     assert not failures, "\n".join(failures)

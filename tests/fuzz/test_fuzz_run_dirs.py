@@ -42,6 +42,14 @@ FILES = [
 ]
 
 
+def _stop_after_stage_one(run: Path) -> None:
+    """Leave a finished 2-stage run as a kill between its stages leaves it."""
+    summary = json.loads((run / "summary.json").read_text())
+    summary["stages"], summary["status"] = summary["stages"][:1], "running"
+    (run / "summary.json").write_text(json.dumps(summary))
+    shutil.rmtree(run / "stages" / "stage_02")
+
+
 @pytest.fixture(scope="module")
 def interrupted(tmp_path_factory):
     """A run stopped after stage 1 of 2 (as a kill between stages leaves it)."""
@@ -55,10 +63,7 @@ def interrupted(tmp_path_factory):
     args += ["--test-arenas", str(root / "test.txt")]
     result = CliRunner().invoke(cli, [*args, "--quiet", "--no-report"])
     assert result.exit_code == 0, result.output
-    summary = json.loads((run / "summary.json").read_text())
-    summary["stages"], summary["status"] = summary["stages"][:1], "running"
-    (run / "summary.json").write_text(json.dumps(summary))
-    shutil.rmtree(run / "stages" / "stage_02")
+    _stop_after_stage_one(run)
     return root
 
 
@@ -148,10 +153,7 @@ def interrupted_stand_in(tmp_path_factory):
     run = root / "base"
     config = RunConfig(teacher="expert", stages=2, evaluations=4, seed=1)
     run_curriculum(config, run, plugin=fast_plugin())
-    summary = json.loads((run / "summary.json").read_text())
-    summary["stages"], summary["status"] = summary["stages"][:1], "running"
-    (run / "summary.json").write_text(json.dumps(summary))
-    shutil.rmtree(run / "stages" / "stage_02")
+    _stop_after_stage_one(run)
     with pytest.MonkeyPatch.context() as patch:
         # `currigen resume` looks the domain up by name; hand it the stand-in optimizer.
         patch.setattr("currigen.curriculum._runner.resolve_plugin", lambda config: fast_plugin())

@@ -73,16 +73,13 @@ def truthful_config(config: RunConfig) -> RunConfig:
 def _loop(
     config: RunConfig,
     run_dir: RunDirectory,
-    plugin: DomainPlugin | None,
-    teacher: Teacher | None,
+    plugin: DomainPlugin,
+    teacher: Teacher,
     progress: ProgressSink | None,
 ) -> CurriculumLoop:
+    # Both callers resolve the plug-in and the teacher first, each with its own error wording.
     return CurriculumLoop(
-        config=config,
-        run_dir=run_dir,
-        plugin=plugin or resolve_plugin(config),
-        teacher=teacher or resolve_teacher(config, run_dir.root),
-        progress=progress,
+        config=config, run_dir=run_dir, plugin=plugin, teacher=teacher, progress=progress
     )
 
 

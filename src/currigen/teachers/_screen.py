@@ -183,11 +183,10 @@ class Screen:
         ranked = sorted((s for s in scored if s is not pick), key=lambda s: -s.score)[:2]
         runners = "; ".join(f"{s.candidate.origin} ({s.score:.2f})" for s in ranked)
         parents = " and ".join(pool.parents)
-        focus = getattr(pool, "kinds", ())
         across = (
-            f"of the {len(focus)} kinds s* does worst on in the validation bag "
-            f"({', '.join(focus)}) across difficulties"
-            if focus
+            f"of the {len(pool.kinds)} kinds s* does worst on in the validation bag "
+            f"({', '.join(pool.kinds)}) across difficulties"
+            if pool.kinds
             else "across kinds and difficulties"
         )
         text = (
