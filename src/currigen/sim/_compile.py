@@ -12,6 +12,8 @@ are those of the stack machine, so results are bit-for-bit the same.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numba
 import numpy as np
 
@@ -28,8 +30,14 @@ def prepare_program(ops: np.ndarray, vals: np.ndarray) -> tuple[np.ndarray, np.n
     Both rewrites keep every episode bit-for-bit (see ``gp.simplify_program`` and
     :mod:`currigen.sim._ranges`); the range fold assumes the inputs of a real episode.
     """
-    ops, vals = simplify_program(np.asarray(ops, np.int8), np.asarray(vals, np.float64))
-    ops, vals = fold_ranges(ops, vals, INPUT_LO, INPUT_HI)
+    return _prepare(np.asarray(ops, np.int8), np.asarray(vals, np.float64), INPUT_LO, INPUT_HI)
+
+
+@numba.njit(cache=True)
+def _prepare(ops, vals, in_lo, in_hi):
+    """The three passes of :func:`prepare_program` in one compiled call (one dispatch)."""
+    ops, vals = simplify_program(ops, vals)
+    ops, vals = fold_ranges(ops, vals, in_lo, in_hi)
     # A decided comparison can leave constant-only subtrees behind; fold those too.
     return simplify_program(ops, vals)
 
@@ -95,20 +103,101 @@ def compile_program(ops: np.ndarray, vals: np.ndarray):
     return code[:m].copy(), consts, refs[0], temp0 + max_temp, n_memo
 
 
+def prepare_and_compile_all(
+    ops_list: Sequence[np.ndarray], vals_list: Sequence[np.ndarray]
+) -> list[tuple[np.ndarray, np.ndarray, tuple]]:
+    """``prepare_program`` then ``compile_program`` for many trees, in one compiled call.
+
+    Returns one ``(ops, vals, compiled)`` per tree: its prepared program and the tuple
+    ``compile_program(ops, vals)`` returns, equal to what the two calls return per tree (the
+    arrays are views into shared buffers). One call instead of two per tree saves the cost of
+    entering compiled code and boxing its results, a few microseconds a tree.
+    """
+    if not ops_list:
+        return []
+    ptr = np.zeros(len(ops_list) + 1, dtype=np.int64)
+    np.cumsum([len(o) for o in ops_list], out=ptr[1:])
+    ops = np.concatenate(ops_list).astype(np.int8, copy=False)
+    vals = np.concatenate(vals_list).astype(np.float64, copy=False)
+    p_ops, p_vals, p_ptr, code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo = (
+        _prepare_compile_all(ops, vals, ptr, INPUT_LO, INPUT_HI)
+    )
+    p_ptr, code_ptr, const_ptr = p_ptr.tolist(), code_ptr.tolist(), const_ptr.tolist()
+    out_rows, n_rows, n_memo = out_rows.tolist(), n_rows.tolist(), n_memo.tolist()
+    return [
+        (
+            p_ops[p_ptr[t] : p_ptr[t + 1]],
+            p_vals[p_ptr[t] : p_ptr[t + 1]],
+            (
+                code[code_ptr[t] : code_ptr[t + 1]],
+                consts[const_ptr[t] : const_ptr[t + 1]],
+                out_rows[t],
+                n_rows[t],
+                n_memo[t],
+            ),
+        )
+        for t in range(len(ops_list))
+    ]
+
+
+@numba.njit(cache=True)
+def _prepare_compile_all(ops, vals, ptr, in_lo, in_hi):
+    n_t = ptr.shape[0] - 1
+    total = ops.shape[0]  # neither pass ever makes a program longer
+    p_ops = np.empty(total, dtype=np.int8)
+    p_vals = np.empty(total, dtype=np.float64)
+    code = np.empty((total, 5), dtype=np.int64)
+    consts = np.empty(total, dtype=np.float64)
+    p_ptr = np.zeros(n_t + 1, dtype=np.int64)
+    code_ptr = np.zeros(n_t + 1, dtype=np.int64)
+    const_ptr = np.zeros(n_t + 1, dtype=np.int64)
+    out_rows = np.empty(n_t, dtype=np.int64)
+    n_rows = np.empty(n_t, dtype=np.int64)
+    n_memo = np.empty(n_t, dtype=np.int64)
+    for t in range(n_t):
+        o, v = _prepare(ops[ptr[t] : ptr[t + 1]], vals[ptr[t] : ptr[t + 1]], in_lo, in_hi)
+        a = p_ptr[t]
+        p_ops[a : a + o.shape[0]] = o
+        p_vals[a : a + o.shape[0]] = v
+        p_ptr[t + 1] = a + o.shape[0]
+        c, cs, out_row, rows, memo = compile_program(o, v)
+        out_rows[t] = out_row
+        n_rows[t] = rows
+        n_memo[t] = memo
+        a = code_ptr[t]
+        code[a : a + c.shape[0]] = c
+        code_ptr[t + 1] = a + c.shape[0]
+        a = const_ptr[t]
+        consts[a : a + cs.shape[0]] = cs
+        const_ptr[t + 1] = a + cs.shape[0]
+    return (
+        p_ops[: p_ptr[n_t]], p_vals[: p_ptr[n_t]], p_ptr, code[: code_ptr[n_t]], code_ptr,
+        consts[: const_ptr[n_t]], const_ptr, out_rows, n_rows, n_memo,
+    )  # fmt: skip
+
+
 def pack_programs(compiled: list[tuple]) -> tuple:
     """Concatenates compiled programs into the flat arrays ``simulate_batch`` reads.
 
     Returns:
         ``(code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo)``.
     """
-    code_ptr = np.zeros(len(compiled) + 1, dtype=np.int64)
-    const_ptr = np.zeros(len(compiled) + 1, dtype=np.int64)
-    for p, (code, consts, *_) in enumerate(compiled):
-        code_ptr[p + 1] = code_ptr[p] + len(code)
-        const_ptr[p + 1] = const_ptr[p] + len(consts)
-    code = np.concatenate([c[0] for c in compiled]) if compiled else np.zeros((0, 5), np.int64)
-    consts = np.concatenate([c[1] for c in compiled]) if compiled else np.zeros(0)
-    out_rows = np.array([c[2] for c in compiled], dtype=np.int64)
-    n_rows = np.array([c[3] for c in compiled], dtype=np.int64)
-    n_memo = np.array([c[4] for c in compiled], dtype=np.int64)
-    return code.reshape(-1, 5), code_ptr, consts, const_ptr, out_rows, n_rows, n_memo
+    n = len(compiled)
+    if n == 0:
+        zero = np.zeros(1, dtype=np.int64)
+        empty = np.zeros(0, dtype=np.int64)
+        return np.zeros((0, 5), np.int64), zero, np.zeros(0), zero.copy(), empty, empty, empty
+    codes, consts, out_rows, n_rows, n_memo = zip(*compiled, strict=True)
+    code_ptr = np.zeros(n + 1, dtype=np.int64)
+    const_ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum([len(c) for c in codes], out=code_ptr[1:])
+    np.cumsum([len(c) for c in consts], out=const_ptr[1:])
+    return (
+        np.concatenate(codes).reshape(-1, 5),
+        code_ptr,
+        np.concatenate(consts),
+        const_ptr,
+        np.array(out_rows, dtype=np.int64),
+        np.array(n_rows, dtype=np.int64),
+        np.array(n_memo, dtype=np.int64),
+    )

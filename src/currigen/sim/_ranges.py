@@ -216,52 +216,54 @@ def fold_ranges(ops: np.ndarray, vals: np.ndarray, in_lo: np.ndarray, in_hi: np.
             lo[i], hi[i], nan[i] = _node_range(
                 op, lo[c0], hi[c0], nan[c0], lo[c1], hi[c1], nan[c1], lo[c2], hi[c2], nan[c2]
             )
-            _decide(i, op, a, c0, c1, c2, lo, hi, nan, action, value)
+            action[i], value[i] = _decide(
+                op, a, action[c0], action[c1], action[c2], value[c0], value[c1], value[c2],
+                lo[c0], hi[c0], nan[c0], lo[c1], hi[c1], nan[c1], lo[i], hi[i], nan[i],
+            )  # fmt: skip
         stack[sp] = i
         sp += 1
     return _emit(ops, vals, action, value, child)
 
 
 @numba.njit(cache=True)
-def _decide(i, op, arity, c0, c1, c2, lo, hi, nan, action, value):
-    """Chooses the rewrite of operator node ``i`` from its children's ranges and actions."""
+def _decide(op, arity, a0, a1, a2, v0, v1, v2, lo0, hi0, n0, lo1, hi1, n1, lo, hi, nan):
+    """``(action, value)`` of an operator node from its children's actions, constant values
+    and enclosures (``a*``, ``v*``, ``lo*``/``hi*``/``n*``) and its own (``lo``, ``hi``,
+    ``nan``); the value counts only for ``_CONST``.
+
+    Scalars in and out: with the arrays passed instead, the call costs three times the rest
+    of the fold.
+    """
     if op == IF:
-        if action[c0] == _CONST:
-            take = c1 if value[c0] > 0.0 else c2
-        elif lo[c0] > 0.0 and not nan[c0]:
-            take = c1
-        elif hi[c0] <= 0.0:  # never > 0; a NaN condition also takes the else branch
-            take = c2
+        if a0 == _CONST:
+            first = v0 > 0.0
+        elif lo0 > 0.0 and not n0:
+            first = True
+        elif hi0 <= 0.0:  # never > 0; a NaN condition also takes the else branch
+            first = False
         else:
-            return
-        action[i] = _TAKE1 if take == c1 else _TAKE2
-        if action[take] == _CONST:
-            action[i] = _CONST
-            value[i] = value[take]
-        return
-    all_const = action[c0] == _CONST and (arity < 2 or action[c1] == _CONST)
-    if all_const:
-        action[i] = _CONST
-        value[i] = apply_op(op, value[c0], value[c1], value[c0])
-        return
-    if op in (GT, LT, LOG):
-        if lo[i] == hi[i] and not nan[i]:
-            action[i] = _CONST
-            value[i] = lo[i]
-        return
-    if (op in (MAX, MIN)) and not nan[c0] and not nan[c1]:
+            return _KEEP, 0.0
+        if first:
+            return (_CONST, v1) if a1 == _CONST else (_TAKE1, 0.0)
+        return (_CONST, v2) if a2 == _CONST else (_TAKE2, 0.0)
+    if a0 == _CONST and (arity < 2 or a1 == _CONST):
+        return _CONST, apply_op(op, v0, v1, v0)
+    if op == GT or op == LT or op == LOG:  # noqa: SIM109 (a tuple test is slower here)
+        if lo == hi and not nan:
+            return _CONST, lo
+        return _KEEP, 0.0
+    if (op == MAX or op == MIN) and not n0 and not n1:  # noqa: SIM109
         if op == MAX:
-            first = lo[c0] >= hi[c1]  # x >= y always: max is x
-            second = hi[c0] < lo[c1]  # x >= y never: max is y
+            first = lo0 >= hi1  # x >= y always: max is x
+            second = hi0 < lo1  # x >= y never: max is y
         else:
-            first = hi[c0] <= lo[c1]
-            second = lo[c0] > hi[c1]
-        if first or second:
-            take = c0 if first else c1
-            action[i] = _TAKE0 if first else _TAKE1
-            if action[take] == _CONST:
-                action[i] = _CONST
-                value[i] = value[take]
+            first = hi0 <= lo1
+            second = lo0 > hi1
+        if first:
+            return (_CONST, v0) if a0 == _CONST else (_TAKE0, 0.0)
+        if second:
+            return (_CONST, v1) if a1 == _CONST else (_TAKE1, 0.0)
+    return _KEEP, 0.0
 
 
 @numba.njit(cache=True)
