@@ -1,9 +1,13 @@
-"""The MAP-Elites archive: a pyribs ``GridArchive`` with the replacement rule of SPEC §5.
+"""The MAP-Elites archive: a grid of elites with the replacement rule of SPEC §5.
 
-pyribs replaces an elite only on strict improvement of its (maximized) objective, while the
-method replaces on ``f(new) <= f(old)`` and inserts a batch in order. We therefore decide every
-insertion ourselves on the exact fitness (kept in the ``fitness`` field) and hand pyribs only
-the per-cell winners, nudging the objective by one ulp on ties so that pyribs accepts them.
+The grid is pyribs' ``GridArchive`` (its ``index_of`` decides the cell of a descriptor), and
+the archive can be read as one (:attr:`BagArchive.ribs_archive`). pyribs replaces an elite
+only on strict improvement of its (maximized) objective, while the method replaces on
+``f(new) <= f(old)`` and inserts a batch in order. Every insertion is therefore decided on the
+exact fitness, and the elites are kept in the archive's own per-cell arrays (SPEC §5 keeps
+pyribs "unless measurement shows that it costs real time": its ``retrieve`` and ``add`` were
+most of the time the archive took in a full run). The pyribs view holds the per-cell
+winners with objective ``-f``, nudged by one ulp on ties as pyribs would need to accept them.
 
 Solutions are opaque objects (``solution_dtype=object``); the archive only stores them. A
 snapshot is written with the genotype's JSON codec.
@@ -77,6 +81,10 @@ def _rank_key(e: Elite) -> tuple[float, int]:
 class BagArchive:
     """A grid of elites over the descriptor space.
 
+    The elites live in one array per field, indexed by cell; the grid geometry (which cell a
+    descriptor falls in) is pyribs' ``GridArchive.index_of``; :attr:`ribs_archive` gives the
+    elites as a pyribs archive.
+
     Args:
         n_cases: Size of the bag the elites were evaluated on.
         bins: Bins per descriptor (one number for all, or one per descriptor).
@@ -96,36 +104,67 @@ class BagArchive:
         self.bins = (int(bins),) * n_dims if np.ndim(bins) == 0 else tuple(int(b) for b in bins)
         if len(self.bins) != n_dims:
             raise ValueError(f"{len(self.bins)} bin counts for {n_dims} descriptor ranges")
-        self._archive = GridArchive(
+        self._grid = self._empty_ribs_archive()
+        n_cells = int(np.prod(self.bins))
+        self._occupied = np.zeros(n_cells, dtype=bool)
+        self._solution = np.empty(n_cells, dtype=object)
+        self._fitness = np.zeros(n_cells)
+        # What pyribs would hold as the objective: -fitness, nudged up by an ulp where a
+        # newcomer tied (pyribs only replaces on a strict improvement).
+        self._objective = np.zeros(n_cells)
+        self._measures = np.zeros((n_cells, n_dims))
+        self._case_fitness = np.zeros((n_cells, n_cases))
+        self._case_quality = np.zeros((n_cells, n_cases))
+        self._ribs_view: GridArchive | None = None
+
+    def _empty_ribs_archive(self) -> GridArchive:
+        return GridArchive(
             solution_dim=(),
             dims=list(self.bins),
             ranges=list(self.ranges),
             solution_dtype=object,
             extra_fields={
                 "fitness": ((), np.float64),
-                "case_fitness": ((n_cases,), np.float64),
-                "case_quality": ((n_cases,), np.float64),
+                "case_fitness": ((self.n_cases,), np.float64),
+                "case_quality": ((self.n_cases,), np.float64),
             },
         )
 
     @property
     def ribs_archive(self) -> GridArchive:
-        """The underlying pyribs archive (e.g. for ``ribs.visualize``)."""
-        return self._archive
+        """The elites as a pyribs ``GridArchive`` (e.g. for ``ribs.visualize``).
+
+        It is built from the elites when asked for after a change; changing it does not
+        change this archive.
+        """
+        if self._ribs_view is None:
+            view = self._empty_ribs_archive()
+            cells = np.flatnonzero(self._occupied)
+            if len(cells):
+                view.add(
+                    self._solution[cells],
+                    self._objective[cells],
+                    self._measures[cells],
+                    fitness=self._fitness[cells],
+                    case_fitness=self._case_fitness[cells],
+                    case_quality=self._case_quality[cells],
+                )
+            self._ribs_view = view
+        return self._ribs_view
 
     @property
     def n_descriptors(self) -> int:
         return len(self.ranges)
 
     def __len__(self) -> int:
-        return len(self._archive)
+        return int(np.count_nonzero(self._occupied))
 
-    def _measures(self, descriptors: np.ndarray) -> np.ndarray:
+    def _measures_of(self, descriptors: np.ndarray) -> np.ndarray:
         return np.asarray(descriptors, dtype=np.float64).reshape(-1, self.n_descriptors)
 
     def cell_of(self, descriptors: np.ndarray) -> np.ndarray:
         """Flat cell indices, ``(n,)``, of ``(n, D)`` descriptors (clipped to the edges)."""
-        return self._archive.index_of(self._measures(descriptors))
+        return self._grid.index_of(self._measures_of(descriptors))
 
     def insert(
         self,
@@ -148,66 +187,67 @@ class BagArchive:
             case_quality: ``(P, C)`` per-case quality.
         """
         fitness = np.asarray(fitness, dtype=np.float64)
-        measures = self._measures(descriptors)
-        cells = self._archive.index_of(measures)
-        occupied, current = self._archive.retrieve(measures)
-        best: dict[int, float] = {}
-        stored_objective: dict[int, float] = {}
-        for k, cell in enumerate(cells.tolist()):
-            if cell not in best:
-                best[cell] = float(current["fitness"][k]) if occupied[k] else np.inf
-                stored_objective[cell] = float(current["objective"][k]) if occupied[k] else -np.inf
+        measures = self._measures_of(descriptors)
+        cells = self._grid.index_of(measures)
+        stored = np.where(self._occupied[cells], self._fitness[cells], np.inf)
+        best = dict(zip(cells.tolist(), stored.tolist(), strict=True))
         winners: dict[int, int] = {}
         entered = 0
-        for k, cell in enumerate(cells.tolist()):
-            if fitness[k] <= best[cell]:
-                best[cell] = float(fitness[k])
+        for k, (cell, f) in enumerate(zip(cells.tolist(), fitness.tolist(), strict=True)):
+            if f <= best[cell]:
+                best[cell] = f
                 winners[cell] = k
                 entered += 1
         if not winners:
             return 0
-        picks = np.array([winners[c] for c in sorted(winners)], dtype=np.int64)
+        won = np.array(sorted(winners), dtype=np.int64)
+        picks = np.array([winners[c] for c in won.tolist()], dtype=np.int64)
         objective = -fitness[picks]
-        floor = np.array([stored_objective[c] for c in sorted(winners)])
-        # pyribs needs a strict improvement; a tie (or a sub-ulp gain) is nudged above it.
+        floor = np.where(self._occupied[won], self._objective[won], -np.inf)
+        # A tie (or a sub-ulp gain) is nudged above the stored objective, as pyribs needs.
         objective = np.where(objective > floor, objective, np.nextafter(floor, np.inf))
-        chosen = np.empty(len(picks), dtype=object)
-        for i, k in enumerate(picks):
-            chosen[i] = solutions[k]
-        self._archive.add(
-            chosen,
-            objective,
-            measures[picks],
-            fitness=fitness[picks],
-            case_fitness=np.asarray(case_fitness).reshape(len(fitness), -1)[picks],
-            case_quality=np.asarray(case_quality).reshape(len(fitness), -1)[picks],
-        )
+        if not np.isfinite(objective).all():
+            raise ValueError("objective must be finite (an elite's fitness was -inf)")
+        n = len(fitness)
+        self._occupied[won] = True
+        for cell, k in zip(won.tolist(), picks.tolist(), strict=True):
+            self._solution[cell] = solutions[k]
+        self._fitness[won] = fitness[picks]
+        self._objective[won] = objective
+        self._measures[won] = measures[picks]
+        self._case_fitness[won] = np.asarray(case_fitness, dtype=np.float64).reshape(n, -1)[picks]
+        self._case_quality[won] = np.asarray(case_quality, dtype=np.float64).reshape(n, -1)[picks]
+        self._ribs_view = None
         return entered
+
+    def _elite(self, cell: int) -> Elite:
+        return Elite(
+            solution=self._solution[cell],
+            fitness=float(self._fitness[cell]),
+            descriptors=self._measures[cell].copy(),
+            cell=cell,
+            case_fitness=self._case_fitness[cell].copy(),
+            case_quality=self._case_quality[cell].copy(),
+        )
 
     def elites(self) -> list[Elite]:
         """All elites, ordered by cell index."""
-        if len(self._archive) == 0:
-            return []
-        data = self._archive.data()
-        order = np.argsort(data["index"], kind="stable")
-        return [
-            Elite(
-                solution=data["solution"][i],
-                fitness=float(data["fitness"][i]),
-                descriptors=np.array(data["measures"][i], dtype=np.float64),
-                cell=int(data["index"][i]),
-                case_fitness=np.array(data["case_fitness"][i], dtype=np.float64),
-                case_quality=np.array(data["case_quality"][i], dtype=np.float64),
-            )
-            for i in order
-        ]
+        return [self._elite(cell) for cell in np.flatnonzero(self._occupied).tolist()]
+
+    def best(self) -> Elite:
+        """The elite of lowest fitness (``s*``); ties go to the lowest cell index."""
+        cells = np.flatnonzero(self._occupied)
+        if not len(cells):
+            raise ValueError("the archive is empty; insert at least one solution first")
+        # No NaN fitness ever enters (``NaN <= x`` is false), so argmin is the minimum, and
+        # it takes the first, lowest, cell of a tie.
+        return self._elite(int(cells[np.argmin(self._fitness[cells])]))
 
     def sample(self, rng: np.random.Generator, n: int) -> list[Any]:
         """Draws ``n`` elites' solutions uniformly with replacement (cell order fixes the draw)."""
-        data = self._archive.data(["solution", "index"])
-        order = np.argsort(data["index"], kind="stable")
+        order = np.flatnonzero(self._occupied)
         picks = rng.integers(len(order), size=n)
-        return [data["solution"][order[i]] for i in picks]
+        return self._solution[order[picks]].tolist()
 
     def snapshot(self, case_names: Sequence[str] = ()) -> ArchiveSnapshot:
         return ArchiveSnapshot(

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from currigen.curriculum import Progression
-from currigen.qd._archive import ArchiveSnapshot, BagArchive, Elite, _rank_key
+from currigen.qd._archive import ArchiveSnapshot, BagArchive, Elite
 from currigen.qd._config import MapElitesConfig
 from currigen.qd._evaluation import BagEvaluation, EvaluateBag
 from currigen.qd._genotype import Genotype
@@ -182,7 +182,7 @@ class MapElitesStage:
         )
         self.used += len(self._asked)
         self._asked = None
-        best = min(self._archive.elites(), key=_rank_key)
+        best = self._archive.best()
         self._best = best
         for key, value in (
             ("evaluations", self.used),
