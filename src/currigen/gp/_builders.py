@@ -114,8 +114,14 @@ def grow_tree(rng: np.random.Generator, height: int, shape: TreeShape = TreeShap
 
 
 def split_concatenated(ops: np.ndarray, vals: np.ndarray, ptr: np.ndarray) -> list[Tree]:
-    """Trees ``i`` = ``ops[ptr[i]:ptr[i+1]]`` (with ``vals``) of a batch kernel's output."""
-    return [Tree._built(ops[a:b], vals[a:b]) for a, b in zip(ptr[:-1], ptr[1:], strict=True)]
+    """Trees ``i`` = ``ops[ptr[i]:ptr[i+1]]`` (with ``vals``) of a batch kernel's output.
+
+    The trees are views into ``ops`` and ``vals``, which only the batch kernels of this
+    package make (well-formed, int8 and float64, C-contiguous), so they are not re-validated.
+    """
+    bounds = ptr.tolist()  # Python ints slice faster than NumPy integers
+    built = Tree._built
+    return [built(ops[a:b], vals[a:b]) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
 
 
 @numba.njit(cache=True)

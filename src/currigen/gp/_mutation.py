@@ -67,9 +67,10 @@ def mutate_all(
     """
     if not trees:
         return []
+    all_ops = [t.ops for t in trees]
     ptr = np.zeros(len(trees) + 1, dtype=np.int64)
-    np.cumsum([t.size for t in trees], out=ptr[1:])
-    ops = np.concatenate([t.ops for t in trees])
+    np.cumsum([len(o) for o in all_ops], out=ptr[1:])
+    ops = np.concatenate(all_ops)
     vals = np.concatenate([t.vals for t in trees])
     lo, hi = shape.constant_range
     out_ops, out_vals, out_ptr = _mutate_all(
