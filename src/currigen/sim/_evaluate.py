@@ -1,9 +1,16 @@
-"""Batch evaluation of trees on arenas, with exact simplification and a result cache.
+"""Batch evaluation of trees on arenas, with exact simplification, a result cache and tracks.
 
 The cache is keyed by the program the kernel runs (simplified and range-folded, see
 ``_compile.prepare_program``) and the arena geometry, so two genotypes that reduce to the same
 program (a mutation in a dead branch, say) are simulated once. Cached records are exact: the
 kernels are deterministic.
+
+Tracks: a mutant usually steers exactly like its parent for a while (a changed constant in a
+comparison that does not flip yet, a new subtree under a saturated ``tanh``), and about a
+third of a run's robot-steps are such shared steps. The evaluator keeps the step-by-step
+record of recent episodes (:class:`_TrackStore`), and a tree whose :attr:`Tree.origin` has a
+track on the arena starts its episode where it parts from its parent's
+(``simulate_batch_tracked``). The results are the same bit for bit, with or without tracks.
 """
 
 from __future__ import annotations
@@ -19,7 +26,12 @@ import numpy as np
 from currigen.gp import Tree
 from currigen.sim._compile import compile_program, pack_programs, prepare_program
 from currigen.sim._config import SimConfig
-from currigen.sim._episodes import simulate_batch
+from currigen.sim._episodes import (
+    N_READINGS,
+    TRACK_RESULT_WIDTH,
+    TRACK_WIDTH,
+    simulate_batch_tracked,
+)
 from currigen.sim._geometry_pack import pack_arenas
 
 # Per-episode record stored in the cache: final, mean, min distance, collisions, final x, y.
@@ -75,6 +87,7 @@ class EvaluatorStats:
     episodes_simulated: int = 0
     steps_simulated: int = 0  # robot steps of the episodes simulated, filled-in ones included
     steps_filled_in: int = 0  # of those, steps that repeated an exact earlier state
+    steps_shared: int = 0  # of those, steps taken from the parent's track (see the module doc)
     nodes_interpreted: int = 0  # register instructions (operators) x steps x arenas
 
     @property
@@ -92,6 +105,54 @@ def arena_key(arena) -> bytes:
     return h.digest()
 
 
+class _TrackStore:
+    """The tracks of recent episodes, by (program digest, arena key), least recently used out.
+
+    Args:
+        slots: How many episodes are kept (each takes ``(steps + 1) * 13`` floats).
+        steps: Episode length.
+    """
+
+    def __init__(self, slots: int, steps: int) -> None:
+        self.tracks = np.empty((slots, steps + 1, TRACK_WIDTH))
+        self.need = np.zeros((slots, N_READINGS), dtype=np.bool_)
+        self.result = np.zeros((slots, TRACK_RESULT_WIDTH))
+        self._index: OrderedDict[tuple[bytes, bytes], int] = OrderedDict()
+        self._free = list(range(slots - 1, -1, -1))
+
+    def find(self, key: tuple[bytes, bytes]) -> int:
+        """The slot of ``key``'s track (now the most recently used), or -1."""
+        slot = self._index.get(key, -1)
+        if slot >= 0:
+            self._index.move_to_end(key)
+        return slot
+
+    def claim(self, keys: Sequence[tuple[bytes, bytes]], protected: int) -> np.ndarray:
+        """Slots for the new tracks of ``keys`` (-1 where none is free).
+
+        The ``protected`` most recently used tracks (those the same call reads) are never
+        given away.
+        """
+        out = np.full(len(keys), -1, dtype=np.int64)
+        claimed = set()
+        for n, key in enumerate(keys):
+            if key in claimed:
+                continue  # the same arena twice in one bag: one track is enough
+            claimed.add(key)
+            slot = self._index.pop(key, -1)
+            if slot < 0 and self._free:
+                slot = self._free.pop()
+            if slot < 0 and len(self._index) > protected:
+                slot = self._index.popitem(last=False)[1]
+            if slot < 0:
+                break
+            out[n] = slot
+        for key, slot in zip(keys, out.tolist(), strict=True):
+            if slot >= 0:
+                self._index[key] = slot
+        return out
+
+
 @dataclass
 class Evaluator:
     """Evaluates trees on arenas, simulating each (program, arena) pair at most once.
@@ -100,15 +161,20 @@ class Evaluator:
         config: Physical and episode parameters.
         cache_size: Maximum number of cached episode records (least recently used go first);
             0 disables the cache.
+        track_slots: Episodes whose step-by-step record is kept, so that mutants start where
+            they part from their parent (see the module doc; 4,096 tracks take 256 MB);
+            0 turns this off.
     """
 
     config: SimConfig = field(default_factory=SimConfig)
     cache_size: int = 2_000_000
     stats: EvaluatorStats = field(default_factory=EvaluatorStats)
+    track_slots: int = 4096
 
     def __post_init__(self) -> None:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
         self._programs: dict[bytes, tuple[bytes, tuple]] = {}
+        self._tracks: _TrackStore | None = None
 
     def _program(self, tree: Tree) -> tuple[bytes, tuple]:
         """The digest of the simplified program and its compiled register code."""
@@ -140,8 +206,12 @@ class Evaluator:
 
         # Group the missing (program, arena) pairs by program, deduplicated.
         pending: dict[bytes, tuple[tuple, list[int], list[tuple[int, int]]]] = {}
+        parents: dict[bytes, bytes] = {}
         for i, tree in enumerate(trees):
             digest, compiled = self._program(tree)
+            origin = self._programs.get(tree.origin) if tree.origin is not None else None
+            if origin is not None and origin[0] != digest:
+                parents.setdefault(digest, origin[0])
             for c in range(n_c):
                 rec = self._records.get((digest, akeys[c])) if use_cache else None
                 if rec is not None:
@@ -158,7 +228,9 @@ class Evaluator:
         if trajectories:
             traj = np.empty((n_p, n_c, cfg.steps + 1, 3))
         if pending:
-            out, out_traj, task_list = self._simulate(pending, arenas, trajectories)
+            out, out_traj, task_list = self._simulate(
+                pending, {} if trajectories else parents, arenas, akeys, trajectories
+            )
             for digest, (_, cs, targets) in pending.items():
                 slots = task_list[digest]
                 for i, c in targets:
@@ -174,7 +246,28 @@ class Evaluator:
                     self._records.popitem(last=False)
         return _batch_from_records(records, cfg, traj)
 
-    def _simulate(self, pending, arenas, record_traj: bool):
+    def _track_slots(self, pending, parents, order, akeys):
+        """For every task, the slot its track is written to and its parent's slot (or -1)."""
+        if self.track_slots <= 0:
+            none = np.full(sum(len(pending[d][1]) for d in order), -1, dtype=np.int64)
+            return none, none, None
+        if self._tracks is None:
+            self._tracks = _TrackStore(self.track_slots, self.config.steps)
+        store = self._tracks
+        keys = []
+        parent_slots = []
+        for digest in order:
+            parent = parents.get(digest)
+            if parent in pending:
+                parent = None  # its track is being written in this very call
+            for c in pending[digest][1]:
+                keys.append((digest, akeys[c]))
+                parent_slots.append(store.find((parent, akeys[c])) if parent else -1)
+        task_parent = np.array(parent_slots, dtype=np.int64)
+        task_slot = store.claim(keys, protected=len(set(parent_slots) - {-1}))
+        return task_slot, task_parent, store
+
+    def _simulate(self, pending, parents, arenas, akeys, record_traj: bool):
         cfg = self.config
         pack = pack_arenas(arenas)
         # Costliest programs first, so the dynamic schedule ends with the cheap ones.
@@ -197,16 +290,25 @@ class Evaluator:
         out_pos = np.empty((n_t, 2))
         out_steps = np.empty(n_t, dtype=np.int64)
         out_traj = np.empty((n_t if record_traj else 0, cfg.steps + 1, 3))
+        out_shared = np.empty(n_t, dtype=np.int64)
+        task_slot, task_parent, store = self._track_slots(pending, parents, order, akeys)
+        if store is None:
+            tracks = np.empty((0, cfg.steps + 1, TRACK_WIDTH))
+            track_need = np.empty((0, N_READINGS), dtype=np.bool_)
+            track_result = np.empty((0, TRACK_RESULT_WIDTH))
+        else:
+            tracks, track_need, track_result = store.tracks, store.need, store.result
         with numba.parallel_chunksize(1):
-            simulate_batch(
+            simulate_batch_tracked(
                 *programs, np.array(task_ptr, dtype=np.int64),
                 np.array(tasks_arena, dtype=np.int64),
                 pack.hseg, pack.h_ptr, pack.vseg, pack.v_ptr, pack.starts, pack.targets,
                 cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps, record_traj,
-                out_traj,
+                out_traj, task_slot, task_parent, tracks, track_need, track_result, out_shared,
             )  # fmt: skip
         self.stats.episodes_simulated += n_t
+        self.stats.steps_shared += int(out_shared.sum())
         self.stats.steps_simulated += n_t * cfg.steps
         self.stats.steps_filled_in += int(n_t * cfg.steps - out_steps.sum())
         self.stats.nodes_interpreted += int(
@@ -250,5 +352,5 @@ def evaluate_trees(
     config: SimConfig | None = None,
 ) -> EpisodeBatch:
     """Evaluates trees on arenas without keeping a cache between calls."""
-    ev = Evaluator(config=config or SimConfig(), cache_size=0)
+    ev = Evaluator(config=config or SimConfig(), cache_size=0, track_slots=0)
     return ev.evaluate(trees, arenas, trajectories=trajectories)
