@@ -23,6 +23,11 @@ step-by-step simulation, which the reference tests check):
   the same distances added to the running sum one by one in step order (so the mean is the
   same float), the same collisions, poses and inputs. The arena leaves the program's active
   columns, so the tree runs on fewer of them.
+- **Steps a mutant shares with its parent** (``simulate_batch_tracked``). While a mutant steers
+  exactly as its parent did, its episode is the parent's; given the parent's track (its
+  step-by-step record), the mutant's tree runs on the recorded inputs many steps at once until
+  the first step it steers differently, and the episode is simulated only from there, from the
+  parent's state at that step. Each column therefore keeps its own step counter.
 """
 
 from __future__ import annotations
