@@ -24,7 +24,7 @@ import numba
 import numpy as np
 
 from currigen.gp import Tree
-from currigen.sim._compile import compile_program, pack_programs, prepare_program
+from currigen.sim._compile import pack_programs, prepare_and_compile_all
 from currigen.sim._config import SimConfig
 from currigen.sim._episodes import (
     N_READINGS,
@@ -176,17 +176,23 @@ class Evaluator:
         self._programs: dict[bytes, tuple[bytes, tuple]] = {}
         self._tracks: _TrackStore | None = None
 
-    def _program(self, tree: Tree) -> tuple[bytes, tuple]:
-        """The digest of the simplified program and its compiled register code."""
-        hit = self._programs.get(tree.key)
-        if hit is None:
-            ops, vals = prepare_program(tree.ops, tree.vals)
-            digest = hashlib.sha1(ops.tobytes() + vals.tobytes()).digest()
-            hit = (digest, compile_program(ops, vals))
-            if len(self._programs) > 200_000:
+    def _programs_of(self, trees: Sequence[Tree]) -> list[tuple[bytes, tuple]]:
+        """The digest of each tree's simplified program and its compiled register code
+        (the trees not seen before are prepared and compiled in one call)."""
+        new: dict[bytes, Tree] = {}
+        for tree in trees:
+            if tree.key not in self._programs:
+                new.setdefault(tree.key, tree)
+        if new:
+            if len(self._programs) + len(new) > 200_000:
                 self._programs.clear()
-            self._programs[tree.key] = hit
-        return hit
+            prepared = prepare_and_compile_all(
+                [t.ops for t in new.values()], [t.vals for t in new.values()]
+            )
+            for key, (ops, vals, compiled) in zip(new, prepared, strict=True):
+                digest = hashlib.sha1(ops.tobytes() + vals.tobytes()).digest()
+                self._programs[key] = (digest, compiled)
+        return [self._programs[tree.key] for tree in trees]
 
     def evaluate(
         self, trees: Sequence[Tree], arenas: Sequence, *, trajectories: bool = False
@@ -207,8 +213,9 @@ class Evaluator:
         # Group the missing (program, arena) pairs by program, deduplicated.
         pending: dict[bytes, tuple[tuple, list[int], list[tuple[int, int]]]] = {}
         parents: dict[bytes, bytes] = {}
-        for i, tree in enumerate(trees):
-            digest, compiled = self._program(tree)
+        for i, (tree, (digest, compiled)) in enumerate(
+            zip(trees, self._programs_of(trees), strict=True)
+        ):
             origin = self._programs.get(tree.origin) if tree.origin is not None else None
             if origin is not None and origin[0] != digest:
                 parents.setdefault(digest, origin[0])
