@@ -16,7 +16,13 @@ from reference_compile import (
     reference_prepare_program,
 )
 
-from currigen.gp import MutationConfig, TreeShape, mutate_all, ramped_half_and_half
+from currigen.gp import (
+    MutationConfig,
+    TreeShape,
+    mutate_all,
+    ramped_half_and_half,
+    simplify_program,
+)
 from currigen.gp._opcodes import ARITY, CONST, N_INPUTS, N_OPERATORS, VAR
 from currigen.sim._compile import (
     compile_program,
@@ -90,6 +96,17 @@ def test_prepare_program_equals_the_three_passes_before_on_random_trees(seed):
     for tree in _trees(seed):
         want = reference_prepare_program(tree.ops, tree.vals)
         assert _same(prepare_program(tree.ops, tree.vals), want)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(0, 7))
+def test_the_fold_leaves_nothing_to_simplify_so_the_third_pass_could_go(seed, depth):
+    rng = np.random.default_rng(seed)
+    for _ in range(10):
+        ops, vals = _random_program(rng, depth)
+        folded = fold_ranges(ops, vals, INPUT_LO, INPUT_HI)
+        assert _same(simplify_program(*folded), folded)
+        assert _same(prepare_program(ops, vals), reference_prepare_program(ops, vals))
 
 
 @settings(max_examples=30, deadline=None)

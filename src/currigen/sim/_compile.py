@@ -35,11 +35,16 @@ def prepare_program(ops: np.ndarray, vals: np.ndarray) -> tuple[np.ndarray, np.n
 
 @numba.njit(cache=True)
 def _prepare(ops, vals, in_lo, in_hi):
-    """The three passes of :func:`prepare_program` in one compiled call (one dispatch)."""
+    """The passes of :func:`prepare_program` in one compiled call (one dispatch).
+
+    A third pass, ``simplify_program`` again after the fold, used to follow; it never changes
+    anything, because the fold's output is already simplified: an operator it keeps has an
+    operand that it did not make constant (its decision folds every operator whose operands
+    all became constants, and a ternary whose condition did), and the operand it writes in
+    that place is that same node or a child it was decided to be, never a constant.
+    """
     ops, vals = simplify_program(ops, vals)
-    ops, vals = fold_ranges(ops, vals, in_lo, in_hi)
-    # A decided comparison can leave constant-only subtrees behind; fold those too.
-    return simplify_program(ops, vals)
+    return fold_ranges(ops, vals, in_lo, in_hi)
 
 
 @numba.njit(cache=True)
