@@ -16,11 +16,17 @@ from currigen.teachers.manual import FileAnswerer, ManualTeacher
 
 
 class _Person(threading.Thread):
-    """Answers each prompt file that appears, in order, by writing its response file."""
+    """Answers each prompt file that appears, in order, by writing its response file.
 
-    def __init__(self, folder: Path, replies: list[str]):
+    With ``out`` (the answerer's terminal), a prompt is answered only once the instructions
+    naming it were printed, as a person would; answering as soon as the file appears races
+    the answerer, which then finds the reply already saved and prints no instructions.
+    """
+
+    def __init__(self, folder: Path, replies: list[str], out: io.StringIO | None = None):
         super().__init__(daemon=True)
         self.folder, self.replies, self.done = folder, list(replies), threading.Event()
+        self.out = out
         self.seen: list[str] = []
 
     def run(self):
@@ -28,6 +34,8 @@ class _Person(threading.Thread):
         while self.replies and time.monotonic() < deadline and not self.done.is_set():
             for prompt in sorted(self.folder.glob("*_prompt.md")) if self.folder.exists() else []:
                 response = prompt.with_name(prompt.name.replace("_prompt.md", "_response.txt"))
+                if self.out is not None and str(prompt) not in self.out.getvalue():
+                    continue
                 if prompt.name not in self.seen and not response.exists():
                     self.seen.append(prompt.name)
                     tmp = response.with_suffix(".tmp")
@@ -50,7 +58,7 @@ def _config(stages=3):
 def test_a_manual_run_writes_prompts_and_images_and_reads_response_files(tmp_path, prompt):
     run = tmp_path / "run"
     out = io.StringIO()
-    person = _Person(run / "manual", [answer(g) for g in GRIDS[:3]])
+    person = _Person(run / "manual", [answer(g) for g in GRIDS[:3]], out)
     person.start()
     summary = run_curriculum(_config(), run, plugin=fast_plugin(),
                              teacher=_teacher(run / "manual", out, prompt=prompt))  # fmt: skip
