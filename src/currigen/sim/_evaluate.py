@@ -5,9 +5,9 @@ The cache is keyed by the program the kernel runs (simplified and range-folded, 
 program (a mutation in a dead branch, say) are simulated once. Cached records are exact: the
 kernels are deterministic.
 
-Tracks: a mutant usually steers exactly like its parent for a while (a changed constant in a
-comparison that does not flip yet, a new subtree under a saturated ``tanh``), and about a
-third of a run's robot-steps are such shared steps. The evaluator keeps the step-by-step
+Tracks: a mutant often steers exactly like its parent for a while (a changed constant in a
+comparison that does not flip yet, a new subtree under a saturated ``tanh``); in a full
+paper-sized run about an eighth of the robot-steps are such shared steps. The evaluator keeps the step-by-step
 record of recent episodes (:class:`_TrackStore`), and a tree whose :attr:`Tree.origin` has a
 track on the arena starts its episode where it parts from its parent's
 (``simulate_batch_tracked``). The results are the same bit for bit, with or without tracks.
