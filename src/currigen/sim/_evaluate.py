@@ -7,10 +7,10 @@ kernels are deterministic.
 
 Tracks: a mutant often steers exactly like its parent for a while (a changed constant in a
 comparison that does not flip yet, a new subtree under a saturated ``tanh``); in a full
-paper-sized run about an eighth of the robot-steps are such shared steps. The evaluator keeps the step-by-step
-record of recent episodes (:class:`_TrackStore`), and a tree whose :attr:`Tree.origin` has a
-track on the arena starts its episode where it parts from its parent's
-(``simulate_batch_tracked``). The results are the same bit for bit, with or without tracks.
+paper-sized run about an eighth of the robot-steps are such shared steps. The evaluator
+keeps the step-by-step record of recent episodes (:class:`_TrackStore`), and a tree whose
+:attr:`Tree.origin` has a track on the arena starts its episode where it parts from its
+parent's (``simulate_batch_tracked``). The results are the same bit for bit, with or without tracks.
 """
 
 from __future__ import annotations
@@ -175,6 +175,7 @@ class Evaluator:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
         self._programs: dict[bytes, tuple[bytes, tuple]] = {}
         self._tracks: _TrackStore | None = None
+        self._packs: dict[tuple[bytes, ...], object] = {}  # arena packs by geometry keys
 
     def _programs_of(self, trees: Sequence[Tree]) -> list[tuple[bytes, tuple]]:
         """The digest of each tree's simplified program and its compiled register code
@@ -210,25 +211,50 @@ class Evaluator:
         akeys = [arena_key(a) for a in arenas]
         use_cache = self.cache_size > 0 and not trajectories
 
-        # Group the missing (program, arena) pairs by program, deduplicated.
-        pending: dict[bytes, tuple[tuple, list[int], list[tuple[int, int]]]] = {}
+        cache = self._records
+        # The missing (program, arena) pairs by program: digest -> (compiled, missing arenas,
+        # rows of the trees with that program). The cache does not change in this loop, so a
+        # program has the same hits and misses for every tree that reduces to it: later trees
+        # copy the first one's row (their hits still count as uses for the LRU order).
+        pending: dict[bytes, tuple[tuple, list[int], list[int]]] = {}
         parents: dict[bytes, bytes] = {}
+        first_row: dict[bytes, int] = {}
+        hit_i: list[int] = []
+        hit_c: list[int] = []
+        hit_rec: list[np.ndarray] = []
+        copy_to: list[int] = []
+        copy_from: list[int] = []
         for i, (tree, (digest, compiled)) in enumerate(
             zip(trees, self._programs_of(trees), strict=True)
         ):
             origin = self._programs.get(tree.origin) if tree.origin is not None else None
             if origin is not None and origin[0] != digest:
                 parents.setdefault(digest, origin[0])
+            if digest in first_row:
+                if use_cache:
+                    for c in range(n_c):
+                        if (digest, akeys[c]) in cache:
+                            cache.move_to_end((digest, akeys[c]))
+                copy_to.append(i)
+                copy_from.append(first_row[digest])
+                if digest in pending:
+                    pending[digest][2].append(i)
+                continue
+            first_row[digest] = i
+            missing = []
             for c in range(n_c):
-                rec = self._records.get((digest, akeys[c])) if use_cache else None
-                if rec is not None:
-                    self._records.move_to_end((digest, akeys[c]))
-                    records[i, c] = rec
+                rec = cache.get((digest, akeys[c])) if use_cache else None
+                if rec is None:
+                    missing.append(c)
                     continue
-                entry = pending.setdefault(digest, (compiled, [], []))
-                if c not in entry[1]:
-                    entry[1].append(c)
-                entry[2].append((i, c))
+                cache.move_to_end((digest, akeys[c]))
+                hit_i.append(i)
+                hit_c.append(c)
+                hit_rec.append(rec)
+            if missing:
+                pending[digest] = (compiled, missing, [i])
+        if hit_rec:
+            records[hit_i, hit_c] = hit_rec
         self.stats.episodes_requested += n_p * n_c
 
         traj = None
@@ -238,19 +264,26 @@ class Evaluator:
             out, out_traj, task_list = self._simulate(
                 pending, {} if trajectories else parents, arenas, akeys, trajectories
             )
-            for digest, (_, cs, targets) in pending.items():
+            rows_i: list[int] = []
+            rows_c: list[int] = []
+            rows_t: list[int] = []
+            for digest, (_, cs, rows) in pending.items():
                 slots = task_list[digest]
-                for i, c in targets:
-                    t = slots[cs.index(c)]
-                    records[i, c] = out[t]
-                    if trajectories:
-                        traj[i, c] = out_traj[t]
+                for i in rows:
+                    rows_i.extend([i] * len(cs))
+                    rows_c.extend(cs)
+                    rows_t.extend(slots)
                 if use_cache:
-                    for c in cs:
-                        self._records[(digest, akeys[c])] = out[slots[cs.index(c)]]
+                    for c, t in zip(cs, slots, strict=True):
+                        cache[(digest, akeys[c])] = out[t]
+            records[rows_i, rows_c] = out[rows_t]
+            if trajectories:
+                traj[rows_i, rows_c] = out_traj[rows_t]
             if use_cache:
-                while len(self._records) > self.cache_size:
-                    self._records.popitem(last=False)
+                while len(cache) > self.cache_size:
+                    cache.popitem(last=False)
+        if copy_to:
+            records[copy_to] = records[copy_from]  # misses included: the same values
         return _batch_from_records(records, cfg, traj)
 
     def _track_slots(self, pending, parents, order, akeys):
@@ -276,7 +309,11 @@ class Evaluator:
 
     def _simulate(self, pending, parents, arenas, akeys, record_traj: bool):
         cfg = self.config
-        pack = pack_arenas(arenas)
+        pack = self._packs.get(tuple(akeys))
+        if pack is None:  # a pack depends only on the geometry the arena keys identify
+            if len(self._packs) > 1_000:
+                self._packs.clear()
+            pack = self._packs[tuple(akeys)] = pack_arenas(arenas)
         # Costliest programs first, so the dynamic schedule ends with the cheap ones.
         order = sorted(pending, key=lambda d: -_estimated_cost(pending[d][0], len(pending[d][1])))
         task_ptr = [0]
@@ -287,7 +324,7 @@ class Evaluator:
             base = len(tasks_arena)
             tasks_arena.extend(cs)
             task_ptr.append(len(tasks_arena))
-            task_list[digest] = [base + k for k in range(len(cs))]
+            task_list[digest] = list(range(base, base + len(cs)))
         programs = pack_programs([pending[d][0] for d in order])
         n_t = len(tasks_arena)
         out_final = np.empty(n_t)
@@ -318,9 +355,9 @@ class Evaluator:
         self.stats.steps_shared += int(out_shared.sum())
         self.stats.steps_simulated += n_t * cfg.steps
         self.stats.steps_filled_in += int(n_t * cfg.steps - out_steps.sum())
-        self.stats.nodes_interpreted += int(
-            sum(len(pending[d][0][0]) * out_steps[task_list[d]].sum() for d in order)
-        )
+        # Register instructions of each task's program times the steps it simulated.
+        per_task = np.repeat(np.diff(programs[1]), np.diff(np.array(task_ptr, dtype=np.int64)))
+        self.stats.nodes_interpreted += int(per_task @ out_steps)
         out = np.column_stack([out_final, out_mean, out_min, out_coll, out_pos])
         return out, out_traj, task_list
 
