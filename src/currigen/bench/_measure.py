@@ -79,7 +79,7 @@ def run_benchmarks(
     """Runs all measurements and returns them as a JSON-ready dict."""
     arenas8 = load_builtin("expert")
     log("warming up the kernels (JIT compilation is cached on disk)")
-    Evaluator(cache_size=0, track_slots=0).evaluate(
+    Evaluator(cache_size=0).evaluate(
         realistic_trees(BenchConfig(tree_source_evals=100)), arenas8[:1]
     )
     log("building realistic trees from a short MAP-Elites stage")
@@ -97,7 +97,7 @@ def run_benchmarks(
         bag = arenas8[:n_arenas]
         log(f"timing the kernel: {len(trees)} trees x {n_arenas} arenas")
         seconds = _median_time(
-            lambda bag=bag: Evaluator(cache_size=0, track_slots=0).evaluate(trees, bag),
+            lambda bag=bag: Evaluator(cache_size=0).evaluate(trees, bag),
             config.repeats,
         )
         episodes = len(trees) * n_arenas
@@ -119,7 +119,7 @@ def run_benchmarks(
     ref_steps_per_s = len(ref_trees) * STEPS / ref_seconds
     # Same trees on the same arena through the kernel, for a like-for-like ratio.
     same = _median_time(
-        lambda: Evaluator(cache_size=0, track_slots=0).evaluate(ref_trees, [arena]), config.repeats
+        lambda: Evaluator(cache_size=0).evaluate(ref_trees, [arena]), config.repeats
     )
     ref = {
         "steps_per_s": ref_steps_per_s,
@@ -200,6 +200,5 @@ def time_full_run(config: BenchConfig) -> dict:
         "episodes_simulated": stats.episodes_simulated,
         "cache_hit_rate": stats.cache_hit_rate,
         "steps_filled_in_share": stats.steps_filled_in / max(stats.steps_simulated, 1),
-        "steps_shared_share": stats.steps_shared / max(stats.steps_simulated, 1),
         "final_best_fitness": result.best_fitness,
     }

@@ -196,5 +196,3 @@ def _comparison_rows(table, comparison: dict, title: str) -> None:
         table.add_row("  cache hit rate (this version)", f"{first['cache_hit_rate']:.1%}")
     if "steps_filled_in_share" in first:
         table.add_row("  robot-steps filled in", f"{first['steps_filled_in_share']:.1%}")
-    if "steps_shared_share" in first:
-        table.add_row("  robot-steps taken from the parent", f"{first['steps_shared_share']:.1%}")

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from currigen.gp._builders import TreeShape, ramped_half_and_half
-from currigen.gp._mutation import MutationConfig, mutate_all
+from currigen.gp._mutation import MutationConfig, mutate, mutate_all
 from currigen.gp._tree import Tree
 
 
@@ -28,14 +28,10 @@ class TreeGenotype:
         return ramped_half_and_half(rng, n, self.shape)
 
     def mutate(self, rng: np.random.Generator, parent: Tree) -> Tree:
-        return self.mutate_all(rng, [parent])[0]
+        return mutate(rng, parent, self.shape, self.mutation)
 
     def mutate_all(self, rng: np.random.Generator, parents: list[Tree]) -> list[Tree]:
-        children = mutate_all(rng, parents, self.shape, self.mutation)
-        for parent, child in zip(parents, children, strict=True):
-            if child is not parent:
-                child.note_origin(parent)  # lets the simulator reuse the parent's steps
-        return children
+        return mutate_all(rng, parents, self.shape, self.mutation)
 
     def to_json(self, solution: Tree) -> dict[str, Any]:
         return solution.to_dict()

@@ -65,7 +65,6 @@ class Tree:
     ops: np.ndarray
     vals: np.ndarray
     _key: bytes = field(init=False, repr=False, compare=False)
-    _origin: bytes | None = field(init=False, default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         ops = np.ascontiguousarray(self.ops, dtype=np.int8)
@@ -103,20 +102,6 @@ class Tree:
     def key(self) -> bytes:
         """Exact identity of the tree's content (equal keys mean equal trees)."""
         return self._key
-
-    @property
-    def origin(self) -> bytes | None:
-        """The key of the tree this one was mutated from, when known.
-
-        A hint for the simulator (a mutant often drives exactly like its parent for many
-        steps, see ``currigen.sim.Evaluator``), not part of the tree's value: it is not saved,
-        compared or hashed, and a tree read from a file has none.
-        """
-        return self._origin
-
-    def note_origin(self, parent: Tree) -> None:
-        """Records that this tree was mutated from ``parent`` (see :attr:`origin`)."""
-        object.__setattr__(self, "_origin", parent.key)
 
     @property
     def digest(self) -> str:

@@ -23,11 +23,6 @@ step-by-step simulation, which the reference tests check):
   the same distances added to the running sum one by one in step order (so the mean is the
   same float), the same collisions, poses and inputs. The arena leaves the program's active
   columns, so the tree runs on fewer of them.
-- **Steps a mutant shares with its parent** (``simulate_batch_tracked``). While a mutant steers
-  exactly as its parent did, its episode is the parent's; given the parent's track (its
-  step-by-step record), the mutant's tree runs on the recorded inputs many steps at once until
-  the first step it steers differently, and the episode is simulated only from there, from the
-  parent's state at that step. Each column therefore keeps its own step counter.
 """
 
 from __future__ import annotations
@@ -47,25 +42,13 @@ from currigen.sim._kernels import (
     _cast,
     _collides,
     _wrap,
-    steering_speeds,
+    wheel_speeds,
 )
 
 #: Longest cycle (in steps) the kernel looks for while a robot stands still.
 MAX_PERIOD = 4
 _RING = 8  # recent poses, distances and collisions kept per arena (> MAX_PERIOD)
 _ARITY = ARITY
-
-# Columns of a track, the per-step record of an episode that a mutant can share (see
-# ``simulate_batch_tracked``). Row k holds the pose before step k, the readings of step k
-# (those the program computed), and the post-move distance, collision and steering of step k.
-TRACK_WIDTH = 13
-_OBS = 3  # .. _OBS + 6: the 7 readings
-_D = 10
-_BLOCKED = 11
-_STEER = 12
-#: A track's result: final, mean and min distance, collisions, final x and y, steps simulated.
-TRACK_RESULT_WIDTH = 7
-_CHUNK = 128  # largest number of steps a mutant's tree is run on at once over a track
 
 
 @numba.njit(cache=True)
@@ -92,7 +75,6 @@ def _simulate_program(
     code, c0, c1, consts, k0, k1, n_memo, out_row, n_rows, tasks_arena, t0, t1,
     hseg, h_ptr, vseg, v_ptr, starts, targets, steps, radius, v_max, cap,
     out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
-    task_slot, task_parent, tracks, track_need, track_result, out_shared,
 ):  # fmt: skip
     n = t1 - t0
     record_inputs = record and out_traj.shape[2] >= 3 + 3 * N_READINGS
@@ -100,12 +82,14 @@ def _simulate_program(
     half = cap / 2.0
 
     reg = np.empty((n_rows, n))
-    _init_registers(reg, consts, k0, k1, n_memo)
+    for k in range(k0, k1):
+        reg[N_INPUTS + k - k0, :] = consts[k]
+    memo0 = N_INPUTS + k1 - k0
+    reg[memo0 : memo0 + 2 * n_memo, :] = np.nan
 
-    # Per-column state; column j simulates task col_task[j] at its own step kk[j] (columns
-    # are compacted as arenas finish early, so the active ones are always 0 .. n_act-1).
-    col_task = np.empty(n, dtype=np.int64)
-    kk = np.zeros(n, dtype=np.int64)
+    # Per-column state; column j simulates task col_task[j] (columns are compacted as arenas
+    # finish early, so the active ones are always 0 .. n_act-1).
+    col_task = np.arange(t0, t1)
     xs = np.empty(n)
     ys = np.empty(n)
     ths = np.zeros(n)
@@ -120,72 +104,34 @@ def _simulate_program(
     last_d = np.zeros(n)
     coll = np.zeros(n, dtype=np.int64)
     last_out = np.full(n, np.nan)
-    last_h = np.zeros(n)
     last_left = np.zeros(n)
     last_right = np.zeros(n)
     # match[j, q]: consecutive steps whose new pose equals the pose q steps before it.
     match = np.zeros((n, MAX_PERIOD + 1), dtype=np.int64)
     ring = np.empty((n, _RING, 5))  # x, y, heading of pose m; d and blocked of step m-1
     obs = np.empty(N_READINGS)
-    scratch = np.empty((0, 0))
-
-    n_act = 0
-    for t in range(t0, t1):
-        a = tasks_arena[t]
-        slot = task_slot[t]
-        parent = task_parent[t]
-        out_shared[t] = 0
-        m = 0
-        if parent >= 0 and not record and _covers(track_need[parent], need):
-            if scratch.shape[1] == 0:
-                scratch = np.empty((n_rows, _CHUNK))
-                _init_registers(scratch, consts, k0, k1, n_memo)
-            simulated = np.int64(track_result[parent, 6])
-            m = _shared_steps(code, c0, c1, out_row, scratch, used_rows, tracks[parent],
-                              simulated)  # fmt: skip
-            out_shared[t] = m
-            if m == simulated:
-                # The same steering as the parent's at every simulated step: the same episode.
-                _copy_result(track_result[parent], t, out_final, out_mean, out_min, out_coll,
-                             out_pos, out_steps)  # fmt: skip
-                if slot >= 0:
-                    tracks[slot] = tracks[parent]
-                    track_result[slot] = track_result[parent]
-                    track_need[slot] = need
-                continue
-        j = n_act
-        n_act += 1
-        col_task[j] = t
-        if m == 0:
-            xs[j] = starts[a, 0]
-            ys[j] = starts[a, 1]
-            match[j, 1] = HISTORY - 1  # the history before step 0 repeats the first reading
-            ring[j, 0, 0] = xs[j]
-            ring[j, 0, 1] = ys[j]
-            ring[j, 0, 2] = 0.0
-        else:
-            kk[j] = m
-            _resume(tracks[parent], m, need, j, xs, ys, ths, hist, sum_d, min_d, last_d, coll,
-                    match, ring)  # fmt: skip
-            if slot >= 0:
-                tracks[slot, : m + 1] = tracks[parent, : m + 1]
+    for j in range(n):
+        a = tasks_arena[col_task[j]]
+        xs[j] = starts[a, 0]
+        ys[j] = starts[a, 1]
+        match[j, 1] = HISTORY - 1  # the history before step 0 repeats the first reading
+        ring[j, 0, 0] = xs[j]
+        ring[j, 0, 1] = ys[j]
+        ring[j, 0, 2] = 0.0
         if record:
-            out_traj[t, 0, 0] = xs[j]
-            out_traj[t, 0, 1] = ys[j]
-            out_traj[t, 0, 2] = 0.0
-        if slot >= 0 and m == 0:
-            tracks[slot, 0, 0] = xs[j]
-            tracks[slot, 0, 1] = ys[j]
-            tracks[slot, 0, 2] = 0.0
+            out_traj[col_task[j], 0, 0] = xs[j]
+            out_traj[col_task[j], 0, 1] = ys[j]
+            out_traj[col_task[j], 0, 2] = 0.0
 
-    while n_act > 0:
+    n_act = n
+    for k in range(steps):
+        if n_act == 0:
+            break
+        slot = k % HISTORY
+        old = (k + 1) % HISTORY  # holds o(k-4)
         for j in range(n_act):
             t = col_task[j]
             a = tasks_arena[t]
-            k = kk[j]
-            slot = task_slot[t]
-            hs = k % HISTORY
-            old = (k + 1) % HISTORY  # holds o(k-4)
             x = xs[j]
             y = ys[j]
             th = ths[j]
@@ -222,9 +168,7 @@ def _simulate_program(
                         for h in range(HISTORY):
                             hist[j, h, i] = obs[i]
                     else:
-                        hist[j, hs, i] = obs[i]
-                    if slot >= 0:
-                        tracks[slot, k, _OBS + i] = obs[i]
+                        hist[j, slot, i] = obs[i]
             for u in used_rows:
                 if u < N_READINGS:
                     reg[u, j] = obs[u]
@@ -251,18 +195,13 @@ def _simulate_program(
         while j < n_act:
             t = col_task[j]
             a = tasks_arena[t]
-            k = kk[j]
-            slot = task_slot[t]
             out = reg[out_row, j]
             if out == last_out[j]:
-                hv = last_h[j]
                 left = last_left[j]
                 right = last_right[j]
             else:
-                hv = steering(out)
-                left, right = steering_speeds(hv, v_max)
+                left, right = wheel_speeds(out, v_max)
                 last_out[j] = out
-                last_h[j] = hv
                 last_left[j] = left
                 last_right[j] = right
             x = xs[j]
@@ -299,53 +238,26 @@ def _simulate_program(
                 out_traj[t, k + 1, 0] = nx
                 out_traj[t, k + 1, 1] = ny
                 out_traj[t, k + 1, 2] = nth
-            if slot >= 0:
-                _track_step(tracks[slot], k, nx, ny, nth, d, blocked, hv)
-            kk[j] = k + 1
             period = _note_pose(ring[j], match[j], k + 1, nx, ny, nth, d, blocked, moved[j])
-            done = k + 1 == steps
-            if period > 0 and not done:
+            if period > 0 and k + 1 < steps:
                 _fill_in(
                     ring[j], period, k + 1, steps, t, record, record_inputs, out_traj,
                     sum_d, coll, j,
                 )  # fmt: skip
-                if slot >= 0:
-                    _fill_in_track(tracks[slot], period, k + 1, steps)
                 _finish(t, k + 1, ring[j, steps % _RING], sum_d[j], min_d[j], coll[j], steps,
                         out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
-                done = True
-            elif done:
-                pose = np.array([nx, ny, nth, d, 0.0])
-                _finish(t, steps, pose, sum_d[j], min_d[j], coll[j], steps,
-                        out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
-            if done:
-                if slot >= 0:
-                    _store_result(track_result[slot], track_need[slot], need, t, out_final,
-                                  out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
                 n_act -= 1
                 if j != n_act:
-                    _move_column(n_act, j, reg, col_task, kk, xs, ys, ths, cs, sn, ang, moved,
-                                 turned, hist, sum_d, min_d, last_d, coll, last_out, last_h,
-                                 last_left, last_right, match, ring)  # fmt: skip
+                    _move_column(n_act, j, reg, col_task, xs, ys, ths, cs, sn, ang, moved,
+                                 turned, hist, sum_d, min_d, last_d, coll, last_out, last_left,
+                                 last_right, match, ring)  # fmt: skip
                 continue
             j += 1
 
-
-@numba.njit(cache=True, inline="always")
-def _init_registers(reg, consts, k0, k1, n_memo):
-    """Constant rows of a register file, and its memo rows emptied."""
-    for k in range(k0, k1):
-        reg[N_INPUTS + k - k0, :] = consts[k]
-    memo0 = N_INPUTS + k1 - k0
-    reg[memo0 : memo0 + 2 * n_memo, :] = np.nan
-
-
-@numba.njit(cache=True, inline="always")
-def steering(out):
-    """Steering ``h = tanh(a')`` of a raw tree output; a NaN or infinite one drives straight."""
-    if not math.isfinite(out):
-        out = 0.0
-    return math.tanh(out)
+    for j in range(n_act):
+        pose = np.array([xs[j], ys[j], ths[j], last_d[j], 0.0])
+        _finish(col_task[j], steps, pose, sum_d[j], min_d[j], coll[j], steps,
+                out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
 
 
 @numba.njit(cache=True, inline="always")
@@ -409,16 +321,14 @@ def _finish(t, simulated, pose, sum_d, min_d, coll, steps,
 
 @numba.njit(cache=True)
 def _move_column(
-    src, dst, reg, col_task, kk, xs, ys, ths, cs, sn, ang, moved, turned, hist,
-    sum_d, min_d, last_d, coll, last_out, last_h, last_left, last_right, match, ring,
+    src, dst, reg, col_task, xs, ys, ths, cs, sn, ang, moved, turned, hist,
+    sum_d, min_d, last_d, coll, last_out, last_left, last_right, match, ring,
 ):  # fmt: skip
     """Moves column ``src`` into ``dst`` (whose arena has finished)."""
     reg[:, dst] = reg[:, src]
-    for arr in (xs, ys, ths, cs, sn, ang, sum_d, min_d, last_d, last_out, last_h, last_left,
-                last_right):  # fmt: skip
+    for arr in (xs, ys, ths, cs, sn, ang, sum_d, min_d, last_d, last_out, last_left, last_right):
         arr[dst] = arr[src]
     col_task[dst] = col_task[src]
-    kk[dst] = kk[src]
     moved[dst] = moved[src]
     turned[dst] = turned[src]
     coll[dst] = coll[src]
@@ -427,141 +337,7 @@ def _move_column(
     ring[dst] = ring[src]
 
 
-@numba.njit(cache=True, inline="always")
-def _covers(have, need):
-    """Whether a track holds every reading in ``need``."""
-    for i in range(N_READINGS):  # noqa: SIM110 (a generator does not compile in numba)
-        if need[i] and not have[i]:
-            return False
-    return True
-
-
-@numba.njit(cache=True)
-def _shared_steps(code, c0, c1, out_row, reg, used_rows, track, n_steps):
-    """The first step of ``0 .. n_steps-1`` at which the program steers differently from the
-    track's episode, or ``n_steps``.
-
-    Up to that step the program sees exactly the track's inputs, so its tree runs on them for
-    many steps at once (one column per step) instead of one step at a time; the inputs are
-    built from the track's readings with the operations the episode loop uses.
-    """
-    width = 8
-    k0 = 0
-    while k0 < n_steps:
-        n = min(width, n_steps - k0)
-        for u in used_rows:
-            if u < N_READINGS:
-                for j in range(n):
-                    reg[u, j] = track[k0 + j, _OBS + u]
-            elif u < 2 * N_READINGS:
-                i = _OBS + u - N_READINGS
-                for j in range(n):
-                    k = k0 + j
-                    reg[u, j] = track[k, i] - track[max(k - HISTORY + 1, 0), i]
-            else:
-                i = _OBS + u - 2 * N_READINGS
-                for j in range(n):
-                    k = k0 + j
-                    acc = track[max(k - HISTORY + 1, 0), i]
-                    for h in range(1, HISTORY):
-                        acc += track[max(k - HISTORY + 1 + h, 0), i]
-                    reg[u, j] = acc / HISTORY
-        run_code(code, c0, c1, reg, n)
-        for j in range(n):
-            # Equal steerings give equal wheel speeds; so do +0.0 and -0.0, which == equates
-            # (the speeds see h only through min(0, h), max(0, h) and 1 + 2 * that).
-            if steering(reg[out_row, j]) != track[k0 + j, _STEER]:
-                return k0 + j
-        k0 += n
-        width = min(2 * width, _CHUNK)
-    return n_steps
-
-
-@numba.njit(cache=True)
-def _resume(track, m, need, j, xs, ys, ths, hist, sum_d, min_d, last_d, coll, match, ring):
-    """Column j's state before step ``m`` of the track's episode (m >= 1)."""
-    xs[j] = track[m, 0]
-    ys[j] = track[m, 1]
-    ths[j] = track[m, 2]
-    for i in range(N_READINGS):
-        if need[i]:
-            for h in range(HISTORY):  # the history before step 0 repeats the first reading
-                hist[j, h, i] = track[0, _OBS + i]
-            for k in range(max(1, m - HISTORY + 1), m):
-                hist[j, k % HISTORY, i] = track[k, _OBS + i]
-    total = 0.0
-    lowest = np.inf
-    hits = 0
-    for k in range(m):  # in step order, so the running sum is the same float
-        d = track[k, _D]
-        total += d
-        if d < lowest:
-            lowest = d
-        if track[k, _BLOCKED] != 0.0:
-            hits += 1
-    sum_d[j] = total
-    min_d[j] = lowest
-    coll[j] = hits
-    last_d[j] = track[m - 1, _D]
-    # Replay the repeat detector over the poses so far, as the episode loop ran it.
-    match[j, :] = 0
-    match[j, 1] = HISTORY - 1
-    ring[j, 0, 0] = track[0, 0]
-    ring[j, 0, 1] = track[0, 1]
-    ring[j, 0, 2] = track[0, 2]
-    for k in range(1, m + 1):
-        x = track[k, 0]
-        y = track[k, 1]
-        moved = not (x == track[k - 1, 0] and y == track[k - 1, 1])
-        blocked = track[k - 1, _BLOCKED] != 0.0
-        _note_pose(ring[j], match[j], k, x, y, track[k, 2], track[k - 1, _D], blocked, moved)
-
-
-@numba.njit(cache=True, inline="always")
-def _track_step(track, k, nx, ny, nth, d, blocked, hv):
-    track[k, _D] = d
-    track[k, _BLOCKED] = 1.0 if blocked else 0.0
-    track[k, _STEER] = hv
-    track[k + 1, 0] = nx
-    track[k + 1, 1] = ny
-    track[k + 1, 2] = nth
-
-
-@numba.njit(cache=True)
-def _fill_in_track(track, q, m0, steps):
-    """``_fill_in`` for a track: steps ``m0 .. steps-1`` repeat the steps ``q`` earlier."""
-    for m in range(m0, steps):
-        for f in range(_OBS, TRACK_WIDTH):
-            track[m, f] = track[m - q, f]
-        for f in range(3):
-            track[m + 1, f] = track[m + 1 - q, f]
-
-
-@numba.njit(cache=True, inline="always")
-def _copy_result(res, t, out_final, out_mean, out_min, out_coll, out_pos, out_steps):
-    out_final[t] = res[0]
-    out_mean[t] = res[1]
-    out_min[t] = res[2]
-    out_coll[t] = np.int64(res[3])
-    out_pos[t, 0] = res[4]
-    out_pos[t, 1] = res[5]
-    out_steps[t] = np.int64(res[6])
-
-
-@numba.njit(cache=True, inline="always")
-def _store_result(res, need_row, need, t, out_final, out_mean, out_min, out_coll, out_pos,
-                  out_steps):  # fmt: skip
-    res[0] = out_final[t]
-    res[1] = out_mean[t]
-    res[2] = out_min[t]
-    res[3] = out_coll[t]
-    res[4] = out_pos[t, 0]
-    res[5] = out_pos[t, 1]
-    res[6] = out_steps[t]
-    need_row[:] = need
-
-
-@numba.njit(cache=True)
+@numba.njit(cache=True, parallel=True)
 def simulate_batch(
     code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
     hseg, h_ptr, vseg, v_ptr, starts, targets,
@@ -587,38 +363,6 @@ def simulate_batch(
             ``(T, steps+1, 24)`` to also get the inputs of each step in columns 3..23 (the
             last row's inputs are left untouched).
     """
-    n_t = tasks_arena.shape[0]
-    none = np.full(n_t, -1, dtype=np.int64)
-    simulate_batch_tracked(
-        code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
-        hseg, h_ptr, vseg, v_ptr, starts, targets, steps, radius, v_max, cap,
-        out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
-        none, none, np.empty((0, steps + 1, TRACK_WIDTH)), np.empty((0, N_READINGS), np.bool_),
-        np.empty((0, TRACK_RESULT_WIDTH)), np.empty(n_t, dtype=np.int64),
-    )  # fmt: skip
-
-
-@numba.njit(cache=True, parallel=True)
-def simulate_batch_tracked(
-    code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
-    hseg, h_ptr, vseg, v_ptr, starts, targets,
-    steps, radius, v_max, cap,
-    out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
-    task_slot, task_parent, tracks, track_need, track_result, out_shared,
-):  # fmt: skip
-    """``simulate_batch`` that also writes and reads *tracks*, so mutants share their parents'
-    steps.
-
-    A track (``tracks[slot]``, ``(steps+1, TRACK_WIDTH)``) is the step-by-step record of one
-    episode; ``track_need[slot]`` says which readings it holds and ``track_result[slot]`` is
-    the episode's result. Task t writes its episode to slot ``task_slot[t]`` (-1: none). If
-    ``task_parent[t] >= 0``, that slot is the same arena's episode under the tree the task's
-    program was mutated from: while the mutant steers as the parent did, its episode *is* the
-    parent's, so the kernel finds the first step at which they part (``_shared_steps``) and
-    simulates only from there, starting from the parent's state at that step. Results are
-    bit-for-bit those of ``simulate_batch``; ``out_shared[t]`` is the number of steps taken
-    from the parent. No slot may be both written and read in one call.
-    """
     n_prog = code_ptr.shape[0] - 1
     for p in numba.prange(n_prog):
         t0 = task_ptr[p]
@@ -629,5 +373,4 @@ def simulate_batch_tracked(
                 n_memo[p], out_rows[p], n_rows[p], tasks_arena, t0, t1,
                 hseg, h_ptr, vseg, v_ptr, starts, targets, steps, radius, v_max, cap,
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
-                task_slot, task_parent, tracks, track_need, track_result, out_shared,
             )  # fmt: skip

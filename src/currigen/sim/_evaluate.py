@@ -1,16 +1,9 @@
-"""Batch evaluation of trees on arenas, with exact simplification, a result cache and tracks.
+"""Batch evaluation of trees on arenas, with exact simplification and a result cache.
 
 The cache is keyed by the program the kernel runs (simplified and range-folded, see
 ``_compile.prepare_program``) and the arena geometry, so two genotypes that reduce to the same
 program (a mutation in a dead branch, say) are simulated once. Cached records are exact: the
 kernels are deterministic.
-
-Tracks: a mutant often steers exactly like its parent for a while (a changed constant in a
-comparison that does not flip yet, a new subtree under a saturated ``tanh``); in a full
-paper-sized run about an eighth of the robot-steps are such shared steps. The evaluator
-keeps the step-by-step record of recent episodes (:class:`_TrackStore`), and a tree whose
-:attr:`Tree.origin` has a track on the arena starts its episode where it parts from its
-parent's (``simulate_batch_tracked``). The results are the same bit for bit, with or without tracks.
 """
 
 from __future__ import annotations
@@ -26,12 +19,7 @@ import numpy as np
 from currigen.gp import Tree
 from currigen.sim._compile import pack_programs, prepare_and_compile_all
 from currigen.sim._config import SimConfig
-from currigen.sim._episodes import (
-    N_READINGS,
-    TRACK_RESULT_WIDTH,
-    TRACK_WIDTH,
-    simulate_batch_tracked,
-)
+from currigen.sim._episodes import simulate_batch
 from currigen.sim._geometry_pack import pack_arenas
 
 # Per-episode record stored in the cache: final, mean, min distance, collisions, final x, y.
@@ -87,7 +75,6 @@ class EvaluatorStats:
     episodes_simulated: int = 0
     steps_simulated: int = 0  # robot steps of the episodes simulated, filled-in ones included
     steps_filled_in: int = 0  # of those, steps that repeated an exact earlier state
-    steps_shared: int = 0  # of those, steps taken from the parent's track (see the module doc)
     nodes_interpreted: int = 0  # register instructions (operators) x steps x arenas
 
     @property
@@ -105,54 +92,6 @@ def arena_key(arena) -> bytes:
     return h.digest()
 
 
-class _TrackStore:
-    """The tracks of recent episodes, by (program digest, arena key), least recently used out.
-
-    Args:
-        slots: How many episodes are kept (each takes ``(steps + 1) * 13`` floats).
-        steps: Episode length.
-    """
-
-    def __init__(self, slots: int, steps: int) -> None:
-        self.tracks = np.empty((slots, steps + 1, TRACK_WIDTH))
-        self.need = np.zeros((slots, N_READINGS), dtype=np.bool_)
-        self.result = np.zeros((slots, TRACK_RESULT_WIDTH))
-        self._index: OrderedDict[tuple[bytes, bytes], int] = OrderedDict()
-        self._free = list(range(slots - 1, -1, -1))
-
-    def find(self, key: tuple[bytes, bytes]) -> int:
-        """The slot of ``key``'s track (now the most recently used), or -1."""
-        slot = self._index.get(key, -1)
-        if slot >= 0:
-            self._index.move_to_end(key)
-        return slot
-
-    def claim(self, keys: Sequence[tuple[bytes, bytes]], protected: int) -> np.ndarray:
-        """Slots for the new tracks of ``keys`` (-1 where none is free).
-
-        The ``protected`` most recently used tracks (those the same call reads) are never
-        given away.
-        """
-        out = np.full(len(keys), -1, dtype=np.int64)
-        claimed = set()
-        for n, key in enumerate(keys):
-            if key in claimed:
-                continue  # the same arena twice in one bag: one track is enough
-            claimed.add(key)
-            slot = self._index.pop(key, -1)
-            if slot < 0 and self._free:
-                slot = self._free.pop()
-            if slot < 0 and len(self._index) > protected:
-                slot = self._index.popitem(last=False)[1]
-            if slot < 0:
-                break
-            out[n] = slot
-        for key, slot in zip(keys, out.tolist(), strict=True):
-            if slot >= 0:
-                self._index[key] = slot
-        return out
-
-
 @dataclass
 class Evaluator:
     """Evaluates trees on arenas, simulating each (program, arena) pair at most once.
@@ -161,20 +100,15 @@ class Evaluator:
         config: Physical and episode parameters.
         cache_size: Maximum number of cached episode records (least recently used go first);
             0 disables the cache.
-        track_slots: Episodes whose step-by-step record is kept, so that mutants start where
-            they part from their parent (see the module doc; 4,096 tracks take 256 MB);
-            0 turns this off.
     """
 
     config: SimConfig = field(default_factory=SimConfig)
     cache_size: int = 2_000_000
     stats: EvaluatorStats = field(default_factory=EvaluatorStats)
-    track_slots: int = 4096
 
     def __post_init__(self) -> None:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
         self._programs: dict[bytes, tuple[bytes, tuple]] = {}
-        self._tracks: _TrackStore | None = None
         self._packs: dict[tuple[bytes, ...], object] = {}  # arena packs by geometry keys
 
     def _programs_of(self, trees: Sequence[Tree]) -> list[tuple[bytes, tuple]]:
@@ -217,19 +151,13 @@ class Evaluator:
         # program has the same hits and misses for every tree that reduces to it: later trees
         # copy the first one's row (their hits still count as uses for the LRU order).
         pending: dict[bytes, tuple[tuple, list[int], list[int]]] = {}
-        parents: dict[bytes, bytes] = {}
         first_row: dict[bytes, int] = {}
         hit_i: list[int] = []
         hit_c: list[int] = []
         hit_rec: list[np.ndarray] = []
         copy_to: list[int] = []
         copy_from: list[int] = []
-        for i, (tree, (digest, compiled)) in enumerate(
-            zip(trees, self._programs_of(trees), strict=True)
-        ):
-            origin = self._programs.get(tree.origin) if tree.origin is not None else None
-            if origin is not None and origin[0] != digest:
-                parents.setdefault(digest, origin[0])
+        for i, (digest, compiled) in enumerate(self._programs_of(trees)):
             if digest in first_row:
                 if use_cache:
                     for c in range(n_c):
@@ -261,9 +189,7 @@ class Evaluator:
         if trajectories:
             traj = np.empty((n_p, n_c, cfg.steps + 1, 3))
         if pending:
-            out, out_traj, task_list = self._simulate(
-                pending, {} if trajectories else parents, arenas, akeys, trajectories
-            )
+            out, out_traj, task_list = self._simulate(pending, arenas, akeys, trajectories)
             rows_i: list[int] = []
             rows_c: list[int] = []
             rows_t: list[int] = []
@@ -286,28 +212,7 @@ class Evaluator:
             records[copy_to] = records[copy_from]  # misses included: the same values
         return _batch_from_records(records, cfg, traj)
 
-    def _track_slots(self, pending, parents, order, akeys):
-        """For every task, the slot its track is written to and its parent's slot (or -1)."""
-        if self.track_slots <= 0:
-            none = np.full(sum(len(pending[d][1]) for d in order), -1, dtype=np.int64)
-            return none, none, None
-        if self._tracks is None:
-            self._tracks = _TrackStore(self.track_slots, self.config.steps)
-        store = self._tracks
-        keys = []
-        parent_slots = []
-        for digest in order:
-            parent = parents.get(digest)
-            if parent in pending:
-                parent = None  # its track is being written in this very call
-            for c in pending[digest][1]:
-                keys.append((digest, akeys[c]))
-                parent_slots.append(store.find((parent, akeys[c])) if parent else -1)
-        task_parent = np.array(parent_slots, dtype=np.int64)
-        task_slot = store.claim(keys, protected=len(set(parent_slots) - {-1}))
-        return task_slot, task_parent, store
-
-    def _simulate(self, pending, parents, arenas, akeys, record_traj: bool):
+    def _simulate(self, pending, arenas, akeys, record_traj: bool):
         cfg = self.config
         pack = self._packs.get(tuple(akeys))
         if pack is None:  # a pack depends only on the geometry the arena keys identify
@@ -334,25 +239,16 @@ class Evaluator:
         out_pos = np.empty((n_t, 2))
         out_steps = np.empty(n_t, dtype=np.int64)
         out_traj = np.empty((n_t if record_traj else 0, cfg.steps + 1, 3))
-        out_shared = np.empty(n_t, dtype=np.int64)
-        task_slot, task_parent, store = self._track_slots(pending, parents, order, akeys)
-        if store is None:
-            tracks = np.empty((0, cfg.steps + 1, TRACK_WIDTH))
-            track_need = np.empty((0, N_READINGS), dtype=np.bool_)
-            track_result = np.empty((0, TRACK_RESULT_WIDTH))
-        else:
-            tracks, track_need, track_result = store.tracks, store.need, store.result
         with numba.parallel_chunksize(1):
-            simulate_batch_tracked(
+            simulate_batch(
                 *programs, np.array(task_ptr, dtype=np.int64),
                 np.array(tasks_arena, dtype=np.int64),
                 pack.hseg, pack.h_ptr, pack.vseg, pack.v_ptr, pack.starts, pack.targets,
                 cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps, record_traj,
-                out_traj, task_slot, task_parent, tracks, track_need, track_result, out_shared,
+                out_traj,
             )  # fmt: skip
         self.stats.episodes_simulated += n_t
-        self.stats.steps_shared += int(out_shared.sum())
         self.stats.steps_simulated += n_t * cfg.steps
         self.stats.steps_filled_in += int(n_t * cfg.steps - out_steps.sum())
         # Register instructions of each task's program times the steps it simulated.
@@ -396,5 +292,5 @@ def evaluate_trees(
     config: SimConfig | None = None,
 ) -> EpisodeBatch:
     """Evaluates trees on arenas without keeping a cache between calls."""
-    ev = Evaluator(config=config or SimConfig(), cache_size=0, track_slots=0)
+    ev = Evaluator(config=config or SimConfig(), cache_size=0)
     return ev.evaluate(trees, arenas, trajectories=trajectories)
