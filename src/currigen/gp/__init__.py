@@ -9,7 +9,13 @@ standalone function), with a glossary of the 21 inputs (:func:`input_glossary`).
 text is never evaluated.
 """
 
-from currigen.gp._builders import TreeShape, full_tree, grow_tree, ramped_half_and_half
+from currigen.gp._builders import (
+    TreeShape,
+    concatenate_programs,
+    full_tree,
+    grow_tree,
+    ramped_half_and_half,
+)
 from currigen.gp._formula import (
     DEFAULT_TIME_LIMIT,
     Formula,
@@ -66,6 +72,7 @@ from currigen.gp._tree import Tree, TreeFormatError, subtree
 from currigen.gp._wrap import wrap_formula
 
 __all__ = [
+    "concatenate_programs",
     "ADD", "ARITY", "CONST", "DIV", "GT", "IF", "INPUT_NAMES", "LOG", "LT", "MAX", "MIN", "MUL",
     "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
     "CONVENTIONS", "DEFAULT_TIME_LIMIT", "INPUTS", "INPUT_DOMAINS", "SCALES",

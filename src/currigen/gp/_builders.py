@@ -5,6 +5,7 @@ Heights count nodes, so a leaf has height 1. The builders emit prefix lists dire
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numba
@@ -111,6 +112,18 @@ def full_tree(rng: np.random.Generator, height: int, shape: TreeShape = TreeShap
 def grow_tree(rng: np.random.Generator, height: int, shape: TreeShape = TreeShape()) -> Tree:
     """Builds a tree of exactly ``height`` with random child heights."""
     return Tree._built(*_tree(rng, height, shape, grow=True))
+
+
+def concatenate_programs(
+    ops_list: Sequence[np.ndarray], vals_list: Sequence[np.ndarray]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(ops, vals, ptr)``: prefix programs end to end for a batch kernel, program ``i`` at
+    ``ptr[i]:ptr[i+1]`` (the inverse of :func:`split_concatenated`)."""
+    ptr = np.zeros(len(ops_list) + 1, dtype=np.int64)
+    np.cumsum([len(o) for o in ops_list], out=ptr[1:])
+    ops = np.concatenate(ops_list).astype(np.int8, copy=False)
+    vals = np.concatenate(vals_list).astype(np.float64, copy=False)
+    return ops, vals, ptr
 
 
 def split_concatenated(ops: np.ndarray, vals: np.ndarray, ptr: np.ndarray) -> list[Tree]:

@@ -8,7 +8,13 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from currigen.gp._builders import TreeShape, _append, _build, split_concatenated
+from currigen.gp._builders import (
+    TreeShape,
+    _append,
+    _build,
+    concatenate_programs,
+    split_concatenated,
+)
 from currigen.gp._opcodes import CONST
 from currigen.gp._structure import node_depths, subtree_end
 from currigen.gp._tree import Tree
@@ -67,11 +73,7 @@ def mutate_all(
     """
     if not trees:
         return []
-    all_ops = [t.ops for t in trees]
-    ptr = np.zeros(len(trees) + 1, dtype=np.int64)
-    np.cumsum([len(o) for o in all_ops], out=ptr[1:])
-    ops = np.concatenate(all_ops)
-    vals = np.concatenate([t.vals for t in trees])
+    ops, vals, ptr = concatenate_programs([t.ops for t in trees], [t.vals for t in trees])
     lo, hi = shape.constant_range
     out_ops, out_vals, out_ptr = _mutate_all(
         rng, ops, vals, ptr, config.subtree_probability, config.constant_sigma,

@@ -17,7 +17,7 @@ from collections.abc import Sequence
 import numba
 import numpy as np
 
-from currigen.gp import simplify_program
+from currigen.gp import concatenate_programs, simplify_program
 from currigen.gp._opcodes import ARITY, CONST, LOG, N_INPUTS, TANH, VAR
 from currigen.sim._ranges import INPUT_HI, INPUT_LO, fold_ranges
 
@@ -120,10 +120,7 @@ def prepare_and_compile_all(
     """
     if not ops_list:
         return []
-    ptr = np.zeros(len(ops_list) + 1, dtype=np.int64)
-    np.cumsum([len(o) for o in ops_list], out=ptr[1:])
-    ops = np.concatenate(ops_list).astype(np.int8, copy=False)
-    vals = np.concatenate(vals_list).astype(np.float64, copy=False)
+    ops, vals, ptr = concatenate_programs(ops_list, vals_list)
     p_ops, p_vals, p_ptr, code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo = (
         _prepare_compile_all(ops, vals, ptr, INPUT_LO, INPUT_HI)
     )

@@ -20,7 +20,7 @@ from currigen.gp import Tree
 from currigen.sim._compile import pack_programs, prepare_and_compile_all
 from currigen.sim._config import SimConfig
 from currigen.sim._episodes import simulate_batch
-from currigen.sim._geometry_pack import pack_arenas
+from currigen.sim._geometry_pack import ArenaPack, pack_arenas
 
 # Per-episode record stored in the cache: final, mean, min distance, collisions, final x, y.
 _RECORD_WIDTH = 6
@@ -109,7 +109,7 @@ class Evaluator:
     def __post_init__(self) -> None:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
         self._programs: dict[bytes, tuple[bytes, tuple]] = {}
-        self._packs: dict[tuple[bytes, ...], object] = {}  # arena packs by geometry keys
+        self._packs: dict[tuple[bytes, ...], ArenaPack] = {}  # by the arenas' geometry keys
 
     def _programs_of(self, trees: Sequence[Tree]) -> list[tuple[bytes, tuple]]:
         """The digest of each tree's simplified program and its compiled register code
@@ -147,10 +147,10 @@ class Evaluator:
 
         cache = self._records
         # The missing (program, arena) pairs by program: digest -> (compiled, missing arenas,
-        # rows of the trees with that program). The cache does not change in this loop, so a
-        # program has the same hits and misses for every tree that reduces to it: later trees
-        # copy the first one's row (their hits still count as uses for the LRU order).
-        pending: dict[bytes, tuple[tuple, list[int], list[int]]] = {}
+        # row of the first tree with that program). The cache does not change in this loop, so
+        # a program has the same hits and misses for every tree that reduces to it: later trees
+        # copy the first one's row at the end (their hits still count as uses for the LRU).
+        pending: dict[bytes, tuple[tuple, list[int], int]] = {}
         first_row: dict[bytes, int] = {}
         hit_i: list[int] = []
         hit_c: list[int] = []
@@ -165,8 +165,6 @@ class Evaluator:
                             cache.move_to_end((digest, akeys[c]))
                 copy_to.append(i)
                 copy_from.append(first_row[digest])
-                if digest in pending:
-                    pending[digest][2].append(i)
                 continue
             first_row[digest] = i
             missing = []
@@ -180,7 +178,7 @@ class Evaluator:
                 hit_c.append(c)
                 hit_rec.append(rec)
             if missing:
-                pending[digest] = (compiled, missing, [i])
+                pending[digest] = (compiled, missing, i)
         if hit_rec:
             records[hit_i, hit_c] = hit_rec
         self.stats.episodes_requested += n_p * n_c
@@ -193,12 +191,11 @@ class Evaluator:
             rows_i: list[int] = []
             rows_c: list[int] = []
             rows_t: list[int] = []
-            for digest, (_, cs, rows) in pending.items():
+            for digest, (_, cs, i) in pending.items():
                 slots = task_list[digest]
-                for i in rows:
-                    rows_i.extend([i] * len(cs))
-                    rows_c.extend(cs)
-                    rows_t.extend(slots)
+                rows_i.extend([i] * len(cs))
+                rows_c.extend(cs)
+                rows_t.extend(slots)
                 if use_cache:
                     for c, t in zip(cs, slots, strict=True):
                         cache[(digest, akeys[c])] = out[t]
@@ -210,6 +207,8 @@ class Evaluator:
                     cache.popitem(last=False)
         if copy_to:
             records[copy_to] = records[copy_from]  # misses included: the same values
+            if trajectories:
+                traj[copy_to] = traj[copy_from]
         return _batch_from_records(records, cfg, traj)
 
     def _simulate(self, pending, arenas, akeys, record_traj: bool):
