@@ -27,8 +27,17 @@ import numpy as np
 from currigen.sim import SimConfig, pack_arenas
 from currigen.sim._compile import compile_program, pack_programs, prepare_program
 from currigen.sim._episodes import _used_inputs, simulate_batch
+from currigen.sim._geometry_pack import index_segments
 from currigen.sim._interpreter import run_code, run_code_scalar
-from currigen.sim._kernels import RAY_COS, RAY_SIN, _cast, _collides, _wrap, wheel_speeds
+from currigen.sim._kernels import (
+    RAY_COS,
+    RAY_SIN,
+    _bin_of,
+    _cast,
+    _collides,
+    _wrap,
+    wheel_speeds,
+)
 
 
 @numba.njit(cache=True)
@@ -56,21 +65,26 @@ def _replay_tree(code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, ta
 
 
 @numba.njit(cache=True)
-def _replay_rays(traj, steps, need, tasks_arena, hseg, h_ptr, vseg, v_ptr, targets, cap):
+def _replay_rays(traj, steps, need, tasks_arena, bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr,
+                 targets, cap):  # fmt: skip
     acc = 0.0
     half = cap / 2.0
+    per_arena = bins * bins + 1
     for t in range(traj.shape[0]):
         a = tasks_arena[t]
         for k in range(steps):
             x, y, th = traj[t, k, 0], traj[t, k, 1], traj[t, k, 2]
             c = math.cos(th)
             s = math.sin(th)
+            side0 = (a * per_arena + _bin_of(x, y, box, a, bins)) * 2
             for r in range(5):
                 if need[t, r]:
                     dx = c * RAY_COS[r] - s * RAY_SIN[r]
                     dy = s * RAY_COS[r] + c * RAY_SIN[r]
-                    d = _cast(x, y, dx, dy, hseg, h_ptr[a], h_ptr[a + 1], vseg, v_ptr[a],
-                              v_ptr[a + 1], cap)  # fmt: skip
+                    ih = side0 + (0 if dy > 0.0 else 1)
+                    iv = side0 + (0 if dx > 0.0 else 1)
+                    d = _cast(x, y, dx, dy, ray_h, ray_h_ptr[ih], ray_h_ptr[ih + 1], ray_v,
+                              ray_v_ptr[iv], ray_v_ptr[iv + 1], cap)  # fmt: skip
                     acc += d / half - 1.0
             if need[t, 6]:
                 acc += _wrap(math.atan2(targets[a, 1] - y, targets[a, 0] - x) - th) / math.pi
@@ -90,13 +104,16 @@ def _candidates(traj, steps, outs, v_max):
 
 
 @numba.njit(cache=True)
-def _replay_collisions(cand, tasks_arena, hseg, h_ptr, vseg, v_ptr, radius):
+def _replay_collisions(cand, tasks_arena, bins, box, hit_h, hit_h_ptr, hit_v, hit_v_ptr, radius):
     hits = 0
+    per_arena = bins * bins + 1
     for t in range(cand.shape[0]):
         a = tasks_arena[t]
         for k in range(cand.shape[1]):
-            hits += _collides(cand[t, k, 0], cand[t, k, 1], hseg, h_ptr[a], h_ptr[a + 1],
-                              vseg, v_ptr[a], v_ptr[a + 1], radius)  # fmt: skip
+            x, y = cand[t, k, 0], cand[t, k, 1]
+            i = a * per_arena + _bin_of(x, y, box, a, bins)
+            hits += _collides(x, y, hit_h, hit_h_ptr[i], hit_h_ptr[i + 1], hit_v, hit_v_ptr[i],
+                              hit_v_ptr[i + 1], radius)  # fmt: skip
     return hits
 
 
@@ -130,7 +147,8 @@ def step_split(trees: Sequence, arenas: Sequence, *, repeats: int = 5,
     task_ptr = np.arange(n_p + 1, dtype=np.int64) * n_a
     tasks_arena = np.tile(np.arange(n_a, dtype=np.int64), n_p)
     n_t = n_p * n_a
-    geometry = (pack.hseg, pack.h_ptr, pack.vseg, pack.v_ptr, pack.starts, pack.targets,
+    index = index_segments(pack, ray_reach=config.sensor_range, disc_reach=config.radius)
+    geometry = (*index.kernel_arrays(), pack.starts, pack.targets,
                 steps, config.radius, config.v_max, config.sensor_range)  # fmt: skip
 
     def run(record: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -151,12 +169,15 @@ def step_split(trees: Sequence, arenas: Sequence, *, repeats: int = 5,
         tree_args = (*programs, task_ptr, traj, steps, outs)
         _replay_tree(*tree_args)
         cand = _candidates(traj, steps, outs, config.v_max)
-        geo = (tasks_arena, pack.hseg, pack.h_ptr, pack.vseg, pack.v_ptr)
+        ray_geo = (tasks_arena, index.bins, index.box, index.ray_h, index.ray_h_ptr,
+                   index.ray_v, index.ray_v_ptr)  # fmt: skip
+        hit_geo = (tasks_arena, index.bins, index.box, index.hit_h, index.hit_h_ptr,
+                   index.hit_v, index.hit_v_ptr)  # fmt: skip
         full = _min_cpu(lambda: run(False), repeats)
         tree = _min_cpu(lambda: _replay_tree(*tree_args), repeats)
-        rays = _min_cpu(lambda: _replay_rays(traj, steps, need, *geo, pack.targets,
+        rays = _min_cpu(lambda: _replay_rays(traj, steps, need, *ray_geo, pack.targets,
                                              config.sensor_range), repeats)  # fmt: skip
-        coll = _min_cpu(lambda: _replay_collisions(cand, *geo, config.radius), repeats)
+        coll = _min_cpu(lambda: _replay_collisions(cand, *hit_geo, config.radius), repeats)
     finally:
         numba.set_num_threads(previous)
     n_sim = int(simulated.sum())

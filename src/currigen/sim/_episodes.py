@@ -39,6 +39,7 @@ from currigen.sim._kernels import (
     N_READINGS,
     RAY_COS,
     RAY_SIN,
+    _bin_of,
     _cast,
     _collides,
     _wrap,
@@ -73,10 +74,12 @@ def _used_inputs(code, c0, c1, out_row, all_inputs):
 @numba.njit(cache=True)
 def _simulate_program(
     code, c0, c1, consts, k0, k1, n_memo, out_row, n_rows, tasks_arena, t0, t1,
-    hseg, h_ptr, vseg, v_ptr, starts, targets, steps, radius, v_max, cap,
+    bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v, hit_v_ptr,
+    starts, targets, steps, radius, v_max, cap,
     out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
 ):  # fmt: skip
     n = t1 - t0
+    per_arena = bins * bins + 1
     record_inputs = record and out_traj.shape[2] >= 3 + 3 * N_READINGS
     used_rows, need = _used_inputs(code, c0, c1, out_row, record_inputs)
     half = cap / 2.0
@@ -140,13 +143,18 @@ def _simulate_program(
                 sn[j] = math.sin(th)
             c = cs[j]
             s = sn[j]
+            # Only the segments within the sensor range of the robot's bin, on the side each
+            # ray points to (SegmentIndex): the same nearest hit as against all of them.
+            side0 = (a * per_arena + _bin_of(x, y, box, a, bins)) * 2
             for r in range(5):
                 if need[r]:
                     dx = c * RAY_COS[r] - s * RAY_SIN[r]
                     dy = s * RAY_COS[r] + c * RAY_SIN[r]
+                    ih = side0 + (0 if dy > 0.0 else 1)
+                    iv = side0 + (0 if dx > 0.0 else 1)
                     d = _cast(
-                        x, y, dx, dy, hseg, h_ptr[a], h_ptr[a + 1], vseg, v_ptr[a],
-                        v_ptr[a + 1], cap,
+                        x, y, dx, dy, ray_h, ray_h_ptr[ih], ray_h_ptr[ih + 1], ray_v,
+                        ray_v_ptr[iv], ray_v_ptr[iv + 1], cap,
                     )  # fmt: skip
                     obs[r] = d / half - 1.0
             tx = targets[a, 0]
@@ -210,9 +218,11 @@ def _simulate_program(
             speed = (left + right) / 2.0
             nx = x + speed * cs[j]
             ny = y + speed * sn[j]
+            ic = a * per_arena + _bin_of(nx, ny, box, a, bins)
             blocked = _collides(
-                nx, ny, hseg, h_ptr[a], h_ptr[a + 1], vseg, v_ptr[a], v_ptr[a + 1], radius
-            )
+                nx, ny, hit_h, hit_h_ptr[ic], hit_h_ptr[ic + 1], hit_v, hit_v_ptr[ic],
+                hit_v_ptr[ic + 1], radius,
+            )  # fmt: skip
             if blocked:
                 nx = x
                 ny = y
@@ -340,8 +350,8 @@ def _move_column(
 @numba.njit(cache=True, parallel=True)
 def simulate_batch(
     code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
-    hseg, h_ptr, vseg, v_ptr, starts, targets,
-    steps, radius, v_max, cap,
+    bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v, hit_v_ptr,
+    starts, targets, steps, radius, v_max, cap,
     out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
 ):  # fmt: skip
     """Simulates every compiled program on its arenas; one parallel item per program.
@@ -353,8 +363,9 @@ def simulate_batch(
             ``out_rows[p]`` and a register file of ``n_rows[p]`` rows.
         task_ptr: ``(P+1,)``; program p runs on tasks ``task_ptr[p]:task_ptr[p+1]``.
         tasks_arena: ``(T,)`` arena index of each task.
-        hseg, vseg: ``(H, 3)``/``(V, 3)`` horizontal ``(y, x_lo, x_hi)`` and vertical
-            ``(x, y_lo, y_hi)`` segments; arena a owns rows ``h_ptr[a]:h_ptr[a+1]`` etc.
+        bins .. hit_v_ptr: the arenas' segments, listed per bin of a grid over each arena
+            (:class:`~currigen.sim._geometry_pack.SegmentIndex`, built for this ``cap`` and
+            ``radius``).
         starts, targets: ``(A, 2)`` positions in metres.
         steps: episode length; radius (m), v_max (m/step), cap (m, sensor range).
         out_*: ``(T,)`` outputs (final, mean and min distance in metres, collisions, steps
@@ -371,6 +382,7 @@ def simulate_batch(
             _simulate_program(
                 code, code_ptr[p], code_ptr[p + 1], consts, const_ptr[p], const_ptr[p + 1],
                 n_memo[p], out_rows[p], n_rows[p], tasks_arena, t0, t1,
-                hseg, h_ptr, vseg, v_ptr, starts, targets, steps, radius, v_max, cap,
+                bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v,
+                hit_v_ptr, starts, targets, steps, radius, v_max, cap,
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
             )  # fmt: skip

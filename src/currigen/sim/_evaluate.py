@@ -20,7 +20,7 @@ from currigen.gp import Tree
 from currigen.sim._compile import pack_programs, prepare_and_compile_all
 from currigen.sim._config import SimConfig
 from currigen.sim._episodes import simulate_batch
-from currigen.sim._geometry_pack import ArenaPack, pack_arenas
+from currigen.sim._geometry_pack import ArenaPack, SegmentIndex, index_segments, pack_arenas
 
 # Per-episode record stored in the cache: final, mean, min distance, collisions, final x, y.
 _RECORD_WIDTH = 6
@@ -109,7 +109,8 @@ class Evaluator:
     def __post_init__(self) -> None:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
         self._programs: dict[bytes, tuple[bytes, tuple]] = {}
-        self._packs: dict[tuple[bytes, ...], ArenaPack] = {}  # by the arenas' geometry keys
+        # Packed geometry and its segment index, by the arenas' geometry keys.
+        self._packs: dict[tuple[bytes, ...], tuple[ArenaPack, SegmentIndex]] = {}
 
     def _programs_of(self, trees: Sequence[Tree]) -> list[tuple[bytes, tuple]]:
         """The digest of each tree's simplified program and its compiled register code
@@ -213,11 +214,14 @@ class Evaluator:
 
     def _simulate(self, pending, arenas, akeys, record_traj: bool):
         cfg = self.config
-        pack = self._packs.get(tuple(akeys))
-        if pack is None:  # a pack depends only on the geometry the arena keys identify
+        packed = self._packs.get(tuple(akeys))
+        if packed is None:  # a pack depends only on the geometry the arena keys identify
             if len(self._packs) > 1_000:
                 self._packs.clear()
-            pack = self._packs[tuple(akeys)] = pack_arenas(arenas)
+            pack = pack_arenas(arenas)
+            index = index_segments(pack, ray_reach=cfg.sensor_range, disc_reach=cfg.radius)
+            packed = self._packs[tuple(akeys)] = (pack, index)
+        pack, index = packed
         # Costliest programs first, so the dynamic schedule ends with the cheap ones.
         order = sorted(pending, key=lambda d: -_estimated_cost(pending[d][0], len(pending[d][1])))
         task_ptr = [0]
@@ -242,7 +246,7 @@ class Evaluator:
             simulate_batch(
                 *programs, np.array(task_ptr, dtype=np.int64),
                 np.array(tasks_arena, dtype=np.int64),
-                pack.hseg, pack.h_ptr, pack.vseg, pack.v_ptr, pack.starts, pack.targets,
+                *index.kernel_arrays(), pack.starts, pack.targets,
                 cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps, record_traj,
                 out_traj,

@@ -6,7 +6,8 @@ testing one collision. These functions are inlined into the batch kernel
 
 Walls are axis-aligned, which makes ray casting and the collision test a few multiplications
 per segment. Segments are split per arena into horizontal rows ``(y, x_lo, x_hi)`` and
-vertical rows ``(x, y_lo, y_hi)``.
+vertical rows ``(x, y_lo, y_hi)``; the batch kernel passes these functions only the rows near
+the robot (:class:`~currigen.sim._geometry_pack.SegmentIndex`, looked up by :func:`_bin_of`).
 """
 
 from __future__ import annotations
@@ -47,6 +48,16 @@ def _cast(px, py, dx, dy, hseg, h0, h1, vseg, v0, v1, cap):
             hit = (t >= 0.0) & (t < best) & (vseg[s, 1] <= y) & (y <= vseg[s, 2])
             best = t if hit else best
     return best
+
+
+@numba.njit(cache=True, inline="always")
+def _bin_of(x, y, box, a, bins):
+    """The bin of ``(x, y)`` in arena ``a``'s grid, or ``bins * bins`` outside its box."""
+    fx = (x - box[a, 0]) * box[a, 2]
+    fy = (y - box[a, 1]) * box[a, 3]
+    if fx >= 0.0 and fy >= 0.0 and fx <= bins and fy <= bins:  # False for NaN too
+        return min(int(fy), bins - 1) * bins + min(int(fx), bins - 1)
+    return bins * bins
 
 
 @numba.njit(cache=True, inline="always")

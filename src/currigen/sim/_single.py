@@ -9,7 +9,7 @@ import numpy as np
 from currigen.sim._compile import compile_program, pack_programs, prepare_program
 from currigen.sim._config import SimConfig
 from currigen.sim._episodes import simulate_batch
-from currigen.sim._geometry_pack import split_segments
+from currigen.sim._geometry_pack import ArenaPack, index_segments, split_segments
 from currigen.sim._interpreter import run_code
 
 
@@ -36,14 +36,17 @@ def kernel_episode(
     ``steps_simulated`` the steps simulated before an exact repeat filled in the rest.
     """
     h, v = split_segments(segments)
+    pack = ArenaPack(hseg=h, h_ptr=np.array([0, len(h)]), vseg=v, v_ptr=np.array([0, len(v)]),
+                     starts=np.asarray([start], np.float64).reshape(1, 2),
+                     targets=np.asarray([target], np.float64).reshape(1, 2))  # fmt: skip
+    index = index_segments(pack, ray_reach=sensor_range, disc_reach=radius)
     final, mean, mn = np.empty(1), np.empty(1), np.empty(1)
     coll, pos, simulated = np.empty(1, np.int64), np.empty((1, 2)), np.empty(1, np.int64)
     traj = np.zeros((1, steps + 1, 24 if record_inputs else 3))
     compiled = compile_program(*prepare_program(ops, vals))
     simulate_batch(
         *pack_programs([compiled]), np.array([0, 1]), np.array([0]),
-        h, np.array([0, len(h)]), v, np.array([0, len(v)]),
-        np.asarray([start], np.float64), np.asarray([target], np.float64),
+        *index.kernel_arrays(), pack.starts, pack.targets,
         steps, radius, v_max, sensor_range, final, mean, mn, coll, pos, simulated, True, traj,
     )  # fmt: skip
     poses = traj[0, :, :3].copy()
