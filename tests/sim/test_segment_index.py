@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from currigen.arena import ARENA_KINDS, generate_arena
 from currigen.sim import SimConfig, pack_arenas
 from currigen.sim._geometry_pack import index_segments
-from currigen.sim._kernels import _bin_of, _cast, _collides
+from currigen.sim._kernels import _bin_of, _cast, _cast_near, _collides
 
 CFG = SimConfig()
 
@@ -39,19 +39,16 @@ def _ray_both_ways(pack, index, a, x, y, dx, dy):
         CFG.sensor_range,
     )
     side0 = (a * (index.bins**2 + 1) + _bin_of(x, y, index.box, a, index.bins)) * 2
-    ih = side0 + (0 if dy > 0.0 else 1)
-    iv = side0 + (0 if dx > 0.0 else 1)
-    culled = _cast(
+    culled = _cast_near(
         x,
         y,
         dx,
         dy,
+        side0,
         index.ray_h,
-        index.ray_h_ptr[ih],
-        index.ray_h_ptr[ih + 1],
+        index.ray_h_ptr,
         index.ray_v,
-        index.ray_v_ptr[iv],
-        index.ray_v_ptr[iv + 1],
+        index.ray_v_ptr,
         CFG.sensor_range,
     )
     return full, culled

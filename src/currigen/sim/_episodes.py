@@ -40,7 +40,7 @@ from currigen.sim._kernels import (
     RAY_COS,
     RAY_SIN,
     _bin_of,
-    _cast,
+    _cast_near,
     _collides,
     _wrap,
     wheel_speeds,
@@ -150,12 +150,7 @@ def _simulate_program(
                 if need[r]:
                     dx = c * RAY_COS[r] - s * RAY_SIN[r]
                     dy = s * RAY_COS[r] + c * RAY_SIN[r]
-                    ih = side0 + (0 if dy > 0.0 else 1)
-                    iv = side0 + (0 if dx > 0.0 else 1)
-                    d = _cast(
-                        x, y, dx, dy, ray_h, ray_h_ptr[ih], ray_h_ptr[ih + 1], ray_v,
-                        ray_v_ptr[iv], ray_v_ptr[iv + 1], cap,
-                    )  # fmt: skip
+                    d = _cast_near(x, y, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap)
                     obs[r] = d / half - 1.0
             tx = targets[a, 0]
             ty = targets[a, 1]

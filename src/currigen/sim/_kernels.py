@@ -61,6 +61,18 @@ def _bin_of(x, y, box, a, bins):
 
 
 @numba.njit(cache=True, inline="always")
+def _cast_near(px, py, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap):
+    """:func:`_cast` against the rows a :class:`SegmentIndex` lists for the ray's direction.
+
+    ``side0`` is ``(a * (bins * bins + 1) + bin) * 2`` for arena ``a`` and the robot's bin.
+    """
+    ih = side0 + (0 if dy > 0.0 else 1)
+    iv = side0 + (0 if dx > 0.0 else 1)
+    return _cast(px, py, dx, dy, ray_h, ray_h_ptr[ih], ray_h_ptr[ih + 1], ray_v, ray_v_ptr[iv],
+                 ray_v_ptr[iv + 1], cap)  # fmt: skip
+
+
+@numba.njit(cache=True, inline="always")
 def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
     """True if the point is within ``radius`` of any segment (distance <= r).
 
