@@ -26,3 +26,8 @@ python lab.py --spec 'py:labt5:sym:{}' --tag sym_2k  --evals 2000  --seeds 1-8
 python lab.py --spec 'py:labt5:sym:{}' --tag sym_10k --evals 10000 --seeds 1-8   # stopped after 5 seeds
 # v2_10k and expert_10k are the earlier sessions' rows (v2nc_10k + v2more_10k, expert_10k), copied.
 python lab.py --spec 'py:labt5:lastlook:{}' --tag lastlook_10k --evals 10000 --seeds 1-8   # main venv
+# afterwards, main venv, the lab patch instead of the interior venv:
+python lab.py --spec procedural --tag v2_2k --evals 2000 --seeds 9-16
+python lab.py --spec 'py:labt5:interior:{"share":0.5}' --tag tinh_2k --evals 2000 --seeds 9-16
+python lab.py --spec expert --tag expert_2k --evals 2000 --seeds 9-16
+python lab.py --spec 'py:labt5:interior:{"share":0.5}' --tag tinh_10k_b --evals 10000 --seeds 9-12   # stopped after 2 seeds
