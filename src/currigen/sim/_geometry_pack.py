@@ -123,17 +123,24 @@ class SegmentIndex:
                 self.hit_h, self.hit_h_ptr, self.hit_v, self.hit_v_ptr)  # fmt: skip
 
 
-def _rect_gap(rows: np.ndarray, horizontal: bool, rect: tuple[float, float, float, float]):
-    """Euclidean distance from each axis-aligned row to the rectangle ``(x0, x1, y0, y1)``."""
-    x0, x1, y0, y1 = rect
+def _rect_gaps(rows: np.ndarray, horizontal: bool, rects: tuple[np.ndarray, ...]) -> np.ndarray:
+    """``(B, S)`` Euclidean distances from each of ``S`` axis-aligned rows to each of ``B``
+    rectangles ``(x0, x1, y0, y1)`` (four ``(B, 1)`` arrays)."""
+    x0, x1, y0, y1 = rects
     fixed, lo, hi = rows[:, 0], rows[:, 1], rows[:, 2]
     if horizontal:  # y = fixed, x in [lo, hi]
-        gx = np.maximum.reduce([np.zeros(len(rows)), x0 - hi, lo - x1])
-        gy = np.maximum.reduce([np.zeros(len(rows)), y0 - fixed, fixed - y1])
+        gx = np.maximum(0.0, np.maximum(x0 - hi, lo - x1))
+        gy = np.maximum(0.0, np.maximum(y0 - fixed, fixed - y1))
     else:  # x = fixed, y in [lo, hi]
-        gy = np.maximum.reduce([np.zeros(len(rows)), y0 - hi, lo - y1])
-        gx = np.maximum.reduce([np.zeros(len(rows)), x0 - fixed, fixed - x1])
+        gy = np.maximum(0.0, np.maximum(y0 - hi, lo - y1))
+        gx = np.maximum(0.0, np.maximum(x0 - fixed, fixed - x1))
     return np.hypot(gx, gy)
+
+
+def _listed(rows: np.ndarray, masks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The rows each mask row keeps, one list after the other, and the length of each list."""
+    _, which = np.nonzero(masks)  # row-major: list by list, rows in their original order
+    return rows[which], masks.sum(axis=1)
 
 
 def index_segments(
@@ -143,13 +150,10 @@ def index_segments(
     and a disc of radius ``disc_reach``."""
     n_arenas = len(pack.starts)
     box = np.empty((n_arenas, 4))
-    ray_h, ray_v, hit_h, hit_v = [], [], [], []
-    ray_h_ptr, ray_v_ptr, hit_h_ptr, hit_v_ptr = [0], [0], [0], [0]
-
-    def add(out: list, ptr: list, rows: np.ndarray) -> None:
-        out.append(rows)
-        ptr.append(ptr[-1] + len(rows))
-
+    lists: dict[str, tuple[list, list]] = {
+        k: ([], []) for k in ("ray_h", "ray_v", "hit_h", "hit_v")
+    }
+    by, bx = np.divmod(np.arange(bins * bins), bins)
     for a in range(n_arenas):
         h = pack.hseg[pack.h_ptr[a] : pack.h_ptr[a + 1]]
         v = pack.vseg[pack.v_ptr[a] : pack.v_ptr[a + 1]]
@@ -159,39 +163,44 @@ def index_segments(
         width = max(float(xs.max()) - lo_x, 1e-9)
         height = max(float(ys.max()) - lo_y, 1e-9)
         box[a] = (lo_x, lo_y, bins / width, bins / height)
-        for b in range(bins * bins):
-            by, bx = divmod(b, bins)
-            cell_w, cell_h = width / bins, height / bins
-            rect = (lo_x + bx * cell_w - _SLACK, lo_x + (bx + 1) * cell_w + _SLACK,
-                    lo_y + by * cell_h - _SLACK, lo_y + (by + 1) * cell_h + _SLACK)  # fmt: skip
-            near_h = _rect_gap(h, True, rect) <= ray_reach + _SLACK
-            near_v = _rect_gap(v, False, rect) <= ray_reach + _SLACK
-            # A ray going up (dy > 0) can only hit rows at or above the robot, so at or above
-            # the bottom of its bin; likewise for the other three sides.
-            add(ray_h, ray_h_ptr, h[near_h & (h[:, 0] >= rect[2])])
-            add(ray_h, ray_h_ptr, h[near_h & (h[:, 0] <= rect[3])])
-            add(ray_v, ray_v_ptr, v[near_v & (v[:, 0] >= rect[0])])
-            add(ray_v, ray_v_ptr, v[near_v & (v[:, 0] <= rect[1])])
-            add(hit_h, hit_h_ptr, h[_rect_gap(h, True, rect) <= disc_reach + _SLACK])
-            add(hit_v, hit_v_ptr, v[_rect_gap(v, False, rect) <= disc_reach + _SLACK])
-        # The last bin, for a position outside the box: every segment, on both sides.
-        for _ in range(2):
-            add(ray_h, ray_h_ptr, h)
-            add(ray_v, ray_v_ptr, v)
-        add(hit_h, hit_h_ptr, h)
-        add(hit_v, hit_v_ptr, v)
+        cell_w, cell_h = width / bins, height / bins
+        rects = tuple(r[:, None] for r in (
+            lo_x + bx * cell_w - _SLACK, lo_x + (bx + 1) * cell_w + _SLACK,
+            lo_y + by * cell_h - _SLACK, lo_y + (by + 1) * cell_h + _SLACK))  # fmt: skip
+        x0, x1, y0, y1 = rects
+        near_h = _rect_gaps(h, True, rects) <= ray_reach + _SLACK
+        near_v = _rect_gaps(v, False, rects) <= ray_reach + _SLACK
+        every_h = np.ones((1, len(h)), dtype=bool)  # the last bin, for a position outside the box
+        every_v = np.ones((1, len(v)), dtype=bool)
+        # A ray going up (dy > 0) can only hit rows at or above the robot, so at or above the
+        # bottom of its bin (side 0); going down, rows at or below its top (side 1). Likewise
+        # right and left for the vertical rows. Lists are stored bin by bin, side 0 then 1.
+        up = np.concatenate([near_h & (h[:, 0] >= y0), every_h])
+        down = np.concatenate([near_h & (h[:, 0] <= y1), every_h])
+        right = np.concatenate([near_v & (v[:, 0] >= x0), every_v])
+        left = np.concatenate([near_v & (v[:, 0] <= x1), every_v])
+        masks = {
+            "ray_h": np.stack([up, down], axis=1).reshape(-1, len(h)),
+            "ray_v": np.stack([right, left], axis=1).reshape(-1, len(v)),
+            "hit_h": np.concatenate([_rect_gaps(h, True, rects) <= disc_reach + _SLACK, every_h]),
+            "hit_v": np.concatenate([_rect_gaps(v, False, rects) <= disc_reach + _SLACK, every_v]),
+        }
+        for key, mask in masks.items():
+            rows, counts = _listed(h if key.endswith("_h") else v, mask)
+            lists[key][0].append(rows)
+            lists[key][1].append(counts)
 
-    def rows(parts: list) -> np.ndarray:
-        return np.ascontiguousarray(
-            np.concatenate(parts).reshape(-1, 3) if parts else np.zeros((0, 3))
-        )
+    def packed(key: str) -> tuple[np.ndarray, np.ndarray]:
+        parts, counts = lists[key]
+        rows = np.concatenate(parts).reshape(-1, 3) if parts else np.zeros((0, 3))
+        lengths = np.concatenate(counts) if counts else np.zeros(0, dtype=np.int64)
+        ptr = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
+        return np.ascontiguousarray(rows), ptr
 
-    def ptr(values: list) -> np.ndarray:
-        return np.array(values, dtype=np.int64)
-
+    (ray_h, ray_h_ptr), (ray_v, ray_v_ptr) = packed("ray_h"), packed("ray_v")
+    (hit_h, hit_h_ptr), (hit_v, hit_v_ptr) = packed("hit_h"), packed("hit_v")
     return SegmentIndex(
-        bins=bins, box=box, ray_h=rows(ray_h), ray_h_ptr=ptr(ray_h_ptr), ray_v=rows(ray_v),
-        ray_v_ptr=ptr(ray_v_ptr), hit_h=rows(hit_h), hit_h_ptr=ptr(hit_h_ptr),
-        hit_v=rows(hit_v), hit_v_ptr=ptr(hit_v_ptr), ray_reach=float(ray_reach),
-        disc_reach=float(disc_reach),
+        bins=bins, box=box, ray_h=ray_h, ray_h_ptr=ray_h_ptr, ray_v=ray_v, ray_v_ptr=ray_v_ptr,
+        hit_h=hit_h, hit_h_ptr=hit_h_ptr, hit_v=hit_v, hit_v_ptr=hit_v_ptr,
+        ray_reach=float(ray_reach), disc_reach=float(disc_reach),
     )  # fmt: skip
