@@ -70,6 +70,32 @@ def test_the_time_limit_stops_a_long_computation_on_the_main_thread():
     assert time.monotonic() - started < 2
 
 
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+def test_the_time_limit_holds_when_its_first_interrupt_lands_in_a_finalizer():
+    # CPython prints and drops an exception raised inside __del__ (or a weakref or gc
+    # callback). An alarm that fires there must not be the last word: the computation that
+    # goes on afterwards is still stopped.
+    class SlowToDie:
+        def __del__(self):
+            until = time.monotonic() + 0.3
+            while time.monotonic() < until:
+                pass
+
+    def work() -> str:
+        SlowToDie()  # dropped at once: its __del__ runs through the limit
+        until = time.monotonic() + 3.0
+        while time.monotonic() < until:
+            sum(range(100))
+        return "ran to the end"
+
+    started = time.monotonic()
+    with pytest.raises(TimeLimitExceeded):
+        call_with_time_limit(0.1, work)
+    assert time.monotonic() - started < 2
+    # Nothing is left armed: a later pause is not interrupted.
+    time.sleep(0.2)
+
+
 def test_the_time_limit_stops_a_long_computation_on_another_thread():
     def busy() -> None:
         while True:

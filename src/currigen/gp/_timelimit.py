@@ -43,9 +43,20 @@ def call_with_time_limit(seconds: float, func: Callable[[], T]) -> T:
         raise TimeLimitExceeded(f"not finished after {seconds:g} s") from None
 
 
+#: After the first interrupt, how soon the alarm comes again (see :func:`_with_alarm`).
+_AGAIN_S = 0.05
+
+
 def _with_alarm(seconds: float, func: Callable[[], T]) -> T:
+    armed = [True]
+
     def on_alarm(signum, frame):
-        raise _Expired
+        if armed[0]:
+            # An exception raised while CPython runs a __del__, weakref or gc callback is
+            # printed and dropped, and the computation would then run on past its limit. So
+            # the alarm comes again until the interrupt gets through.
+            signal.setitimer(signal.ITIMER_REAL, _AGAIN_S)
+            raise _Expired
 
     previous = signal.signal(signal.SIGALRM, on_alarm)
     outer, _ = signal.setitimer(signal.ITIMER_REAL, seconds)
@@ -53,6 +64,14 @@ def _with_alarm(seconds: float, func: Callable[[], T]) -> T:
     try:
         return func()
     finally:
+        # A repeated alarm may still land here, before the handler is disarmed: it can only
+        # raise _Expired, so catch that until disarming has happened, then clean up.
+        while True:
+            try:
+                armed[0] = False
+                break
+            except _Expired:
+                continue
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
         if outer > 0:
