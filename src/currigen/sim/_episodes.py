@@ -113,10 +113,15 @@ def _simulate_program(
     match = np.zeros((n, MAX_PERIOD + 1), dtype=np.int64)
     ring = np.empty((n, _RING, 5))  # x, y, heading of pose m; d and blocked of step m-1
     obs = np.empty(N_READINGS)
+    # cell[j]: the robot's bin in the segment index (arena a's bins start at a * per_arena).
+    # Looked up once per step, at the position the disc is tested at, which is where the
+    # robot then stands unless it is blocked.
+    cell = np.empty(n, dtype=np.int64)
     for j in range(n):
         a = tasks_arena[col_task[j]]
         xs[j] = starts[a, 0]
         ys[j] = starts[a, 1]
+        cell[j] = a * per_arena + _bin_of(xs[j], ys[j], box, a, bins)
         match[j, 1] = HISTORY - 1  # the history before step 0 repeats the first reading
         ring[j, 0, 0] = xs[j]
         ring[j, 0, 1] = ys[j]
@@ -145,7 +150,7 @@ def _simulate_program(
             s = sn[j]
             # Only the segments within the sensor range of the robot's bin, on the side each
             # ray points to (SegmentIndex): the same nearest hit as against all of them.
-            side0 = (a * per_arena + _bin_of(x, y, box, a, bins)) * 2
+            side0 = cell[j] * 2
             for r in range(5):
                 if need[r]:
                     dx = c * RAY_COS[r] - s * RAY_SIN[r]
@@ -221,6 +226,8 @@ def _simulate_program(
             if blocked:
                 nx = x
                 ny = y
+            else:
+                cell[j] = ic
             nth = th + (right - left) / (2.0 * radius)
             moved[j] = not (nx == x and ny == y)
             turned[j] = nth != th
@@ -254,8 +261,8 @@ def _simulate_program(
                 n_act -= 1
                 if j != n_act:
                     _move_column(n_act, j, reg, col_task, xs, ys, ths, cs, sn, ang, moved,
-                                 turned, hist, sum_d, min_d, last_d, coll, last_out, last_left,
-                                 last_right, match, ring)  # fmt: skip
+                                 turned, hist, sum_d, min_d, last_d, coll, cell, last_out,
+                                 last_left, last_right, match, ring)  # fmt: skip
                 continue
             j += 1
 
@@ -327,7 +334,7 @@ def _finish(t, simulated, pose, sum_d, min_d, coll, steps,
 @numba.njit(cache=True)
 def _move_column(
     src, dst, reg, col_task, xs, ys, ths, cs, sn, ang, moved, turned, hist,
-    sum_d, min_d, last_d, coll, last_out, last_left, last_right, match, ring,
+    sum_d, min_d, last_d, coll, cell, last_out, last_left, last_right, match, ring,
 ):  # fmt: skip
     """Moves column ``src`` into ``dst`` (whose arena has finished)."""
     reg[:, dst] = reg[:, src]
@@ -337,6 +344,7 @@ def _move_column(
     moved[dst] = moved[src]
     turned[dst] = turned[src]
     coll[dst] = coll[src]
+    cell[dst] = cell[src]
     hist[dst] = hist[src]
     match[dst] = match[src]
     ring[dst] = ring[src]

@@ -101,7 +101,6 @@ class SegmentIndex:
             ``i = (a * (bins * bins + 1) + b) * 2 + s``, likewise for ``ray_v``.
         hit_h, hit_v: The rows within the disc's reach of bin ``b``: ``hit_h[hit_h_ptr[i]:
             hit_h_ptr[i + 1]]`` with ``i = a * (bins * bins + 1) + b``.
-        ray_reach, disc_reach: The sensor range and disc radius the lists were built for.
     """
 
     bins: int
@@ -114,8 +113,6 @@ class SegmentIndex:
     hit_h_ptr: np.ndarray
     hit_v: np.ndarray
     hit_v_ptr: np.ndarray
-    ray_reach: float
-    disc_reach: float
 
     def kernel_arrays(self) -> tuple:
         """The arguments the batch kernel takes for the geometry, in its order."""
@@ -168,8 +165,10 @@ def index_segments(
             lo_x + bx * cell_w - _SLACK, lo_x + (bx + 1) * cell_w + _SLACK,
             lo_y + by * cell_h - _SLACK, lo_y + (by + 1) * cell_h + _SLACK))  # fmt: skip
         x0, x1, y0, y1 = rects
-        near_h = _rect_gaps(h, True, rects) <= ray_reach + _SLACK
-        near_v = _rect_gaps(v, False, rects) <= ray_reach + _SLACK
+        gap_h = _rect_gaps(h, True, rects)
+        gap_v = _rect_gaps(v, False, rects)
+        near_h = gap_h <= ray_reach + _SLACK
+        near_v = gap_v <= ray_reach + _SLACK
         every_h = np.ones((1, len(h)), dtype=bool)  # the last bin, for a position outside the box
         every_v = np.ones((1, len(v)), dtype=bool)
         # A ray going up (dy > 0) can only hit rows at or above the robot, so at or above the
@@ -182,8 +181,8 @@ def index_segments(
         masks = {
             "ray_h": np.stack([up, down], axis=1).reshape(-1, len(h)),
             "ray_v": np.stack([right, left], axis=1).reshape(-1, len(v)),
-            "hit_h": np.concatenate([_rect_gaps(h, True, rects) <= disc_reach + _SLACK, every_h]),
-            "hit_v": np.concatenate([_rect_gaps(v, False, rects) <= disc_reach + _SLACK, every_v]),
+            "hit_h": np.concatenate([gap_h <= disc_reach + _SLACK, every_h]),
+            "hit_v": np.concatenate([gap_v <= disc_reach + _SLACK, every_v]),
         }
         for key, mask in masks.items():
             rows, counts = _listed(h if key.endswith("_h") else v, mask)
@@ -202,5 +201,4 @@ def index_segments(
     return SegmentIndex(
         bins=bins, box=box, ray_h=ray_h, ray_h_ptr=ray_h_ptr, ray_v=ray_v, ray_v_ptr=ray_v_ptr,
         hit_h=hit_h, hit_h_ptr=hit_h_ptr, hit_v=hit_v, hit_v_ptr=hit_v_ptr,
-        ray_reach=float(ray_reach), disc_reach=float(disc_reach),
     )  # fmt: skip

@@ -9,7 +9,7 @@ import numpy as np
 from currigen.sim._compile import compile_program, pack_programs, prepare_program
 from currigen.sim._config import SimConfig
 from currigen.sim._episodes import simulate_batch
-from currigen.sim._geometry_pack import ArenaPack, index_segments, split_segments
+from currigen.sim._geometry_pack import index_segments, pack_arenas
 from currigen.sim._interpreter import run_code
 
 
@@ -35,10 +35,7 @@ def kernel_episode(
     ``(steps, 21)`` array of controller inputs when ``record_inputs``, and
     ``steps_simulated`` the steps simulated before an exact repeat filled in the rest.
     """
-    h, v = split_segments(segments)
-    pack = ArenaPack(hseg=h, h_ptr=np.array([0, len(h)]), vseg=v, v_ptr=np.array([0, len(v)]),
-                     starts=np.asarray([start], np.float64).reshape(1, 2),
-                     targets=np.asarray([target], np.float64).reshape(1, 2))  # fmt: skip
+    pack = pack_arenas([SimpleNamespace(segments=segments, start=start, target=target)])
     index = index_segments(pack, ray_reach=sensor_range, disc_reach=radius)
     final, mean, mn = np.empty(1), np.empty(1), np.empty(1)
     coll, pos, simulated = np.empty(1, np.int64), np.empty((1, 2)), np.empty(1, np.int64)
