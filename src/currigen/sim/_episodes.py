@@ -45,6 +45,7 @@ from currigen.sim._kernels import (
     _wrap,
     wheel_speeds,
 )
+from currigen.sim._work_queue import claim_next
 
 #: Longest cycle (in steps) the kernel looks for while a robot stands still.
 MAX_PERIOD = 4
@@ -351,15 +352,16 @@ def _move_column(
 
 
 @numba.njit(cache=True, parallel=True)
-def simulate_batch(
-    code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
+def _simulate_batch(
+    n_workers, code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
     bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v, hit_v_ptr,
     starts, targets, steps, radius, v_max, cap,
     out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
 ):  # fmt: skip
-    """Simulates every compiled program on its arenas; one parallel item per program.
+    """Simulates every compiled program on its arenas, ``n_workers`` threads claiming them.
 
     Args:
+        n_workers: Workers (one per thread); each claims the next program until none is left.
         code: ``(M, 5)`` concatenated register instructions (see ``_compile``); program p is
             ``code[code_ptr[p]:code_ptr[p+1]]`` with constants
             ``consts[const_ptr[p]:const_ptr[p+1]]``, ``n_memo[p]`` memo pairs, result row
@@ -378,10 +380,18 @@ def simulate_batch(
             last row's inputs are left untouched).
     """
     n_prog = code_ptr.shape[0] - 1
-    for p in numba.prange(n_prog):
-        t0 = task_ptr[p]
-        t1 = task_ptr[p + 1]
-        if t1 > t0:
+    counter = np.zeros(1, dtype=np.int64)
+    # One worker per thread, each claiming the next program until none is left (see
+    # _work_queue: prange alone splits the programs into one fixed block per thread).
+    for _ in numba.prange(n_workers):
+        while True:
+            p = claim_next(counter)
+            if p >= n_prog:
+                break
+            t0 = task_ptr[p]
+            t1 = task_ptr[p + 1]
+            if t1 == t0:
+                continue
             _simulate_program(
                 code, code_ptr[p], code_ptr[p + 1], consts, const_ptr[p], const_ptr[p + 1],
                 n_memo[p], out_rows[p], n_rows[p], tasks_arena, t0, t1,
@@ -389,3 +399,9 @@ def simulate_batch(
                 hit_v_ptr, starts, targets, steps, radius, v_max, cap,
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
             )  # fmt: skip
+
+
+def simulate_batch(*args) -> None:
+    """:func:`_simulate_batch` with one worker per numba thread (same arguments, without
+    ``n_workers``). Results do not depend on the number of threads."""
+    _simulate_batch(numba.get_num_threads(), *args)

@@ -13,7 +13,6 @@ from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-import numba
 import numpy as np
 
 from currigen.gp import Tree
@@ -222,7 +221,8 @@ class Evaluator:
             index = index_segments(pack, ray_reach=cfg.sensor_range, disc_reach=cfg.radius)
             packed = self._packs[tuple(akeys)] = (pack, index)
         pack, index = packed
-        # Costliest programs first, so the dynamic schedule ends with the cheap ones.
+        # Costliest programs first: the kernel's threads claim them in this order, so the
+        # batch ends with the cheap ones and neither thread waits long for the other.
         order = sorted(pending, key=lambda d: -_estimated_cost(pending[d][0], len(pending[d][1])))
         task_ptr = [0]
         tasks_arena: list[int] = []
@@ -242,15 +242,14 @@ class Evaluator:
         out_pos = np.empty((n_t, 2))
         out_steps = np.empty(n_t, dtype=np.int64)
         out_traj = np.empty((n_t if record_traj else 0, cfg.steps + 1, 3))
-        with numba.parallel_chunksize(1):
-            simulate_batch(
-                *programs, np.array(task_ptr, dtype=np.int64),
-                np.array(tasks_arena, dtype=np.int64),
-                *index.kernel_arrays(), pack.starts, pack.targets,
-                cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,
-                out_final, out_mean, out_min, out_coll, out_pos, out_steps, record_traj,
-                out_traj,
-            )  # fmt: skip
+        simulate_batch(
+            *programs, np.array(task_ptr, dtype=np.int64),
+            np.array(tasks_arena, dtype=np.int64),
+            *index.kernel_arrays(), pack.starts, pack.targets,
+            cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,
+            out_final, out_mean, out_min, out_coll, out_pos, out_steps, record_traj,
+            out_traj,
+        )  # fmt: skip
         self.stats.episodes_simulated += n_t
         self.stats.steps_simulated += n_t * cfg.steps
         self.stats.steps_filled_in += int(n_t * cfg.steps - out_steps.sum())
