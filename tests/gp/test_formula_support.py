@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 import time
 from pathlib import Path
@@ -88,12 +89,22 @@ def test_the_time_limit_holds_when_its_first_interrupt_lands_in_a_finalizer():
             sum(range(100))
         return "ran to the end"
 
-    started = time.monotonic()
-    with pytest.raises(TimeLimitExceeded):
-        call_with_time_limit(0.1, work)
-    assert time.monotonic() - started < 2
-    # Nothing is left armed: a later pause is not interrupted.
-    time.sleep(0.2)
+    reported = []
+    outer_hook = sys.unraisablehook
+    sys.unraisablehook = reported.append
+    try:
+        started = time.monotonic()
+        with pytest.raises(TimeLimitExceeded):
+            call_with_time_limit(0.1, work)
+        assert time.monotonic() - started < 2
+        # Nothing is left armed: a later pause is not interrupted.
+        time.sleep(0.2)
+        # The dropped interrupt was expected, so it is not reported as an ignored exception;
+        # and the hook in place before is back.
+        assert sys.unraisablehook == reported.append
+    finally:
+        sys.unraisablehook = outer_hook
+    assert [r.exc_type for r in reported] == []
 
 
 def test_the_time_limit_stops_a_long_computation_on_another_thread():

@@ -10,8 +10,10 @@ SymPy's own ``except Exception`` blocks cannot swallow it, and the caller gets
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import signal
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -38,9 +40,31 @@ def call_with_time_limit(seconds: float, func: Callable[[], T]) -> T:
     on_main = threading.current_thread() is threading.main_thread()
     runner = _with_alarm if on_main and hasattr(signal, "setitimer") else _with_thread_timer
     try:
-        return runner(seconds, func)
+        with _dropped_interrupts_unreported():
+            return runner(seconds, func)
     except _Expired:
         raise TimeLimitExceeded(f"not finished after {seconds:g} s") from None
+
+
+@contextlib.contextmanager
+def _dropped_interrupts_unreported():
+    """Keeps CPython from reporting an interrupt it dropped inside a finalizer.
+
+    Such a drop is expected (the alarm comes again, see :func:`_with_alarm`), so it is no
+    "exception ignored" for ``sys.unraisablehook`` (which pytest turns into a warning); any
+    other unraisable exception still reaches the hook that was in place.
+    """
+    previous = sys.unraisablehook
+
+    def hook(unraisable) -> None:
+        if unraisable.exc_type is not _Expired:
+            previous(unraisable)
+
+    sys.unraisablehook = hook
+    try:
+        yield
+    finally:
+        sys.unraisablehook = previous
 
 
 #: After the first interrupt, how soon the alarm comes again (see :func:`_with_alarm`).
