@@ -18,3 +18,9 @@ python lab.py --spec 'py:labt7:mixhalf:{}' --tag mixhalf_10k --evals 10000 --see
 python rescore.py lab_foreign2.txt         # s* and the archive of every run on the second foreign set
 python table.py                            # the table in ../README.md
 python power.py ../../budget-10k/results.csv   # how many repetitions the bar would need
+# Afterwards: eight more seeds of v2 and of the variant nearest the rule, then the tables again.
+python lab.py --spec procedural --tag v2chk_10k --evals 10000 --seeds 9-16 --workers 2
+python lab.py --spec 'procedural:validation_size=48' --tag val48_10k --evals 10000 --seeds 9-16 --workers 2
+python rescore.py lab_foreign2.txt
+python table.py        # seeds 1-8, unchanged
+python table.py 1-16   # the 16-seed table
