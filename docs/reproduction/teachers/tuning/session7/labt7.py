@@ -12,9 +12,6 @@ class DistinctKinds(ProceduralTeacher):
         super().__init__(**kw)
         self._picked: list[str] = []
 
-    def _first_kinds(self):
-        return super()._first_kinds()
-
     def _pool(self, fb, bag, rng, name, taken, kinds=None):
         pool = super()._pool(fb, bag, rng, name, taken, kinds=kinds)
         keep = [c for c in pool.candidates if c.kind is None or c.kind not in self._picked]

@@ -8,39 +8,20 @@ targets are as often inside the arena as on its border. Never derived from built
 from __future__ import annotations
 
 import sys
-from collections import deque
 
 import numpy as np
+from scipy import ndimage
 
 from currigen.arena import parse_grid
 
 N = 15
 
 
-def region(free: np.ndarray, seed_cell) -> set:
-    seen, todo = {seed_cell}, deque([seed_cell])
-    while todo:
-        r, c = todo.popleft()
-        for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            q = (r + dr, c + dc)
-            if 0 <= q[0] < N and 0 <= q[1] < N and free[q] and q not in seen:
-                seen.add(q)
-                todo.append(q)
-    return seen
-
-
 def place(rng, wall: np.ndarray, start_in=None, target_in=None):
-    """Start and target in the largest free region, >= 7 cells apart (Manhattan)."""
-    free = ~wall
-    cells = [tuple(x) for x in np.argwhere(free)]
-    best: set = set()
-    left = set(cells)
-    while left:
-        reg = region(free, next(iter(left)))
-        left -= reg
-        if len(reg) > len(best):
-            best = reg
-    pool = sorted(best)
+    """Start and target in the largest 4-connected free region, >= 7 cells apart (Manhattan)."""
+    labels, n = ndimage.label(~wall)  # the default structure is 4-connected
+    largest = 1 + int(np.argmax(ndimage.sum_labels(np.ones_like(labels), labels, range(1, n + 1))))
+    pool = [tuple(int(v) for v in x) for x in np.argwhere(labels == largest)]
     starts = [c for c in pool if start_in is None or start_in(c)]
     targets = [c for c in pool if target_in is None or target_in(c)]
     for _ in range(500):
@@ -52,11 +33,8 @@ def place(rng, wall: np.ndarray, start_in=None, target_in=None):
 
 
 def text(wall, s, t) -> str:
-    rows = []
-    for r in range(N):
-        row = ["w" if wall[r, c] else "e" for c in range(N)]
-        rows.append(row)
-    rows[s[0]][s[1]], rows[t[0]][t[1]] = "s", "t"
+    rows = np.where(wall, "w", "e")
+    rows[s], rows[t] = "s", "t"
     return "|".join("".join(r) for r in rows)
 
 
@@ -117,8 +95,7 @@ def funnel(rng):
         if i + 1 < 7 - neck // 2:  # a step down to the next row: a continuous staircase
             w[row, i + 1] = w[row, N - 2 - i] = True
     w = w if rng.random() < 0.5 else w[::-1]
-    inside = (lambda c: True)
-    return w, inside, None
+    return w, None, None
 
 
 def island(rng):
