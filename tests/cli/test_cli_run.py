@@ -74,3 +74,16 @@ def test_a_quiet_tiny_run_prints_only_the_results_and_resume_says_it_is_complete
     assert json.loads(before)["status"] == "complete"
     different = _invoke(*args, "--seed", "9", "--out", str(out))
     assert "currigen resume" in different.output
+
+
+def test_pictures_sent_with_no_report_draws_nothing_and_the_report_draws_them_later(tmp_path):
+    out = tmp_path / "run"
+    args = ["run", "--teacher", "random", "--stages", "2", "--evals", "100", "--quiet"]
+    result = _invoke(*args, "--pictures", "sent", "--no-report", "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert not list(out.rglob("*.png"))  # the random teacher is sent no picture
+    assert json.loads((out / "config.json").read_text())["pictures"] == "sent"
+    result = _invoke("report", str(out))
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in (out / "stages" / "stage_02").glob("*.png")) == [
+        "behaviour.png", "progression.png", "test.png"]  # fmt: skip

@@ -142,3 +142,20 @@ def test_resume_continues_a_run_that_failed_midway(tmp_path, plugin, small_confi
     # Stage 2's case was recorded before the failure, so the new teacher's "9" is not used.
     assert [s.case for s in resumed.stages] == ["1", "2", "3"]
     assert [s.metrics for s in resumed.stages] == [s.metrics for s in straight.stages]
+
+
+@pytest.mark.parametrize(
+    ("feedback", "drawn"),
+    [("npb", {"progression.png", "behaviour.png"}), ("np", {"progression.png"}), ("n", set())],
+)
+def test_a_run_with_pictures_sent_draws_what_its_teacher_is_sent_and_no_test_sheet(
+    tmp_path, plugin, small_config, feedback, drawn
+):
+    config = small_config.model_copy(update={"feedback": feedback, "pictures": "sent"})
+    summary = run_curriculum(config, tmp_path, plugin=plugin, teacher=ScriptedTeacher("123"))
+    for stage in summary.stages:
+        folder = tmp_path / "stages" / f"stage_{stage.stage:02d}"
+        assert {p.name for p in folder.glob("*.png")} == drawn
+        recorded = {k for k, v in stage.images.model_dump().items() if v}
+        assert recorded == {name.removesuffix(".png") for name in drawn}
+        assert stage.metrics.f_test is not None  # the numbers are measured all the same

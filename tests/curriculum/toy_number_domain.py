@@ -192,7 +192,7 @@ class NumberAssessor:
     def __init__(self, test_cases: Sequence[NumberCase]):
         self._test = list(test_cases)
 
-    def assess(self, state: NumberState, cases, case_names) -> Assessment:
+    def assess(self, state: NumberState, cases, case_names, *, picture=True) -> Assessment:
         train = _quality(np.array([state.elites[0]]), cases)[0]
         test = _quality(np.array([state.elites[0]]), self._test)[0]
         archive_test = _quality(np.array(state.elites), self._test).mean(axis=1).min()
@@ -211,7 +211,7 @@ class NumberAssessor:
             train=rows(case_names, train),
             test=rows([c.name for c in self._test], test),
         )
-        return Assessment(metrics=metrics, test_png=tiny_png(b"test"))
+        return Assessment(metrics=metrics, test_png=tiny_png(b"test") if picture else None)
 
 
 def number_plugin(test_spec: str = "builtin:test", options=None) -> DomainPlugin:

@@ -152,7 +152,18 @@ def test_run_config_carries_design_seed_and_provider_settings():
         "test_cases": "builtin:test",
         "administration": "progressive",
         "provider": {"provider": "anthropic", "model": "m", "max_tokens": 9000},
+        "pictures": "sent",
     }
+
+
+def test_campaign_runs_draw_only_what_is_sent_unless_the_campaign_asks_for_every_picture():
+    data = _minimal()
+    c = parse_campaign(data)
+    assert c.run_config(c.methods[0], seed=1)["pictures"] == "sent"
+    data = _minimal()
+    data["defaults"] = {"pictures": "all"}
+    c = parse_campaign(data)
+    assert c.run_config(c.methods[0], seed=1)["pictures"] == "all"
 
 
 def test_jobs_are_repetition_major_and_batch_jobs_point_at_their_progressive_run(tmp_path):

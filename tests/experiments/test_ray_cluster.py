@@ -50,7 +50,7 @@ def _kill_when_both_nodes_work(cluster, out: Path, killed: threading.Event, stop
     # node is running one of them; kill it once that run has finished a stage (mid-way).
     while not stop.is_set():
         busy = _runs_in_progress(out)
-        if len(busy) >= 2 and any((d / "stages").exists() for d in busy):
+        if len(busy) >= 2 and any(list(d.glob("stages/*/metrics.json")) for d in busy):
             cluster.kill_node("second_node")
             killed.set()
             return
@@ -60,7 +60,10 @@ def _kill_when_both_nodes_work(cluster, out: Path, killed: threading.Event, stop
 def test_smoke_campaign_on_a_two_node_cluster_survives_a_node_kill_with_local_numbers(
     cluster, tmp_path, caplog
 ):
-    campaign = load_campaign(SMOKE)
+    # Every picture drawn, as a run outside a campaign does: the smoke runs are so short that
+    # without them a run can end between the watcher's look and its kill.
+    smoke = load_campaign(SMOKE)
+    campaign = smoke.model_copy(update={"defaults": {**smoke.defaults, "pictures": "all"}})
     local = run_campaign(campaign, tmp_path / "local", workers=2, executor="local",
                          progress=False, analyse=False)  # fmt: skip
     assert not local.failed, local.results

@@ -179,7 +179,7 @@ class StubOptimizer:
 
 
 class StubAssessor:
-    def assess(self, state, cases, case_names) -> Assessment:
+    def assess(self, state, cases, case_names, *, picture=True) -> Assessment:
         rows = [
             CaseScore(name=n, fitness=q, quality=q, solved=q < 0.05)
             for n, q in zip(case_names, state["quality"], strict=True)

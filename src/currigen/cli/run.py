@@ -389,6 +389,15 @@ def _write_report(out_dir: Path) -> None:
     "their pixels (panels shrink, text keeps its size). Default: 1200 px wide sheets.",
 )
 @click.option(
+    "--pictures",
+    type=click.Choice(["all", "sent"]),
+    default="all",
+    show_default=True,
+    help="Stage pictures drawn during the run: all (progression, behaviour and test sheets "
+    "of every stage), or only those the teacher is sent; the report draws the rest from the "
+    "saved stages (with --no-report, `currigen report DIR` does it later). No number changes.",
+)
+@click.option(
     "--candidates",
     default=None,
     type=click.IntRange(2, 16),
@@ -457,8 +466,9 @@ def _write_report(out_dir: Path) -> None:
 @click.option("--no-report", is_flag=True, help="Do not write DIR/report.html at the end.")
 def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, thinking_budget,
         temperature, max_tokens, token_limit_field, timeout, prices, manual_timeout, dry_run,
-        image_size, candidates, stages, evals, seed, domain, test_arenas, administration,
-        batch_evals, repair_tries, on_invalid, out_dir, quiet, no_report) -> None:  # fmt: skip
+        image_size, pictures, candidates, stages, evals, seed, domain, test_arenas,
+        administration, batch_evals, repair_tries, on_invalid, out_dir, quiet,
+        no_report) -> None:  # fmt: skip
     """Run a curriculum: a teacher proposes cases, MAP-Elites trains on them stage by stage.
 
     The cases are arenas of the navigation domain unless --domain names another. With only
@@ -486,6 +496,7 @@ def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, think
             manual_timeout_s=manual_timeout,
             **({"prompt": preset} if preset else {}),
             image_size=image_size,
+            pictures=pictures,
             candidates=candidates,
             stages=stages,
             evaluations=evals,

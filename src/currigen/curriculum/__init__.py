@@ -9,11 +9,13 @@ domain: navigation plugs in through :class:`DomainPlugin`.
 Entry points:
     ``run_curriculum(config, out_dir, *, progress=None) -> RunSummary``
     ``resume_run(out_dir, *, progress=None) -> RunSummary``
+    ``draw_missing_pictures(run_dir) -> {stage: {picture: path}}``
 """
 
 from currigen.curriculum._accept import CurriculumStopped
 from currigen.curriculum._config import RunConfig, equal_episode_budget
 from currigen.curriculum._feedback import case_name
+from currigen.curriculum._pictures import draw_missing_pictures, stage_pictures
 from currigen.curriculum._progress import NullProgress, ProgressSink
 from currigen.curriculum._protocols import (
     Assessment,
@@ -125,7 +127,9 @@ __all__ = [
     "TranscriptLog",
     "Usage",
     "case_name",
+    "draw_missing_pictures",
     "equal_episode_budget",
+    "stage_pictures",
     "stage_seed",
     "teacher_rng",
     "teacher_seed",

@@ -19,6 +19,10 @@ def equal_episode_budget(evaluations: int, stages: int) -> int:
     return (evaluations * (stages + 1) + 1) // 2
 
 
+#: Fields that change no result, only what is drawn along the way: a run directory written with
+#: one value continues with another (see ``RunDirectory.check``).
+RESULT_NEUTRAL_FIELDS = frozenset({"pictures"})
+
 # Keys that must never reach disk, whatever provider settings hold.
 _SECRET_KEYS = frozenset({"api_key", "apikey", "key", "token", "secret", "password"})
 
@@ -61,6 +65,13 @@ class RunConfig(BaseModel):
         validation_size: Cases in the validation bag of modality ``v``, drawn by the domain.
         validation_seed: Seed of that bag; None derives it from ``seed`` (its own stream).
             Never the test cases, never trained on.
+        pictures: Which stage pictures a run draws as it goes. ``"all"``: every stage's
+            progression plot, behaviour sheet and test sheet, for the run's report.
+            ``"sent"``: only those the teacher is sent (its feedback modality); the others
+            are drawn from the saved stage states when they are first wanted
+            (``currigen report``, :func:`draw_missing_pictures`). A campaign's runs use
+            ``"sent"``: nobody reads their pictures during the campaign, and drawing is about
+            a tenth of a run. It changes no result, so a run may be continued with either.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -87,6 +98,7 @@ class RunConfig(BaseModel):
     manual_timeout_s: float | None = Field(None, gt=0)
     validation_size: int = Field(12, ge=1, le=64)
     validation_seed: int | None = Field(None, ge=0)
+    pictures: Literal["all", "sent"] = "all"
 
     @field_validator("teacher")
     @classmethod

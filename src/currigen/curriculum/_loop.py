@@ -16,6 +16,12 @@ from typing import Any
 from currigen.curriculum._accept import accept_proposal
 from currigen.curriculum._config import RunConfig
 from currigen.curriculum._feedback import build_feedback, case_name, feedback_text, response_text
+from currigen.curriculum._pictures import (
+    BEHAVIOUR_PNG,
+    PROGRESSION_PNG,
+    TEST_PNG,
+    wanted_pictures,
+)
 from currigen.curriculum._progress import NullProgress, ProgressSink
 from currigen.curriculum._protocols import (
     CaseProposal,
@@ -280,28 +286,34 @@ class CurriculumLoop:
     def _write_stage_files(
         self, k: int, state: Any, cases: list, names: list[str]
     ) -> tuple[StageMetrics, StageImages]:
-        """The feedback pictures, the held-out assessment and the run's best policy."""
+        """The stage's pictures, the held-out assessment and the run's best policy.
+
+        With ``pictures="sent"`` only the pictures the teacher is sent are drawn here; the
+        rest wait for :func:`draw_missing_pictures`, which draws the same bytes later.
+        """
         opt, folder = self.plugin.optimizer, self.rd.stage_dir(k)
+        wanted = wanted_pictures(self.config)
         # The size limit is passed only when set, so optimizers without it keep working.
         size = {} if self.config.image_size is None else {"max_side_px": self.config.image_size}
-        progression = opt.render_progression(state, names, **size)
-        atomic_write_bytes(folder / "progression.png", progression)
-        atomic_write_bytes(
-            folder / "behaviour.png", opt.render_behaviour(state, cases, names, **size)
-        )
-        assessment = self.plugin.assessor.assess(state, cases, names)
-        test_rel = None
+        drawn: dict[str, str] = {}
+        if "progression" in wanted:
+            png = opt.render_progression(state, names, **size)
+            atomic_write_bytes(folder / PROGRESSION_PNG, png)
+            drawn["progression"] = self.rd.relative(folder / PROGRESSION_PNG)
+        if "behaviour" in wanted:
+            png = opt.render_behaviour(state, cases, names, **size)
+            atomic_write_bytes(folder / BEHAVIOUR_PNG, png)
+            drawn["behaviour"] = self.rd.relative(folder / BEHAVIOUR_PNG)
+        if "test" in wanted:
+            assessment = self.plugin.assessor.assess(state, cases, names)
+        else:
+            assessment = self.plugin.assessor.assess(state, cases, names, picture=False)
         if assessment.test_png is not None:
-            atomic_write_bytes(folder / "test.png", assessment.test_png)
-            test_rel = self.rd.relative(folder / "test.png")
+            atomic_write_bytes(folder / TEST_PNG, assessment.test_png)
+            drawn["test"] = self.rd.relative(folder / TEST_PNG)
         atomic_write_json(folder / "metrics.json", assessment.metrics.model_dump(mode="json"))
         opt.save_best(state, self.rd.best_path)
-        images = StageImages(
-            progression=self.rd.relative(folder / "progression.png"),
-            behaviour=self.rd.relative(folder / "behaviour.png"),
-            test=test_rel,
-        )
-        return assessment.metrics, images
+        return assessment.metrics, StageImages(**drawn)
 
     def _stage_record(
         self,

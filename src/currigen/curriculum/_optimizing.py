@@ -156,8 +156,19 @@ class Optimizer(Protocol):
 class Assessor(Protocol):
     """Measures generalization on held-out cases that it alone holds."""
 
-    def assess(self, state: Any, cases: Sequence[Any], case_names: Sequence[str]) -> Assessment:
-        """Score the stage's best policy and archive on the training bag and the held-out set."""
+    def assess(
+        self,
+        state: Any,
+        cases: Sequence[Any],
+        case_names: Sequence[str],
+        *,
+        picture: bool = True,
+    ) -> Assessment:
+        """Score the stage's best policy and archive on the training bag and the held-out set.
+
+        ``picture=False`` (passed only by runs that draw what the teacher is sent and no more)
+        leaves ``test_png`` None; the numbers are the same either way.
+        """
         ...
 
 

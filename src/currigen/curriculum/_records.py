@@ -53,9 +53,15 @@ class UsageRecord(_Record):
 
 
 class StageImages(_Record):
-    progression: str
-    behaviour: str
-    test: str | None
+    """Run-relative paths of a stage's pictures; None for one not drawn (yet).
+
+    A run with ``pictures="sent"`` draws only what its teacher is sent; the others are drawn
+    when first wanted, into the stage folder, without changing this record.
+    """
+
+    progression: str | None = None
+    behaviour: str | None = None
+    test: str | None = None
     validation: str | None = None
 
 

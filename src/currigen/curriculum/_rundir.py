@@ -24,7 +24,7 @@ from pydantic import BaseModel, ValidationError
 from currigen import __version__
 from currigen import _safe_json as safe_json
 from currigen._atomic import atomic_write_bytes, atomic_write_json
-from currigen.curriculum._config import RunConfig
+from currigen.curriculum._config import RESULT_NEUTRAL_FIELDS, RunConfig
 from currigen.curriculum._records import RUN_FORMAT, RunSummary
 
 RecordT = TypeVar("RecordT", bound=BaseModel)
@@ -113,8 +113,12 @@ def _same_run(recorded: dict[str, Any], config: dict[str, Any]) -> bool:
 
     A missing feedback modality (``None``) matches any: only teachers that read no feedback
     record none, and their runs do not depend on it. So a run directory written before such
-    teachers stopped recording ``npb`` still continues.
+    teachers stopped recording ``npb`` still continues. Fields that change no result
+    (``RESULT_NEUTRAL_FIELDS``, e.g. which pictures are drawn) are not compared.
     """
+    recorded, config = (
+        {k: v for k, v in c.items() if k not in RESULT_NEUTRAL_FIELDS} for c in (recorded, config)
+    )
     if recorded == config:
         return True
     if None not in (recorded.get("feedback"), config.get("feedback")):

@@ -239,7 +239,9 @@ class Campaign(_Strict):
     Attributes:
         campaign: The shared design.
         batch: The batch variant; omit the table to skip RQ2.
-        defaults: ``RunConfig`` fields applied to every method before its own.
+        defaults: ``RunConfig`` fields applied to every method before its own. Runs draw
+            only the pictures their teachers are sent (``pictures = "sent"``) unless this or
+            a method says ``pictures = "all"``.
         methods: The compared methods, in display order (this order fixes figure colours).
     """
 
@@ -289,7 +291,10 @@ class Campaign(_Strict):
             "administration": "progressive",
         }
         config = {k: v for k, v in fields.items() if v is not None}
-        return {**self.defaults, **config, **method.overrides}
+        # A campaign's runs draw only what their teachers are sent (the rest costs about a
+        # tenth of a run, and `currigen report RUN` draws it from the saved states when
+        # wanted); `pictures = "all"` in [defaults] or a method brings back every picture.
+        return {"pictures": "sent", **self.defaults, **config, **method.overrides}
 
     def check_run_configs(self, source: str | Path = "<campaign>") -> None:
         """Resolve everything the runs will need, now, not in every worker: each teacher spec

@@ -1,8 +1,8 @@
 """Per-run views: metrics against stage, arena sheets of ``s*`` and the MAP-Elites archive.
 
 Each function returns a matplotlib ``Figure``, so the report can inline it (``png_bytes``) and a
-script can save it. Arena sheets reuse the images the run already drew (``behaviour.png``,
-``test.png``) instead of simulating again.
+script can save it. Arena sheets reuse the images the run drew (``behaviour.png``, ``test.png``),
+drawing from the saved stage state only those the run left for later.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from currigen._legacy import upgrade_archive  # noqa: E402
-from currigen.curriculum import RunDirectory, StageRecord  # noqa: E402
+from currigen.curriculum import RunDirectory, StageRecord, draw_missing_pictures  # noqa: E402
 from currigen.experiments._figures import AXIS_LABELS  # noqa: E402
 from currigen.experiments._palette import OKABE_ITO  # noqa: E402
 from currigen.experiments._tidy import METRICS  # noqa: E402
@@ -127,7 +127,7 @@ def headline_curve_figure(run_dir: str | Path) -> plt.Figure:
 
 
 def arena_sheet(run_dir: str | Path, stage: int | None = None) -> plt.Figure | None:
-    """``s*`` on the training arenas and on the test arenas, from a stage's images.
+    """``s*`` on the training arenas and on the test arenas, from a stage's pictures.
 
     Args:
         run_dir: The run directory.
@@ -141,11 +141,12 @@ def arena_sheet(run_dir: str | Path, stage: int | None = None) -> plt.Figure | N
     if not stages:
         return None
     record = stages[-1] if stage is None else next(s for s in stages if s.stage == stage)
-    images = record.images.model_dump()
+    # A campaign's runs leave these to be drawn when wanted (RunConfig.pictures).
+    pictures = draw_missing_pictures(run_dir, stages=[record.stage])[record.stage]
     panels = [
-        (title, run_dir / images[key])
+        (title, pictures[key])
         for key, title in (("behaviour", "training arenas"), ("test", "test arenas"))
-        if images.get(key) and (run_dir / images[key]).exists()
+        if key in pictures
     ]
     if not panels:
         return None

@@ -34,12 +34,18 @@ class MapElitesAssessor:
         return len(self._test)
 
     def assess(
-        self, state: MapElitesState, cases: Sequence[Any], case_names: Sequence[str]
+        self,
+        state: MapElitesState,
+        cases: Sequence[Any],
+        case_names: Sequence[str],
+        *,
+        picture: bool = True,
     ) -> Assessment:
         """``f(s*; C_train)``, ``f(s*; C_test)``, ``min_s f(s; C_test)`` and per-case scores.
 
         ``f`` is the fitness (the mean per-case fitness); ``quality_mean`` is the mean quality
-        of s* on the training bag, the number the teacher sees.
+        of s* on the training bag, the number the teacher sees. With ``picture`` the result
+        also holds s*'s behaviour on the held-out cases as a PNG.
         """
         best = state.archive.best().solution
         train = self.problem.evaluate([best], list(cases))
@@ -64,5 +70,5 @@ class MapElitesAssessor:
             train=train.case_scores(case_names),
             test=test.case_scores(names),
         )
-        png = self.problem.render_behaviour(best, self._test, names)
+        png = self.problem.render_behaviour(best, self._test, names) if picture else None
         return Assessment(metrics=metrics, test_png=png)

@@ -59,8 +59,13 @@ def _kpi(key: str, value: float | int, shown: str, label: str) -> str:
     )
 
 
-def run_headline(run_dir: Path, summary: dict, config: dict) -> str:
-    """The headline panel (``<section id="headline">``) of a run report."""
+def run_headline(
+    run_dir: Path, summary: dict, config: dict, *, test_picture: Path | None = None
+) -> str:
+    """The headline panel (``<section id="headline">``) of a run report.
+
+    ``test_picture`` is the last stage's test sheet, if it has one.
+    """
     stages = summary.get("stages", [])
     rule = solved_rule(str(config.get("domain", "navigation")))
     parts = ['<section class="headline" id="headline">']
@@ -106,11 +111,10 @@ def run_headline(run_dir: Path, summary: dict, config: dict) -> str:
     else:
         parts.append('<p class="note">This run has no test scores.</p>')
     figures = []
-    images = last.get("images") or {}
-    if images.get("test"):
+    if test_picture is not None:
         figures.append(
             img_file(
-                run_dir / images["test"],
+                test_picture,
                 "s* on the test arenas",
                 caption=f"s* on every test case (stage {last['stage']})",
             )

@@ -10,7 +10,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from currigen.curriculum import RunDirectory
+from currigen.curriculum import RunDirectory, RunSummary, draw_missing_pictures, stage_pictures
 from currigen.curriculum._rundir import split_config_document
 from currigen.report._config_table import config_table, totals_table
 from currigen.report._conversation import (
@@ -40,7 +40,7 @@ def _scores(rows: list[dict], caption: str) -> str:
     )
 
 
-def _stage(run_dir: Path, record: dict, transcript: list[dict]) -> str:
+def _stage(run_dir: Path, record: dict, transcript: list[dict], pictures: dict[str, Path]) -> str:
     k = record["stage"]
     m = record.get("metrics", {})
     parts = [f'<section class="stage" id="stage-{k}"><h2>Stage {k}</h2>']
@@ -90,15 +90,14 @@ def _stage(run_dir: Path, record: dict, transcript: list[dict]) -> str:
         + _scores(m.get("test", []), "test arenas")
         + "</div>"
     )
-    images = record.get("images") or {}
     figs = [
-        img_file(run_dir / images[key], key, caption=caption)
+        img_file(pictures[key], key, caption=caption)
         for key, caption in (
             ("progression", "progression of s* during the stage"),
             ("behaviour", "s* on the training cases"),
             ("test", "s* on the test arenas"),
         )
-        if images.get(key)
+        if key in pictures
     ]
     parts.append('<div class="figures">' + "".join(figs) + "</div>")
     sent = feedback_messages(transcript, k)
@@ -172,7 +171,9 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
     body = [f"<p>Status: {status(run_status)}; {len(stages)} stage(s) recorded.</p>"]
     if summary.get("error"):
         body.append(f'<pre class="error">{esc(summary["error"])}</pre>')
-    body.append(run_headline(run_dir, summary, config))
+    pictures = _stage_pictures(run_dir, record, body)
+    last_pictures = pictures.get(stages[-1]["stage"], {}) if stages else {}
+    body.append(run_headline(run_dir, summary, config, test_picture=last_pictures.get("test")))
     sections = [("configuration", "Configuration", 1), ("totals", "Totals", 1)]
     rest = [
         '<h2 id="configuration">Configuration</h2>' + config_table(config, provenance),
@@ -186,7 +187,7 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
     for stage in stages:
         k = stage["stage"]
         sections.append((f"stage-{k}", f"Stage {k}: {stage.get('case_name', '')}", 2))
-        rest.append(_stage(run_dir, stage, transcript))
+        rest.append(_stage(run_dir, stage, transcript, pictures.get(k, {})))
     last = stages[-1]["stage"] if stages else 0
     later = later_messages(transcript, last) if last else []
     if later:  # an unfinished next turn of an interrupted run
@@ -213,6 +214,20 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
         f"{config.get('administration', 'progressive')}"
     )
     return title, subtitle, "\n".join(body)
+
+
+def _stage_pictures(run_dir: Path, record: RunSummary, body: list[str]) -> dict:
+    """Every stage's pictures, drawing first those the run left for later
+    (``RunConfig.pictures``); if they cannot be drawn, the report says why and goes on."""
+    try:
+        return draw_missing_pictures(run_dir)
+    except Exception as error:  # noqa: BLE001 - a report must not fail for want of a picture
+        body.append(
+            f'<p class="note">Some stage pictures were not drawn ({esc(type(error).__name__)}: '
+            f"{esc(error)}); the report shows those the run wrote.</p>"
+        )
+        rd = RunDirectory(run_dir)
+        return {s.stage: stage_pictures(rd, s) for s in record.stages}
 
 
 def _estimate(summary: dict, transcript: list[dict]) -> str:
