@@ -8,6 +8,7 @@ numbers of the two runs must be the same.
 from __future__ import annotations
 
 import json
+import shutil
 
 import pytest
 
@@ -86,3 +87,13 @@ def test_a_run_continues_with_the_other_picture_setting(tmp_path):
     first = _run(out, "all")
     again = _run(out, "sent")  # the same run: returned as it is, not refused
     assert _results(again) == _results(first)
+
+
+def test_a_report_whose_pictures_cannot_be_drawn_says_why_and_shows_the_rest(tmp_path, runs):
+    _, (sent_dir, _) = runs
+    broken = tmp_path / "broken"
+    shutil.copytree(sent_dir, broken)
+    (broken / "stages/stage_01/archive.json").unlink()  # stage 1's state is gone
+    html = render_report(broken)
+    assert "Some stage pictures were not drawn" in html
+    assert "archive.json" in html  # the reason names the missing file
