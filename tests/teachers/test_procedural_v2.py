@@ -233,3 +233,25 @@ def test_first_kind_sets_the_kind_of_the_first_case_and_an_unknown_kind_is_refus
     options = TeacherOptions("npb", 8, seed=1)
     assert make_teacher("procedural:first_kind=open", options).first_kind == "open"
     assert make_teacher("procedural", options).first_kind is None
+
+
+def test_expert_prefix_serves_the_expert_curriculum_first_then_screens():
+    domain = NavigationDomain()
+    expert = [domain.case_text(c) for c in domain.load_cases("builtin:expert")]
+    teacher = make_teacher("procedural:expert_prefix=2", TeacherOptions("npb", 4, seed=3))
+    context = _context(domain)
+    first = teacher.first_case(context)
+    assert first.case_text == expert[0] and first.source == "procedural"
+    assert "follow the expert curriculum; this is its case 1 (open_field)" in first.reasoning
+    bag = [domain.parse_case(first.case_text, name="s0")]
+    second = teacher.next_case(_feedback(domain, bag, RecordingProbe(lambda c: 0.5)))
+    assert second.case_text == expert[1]
+    assert "Screening takes over at stage 3" in second.reasoning
+    bag.append(domain.parse_case(second.case_text, name="s1"))
+    probe = RecordingProbe(lambda c: 0.5)
+    third = teacher.next_case(_feedback(domain, bag, probe))
+    assert probe.seen and third.case_text not in expert  # screened from a pool
+    with pytest.raises(TeacherError, match="expert_prefix=9 but the expert curriculum has 8"):
+        ProceduralTeacher(seed=3, expert_prefix=9).first_case(context)
+    with pytest.raises(TeacherError, match="expert curriculum"):
+        ProceduralTeacher(seed=3, expert_prefix=1).first_case(_context(NumberDomain()))

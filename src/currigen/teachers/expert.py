@@ -13,7 +13,7 @@ from currigen.curriculum import CaseProposal, TeacherError, TeacherOptions
 from currigen.teachers._base import TeacherBase
 
 # Why each arena comes where it does (keyed by the arena names in arena/data/expert.txt).
-_WHY: dict[str, str] = {
+EXPERT_REASONS: dict[str, str] = {
     "open_field": "No walls: the policy first has to learn to turn toward the target and drive "
     "to it, the skill every later arena builds on.",
     "single_barrier": "One wall between start and target, open at both ends: the direct line "
@@ -68,7 +68,7 @@ class ExpertTeacher(TeacherBase):
             )
         case = cases[stage - 1]
         label = getattr(case, "name", "") or f"#{stage}"
-        why = _WHY.get(label, f"Case {label} of the expert curriculum.")
+        why = EXPERT_REASONS.get(label, f"Case {label} of the expert curriculum.")
         return CaseProposal(
             case_text=self.context.domain.case_text(case),
             understood=self._understood(),

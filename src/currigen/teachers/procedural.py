@@ -48,8 +48,10 @@ the fresh candidates only from the N kinds s* does worst on in the validation ba
 ``min_distance`` sets the near-copy threshold; ``first_kind`` fixes the kind of the first case;
 ``w_transfer`` adds how much better than s* the elite that does best on the validation bag does
 on the candidate; ``w_lookahead`` adds how much better on the validation bag the elite would be
-that the bag with the candidate makes s*. None of them beat the defaults on our lab set
-(``docs/reproduction/teachers/tuning/``).
+that the bag with the candidate makes s*; ``expert_prefix=N`` takes the first N cases from the
+domain's expert curriculum, in its order, and screens from stage N+1 on (the expert curriculum
+leaves archives with better generalists, v2's bags pick a better s*). None of them beat the
+defaults clearly on our lab sets (``docs/reproduction/teachers/tuning/``).
 """
 
 from __future__ import annotations
@@ -69,6 +71,7 @@ from currigen.curriculum import (
 )
 from currigen.teachers._base import TeacherBase
 from currigen.teachers._screen import Candidate, Screen, ScreenWeights
+from currigen.teachers.expert import EXPERT_REASONS, ExpertTeacher
 
 __all__ = ["ProceduralTeacher", "ScreenWeights"]
 
@@ -110,6 +113,7 @@ class ProceduralTeacher(TeacherBase):
         first_difficulty: float = 0.3,
         first_kind: str | None = None,
         focus: int = 0,
+        expert_prefix: int = 0,
         min_distance: float = 0.2,
         weights: ScreenWeights | None = None,
     ):
@@ -119,6 +123,7 @@ class ProceduralTeacher(TeacherBase):
         self.first_difficulty = first_difficulty
         self.first_kind = first_kind
         self.focus = focus
+        self.expert_prefix = expert_prefix
         self.min_distance = min_distance
         self.weights = weights or ScreenWeights()
         self.scoring_time_s = 0.0
@@ -128,6 +133,8 @@ class ProceduralTeacher(TeacherBase):
     def _propose(self, stage: int) -> CaseProposal:
         assert self.context is not None
         rng, name = self.rng(stage), case_name(stage - 1)
+        if stage <= self.expert_prefix:
+            return self._expert_case(stage)
         if stage == 1 or self.feedback is None:
             cand = self._fresh(
                 rng, name, 1, level=self.first_difficulty, kinds=self._first_kinds()
@@ -147,6 +154,38 @@ class ProceduralTeacher(TeacherBase):
         pick, reasoning = self._screen(fb, rng, name)
         self.scoring_time_s += time.perf_counter() - started
         return self._proposal(pick.candidate.case, self._understood(fb), reasoning)
+
+    def _expert_case(self, stage: int) -> CaseProposal:
+        """Case ``stage`` of the domain's expert curriculum (lab option ``expert_prefix``)."""
+        domain = self.context.domain
+        try:
+            cases = list(domain.load_cases(ExpertTeacher.SPEC))
+        except (OSError, ValueError, LookupError) as exc:
+            raise TeacherError(
+                f"procedural: expert_prefix needs the {domain.name!r} domain's expert "
+                f"curriculum ({ExpertTeacher.SPEC}: {exc}); drop the option"
+            ) from exc
+        if self.expert_prefix > len(cases):
+            raise TeacherError(
+                f"procedural: expert_prefix={self.expert_prefix} but the expert curriculum has "
+                f"{len(cases)} cases; use expert_prefix={len(cases)} or fewer"
+            )
+        case = cases[stage - 1]
+        label = getattr(case, "name", "") or f"#{stage}"
+        fb = self.feedback
+        understood = (
+            "No policy exists yet, so there is no feedback to read."
+            if fb is None
+            else self._understood(fb)
+        )
+        why = EXPERT_REASONS.get(label, f"Case {label} of the expert curriculum.")
+        return self._proposal(
+            case,
+            understood,
+            f"The first {self.expert_prefix} cases follow the expert curriculum; this is its "
+            f"case {stage} ({label}). {why} Screening takes over at stage "
+            f"{self.expert_prefix + 1}.",
+        )
 
     def _screen(self, fb: StageFeedback, rng: np.random.Generator, name: str):
         domain = self.context.domain
@@ -283,7 +322,7 @@ class ProceduralTeacher(TeacherBase):
         )
 
 
-_INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size", "focus")
+_INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size", "focus", "expert_prefix")
 _FLOAT_OPTIONS = ("first_difficulty", "min_distance")
 _TEXT_OPTIONS = ("first_kind",)
 _WEIGHTS = tuple(f"w_{name}" for name in ScreenWeights.__dataclass_fields__)

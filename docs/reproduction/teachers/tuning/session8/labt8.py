@@ -1,0 +1,31 @@
+"""Lab variants of the eighth session (never read builtin:test)."""
+from __future__ import annotations
+
+from currigen.teachers.procedural import ProceduralTeacher
+
+
+class ExpertPrefix(ProceduralTeacher):
+    """The expert curriculum's first ``prefix`` arenas in its order, then v2's screened picks.
+
+    The idea: the expert curriculum leaves archives with better generalists (archive-best on the
+    lab and foreign sets), v2 picks bags whose s* generalizes better; so let the expert build the
+    archive's base and v2 choose the rest of the bag, which also decides s*.
+    """
+
+    def __init__(self, *, prefix: int = 4, **kw):
+        super().__init__(**kw)
+        self.prefix = prefix
+
+    def _propose(self, stage: int):
+        if stage <= self.prefix:
+            case = list(self.context.domain.load_cases("builtin:expert"))[stage - 1]
+            return self._proposal(
+                case,
+                "The first stages follow the expert curriculum.",
+                f"Stage {stage}: the expert curriculum's arena {case.name}.",
+            )
+        return super()._propose(stage)
+
+
+def prefix(seed, **kw):
+    return ExpertPrefix(seed=seed, **kw)
