@@ -29,3 +29,28 @@ class ExpertPrefix(ProceduralTeacher):
 
 def prefix(seed, **kw):
     return ExpertPrefix(seed=seed, **kw)
+
+
+class ExpertSuffix(ProceduralTeacher):
+    """v2's screened picks first, then the expert curriculum's last ``suffix`` arenas (its
+    cases n-suffix+1 .. n, in order): the test of whether the expert's later arenas are what
+    makes its archives general."""
+
+    def __init__(self, *, suffix: int = 4, **kw):
+        super().__init__(**kw)
+        self.suffix = suffix
+
+    def _propose(self, stage: int):
+        n = self.context.n_stages
+        if stage > n - self.suffix:
+            case = list(self.context.domain.load_cases("builtin:expert"))[stage - 1]
+            return self._proposal(
+                case,
+                "The last stages follow the expert curriculum.",
+                f"Stage {stage}: the expert curriculum's arena {case.name}.",
+            )
+        return super()._propose(stage)
+
+
+def suffix(seed, **kw):
+    return ExpertSuffix(seed=seed, **kw)

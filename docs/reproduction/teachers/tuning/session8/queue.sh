@@ -14,5 +14,8 @@ python lab.py --spec 'py:labt8:prefix:{"prefix": 4}' --tag ep4_10k --evals 10000
 python rescore.py lab_foreign2.txt
 # The shipped option reproduces the lab class exactly (seeds 1 and 2, every digit).
 python lab.py --spec 'procedural:expert_prefix=4' --tag ep4reg_10k --evals 10000 --seeds 1-2 --workers 2
+# Then the other half of the expert curriculum: v2 first, the expert's last four arenas after.
+python lab.py --spec 'py:labt8:suffix:{"suffix": 4}' --tag es4_10k --evals 10000 --seeds 1-8 --workers 2
+python rescore.py lab_foreign2.txt
 python ../session8/table.py 1-8
 python ../session8/table.py 1-16

@@ -13,7 +13,7 @@ from scipy.stats import mannwhitneyu
 
 HERE = Path(__file__).resolve().parent
 BASE = "v2chk_10k"
-TAGS = [BASE, "expert7_10k", "random7_10k", "val48_10k", "ep4_10k", "ep2_10k"]
+TAGS = [BASE, "expert7_10k", "random7_10k", "val48_10k", "ep4_10k", "ep2_10k", "es4_10k"]
 
 
 def rows(name: str) -> dict:
