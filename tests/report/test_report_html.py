@@ -193,6 +193,8 @@ def test_an_offline_run_says_which_settings_its_teacher_ignores(tmp_path):
     assert "calls no language model" in table and "it sends no prompts" in table
     assert "not used: no images are sent" in table and "the domain&#x27;s defaults" in table
     assert "written by currigen 9" in table
+    sent = config_table({**config, "pictures": "sent"}, {})
+    assert "stage pictures" in sent and "the report drew the others from the saved stages" in sent
 
 
 def test_overview_figure_keeps_legends_off_the_data_and_labels_every_line(run_dir):

@@ -126,6 +126,15 @@ def _manual_timeout(value: Any, config: Mapping[str, Any]) -> str:
     return "the manual teacher's default wait" if value is None else f"{value:g} s per reply"
 
 
+def _pictures(value: Any, config: Mapping[str, Any]) -> str:
+    if value == "sent":
+        return (
+            "sent: the run drew only the pictures its teacher was sent; the report drew the "
+            "others from the saved stages (no number depends on it)"
+        )
+    return "all: every stage's pictures drawn as the run went"
+
+
 #: setting -> (label, how its value reads). Order is the table's order; a setting that a
 #: run directory of another version lacks is left out, one this table does not know is shown
 #: as plain words.
@@ -148,6 +157,7 @@ _ROWS: dict[str, tuple[str, Callable[[Any, Mapping[str, Any]], str]]] = {
     "candidates": ("candidates", _candidates),
     "image_size": ("image size", _image_size),
     "manual_timeout_s": ("manual reply timeout", _manual_timeout),
+    "pictures": ("stage pictures", _pictures),
 }
 
 
