@@ -17,10 +17,10 @@ from currigen.curriculum._accept import accept_proposal
 from currigen.curriculum._config import RunConfig
 from currigen.curriculum._feedback import build_feedback, case_name, feedback_text, response_text
 from currigen.curriculum._pictures import (
-    BEHAVIOUR_PNG,
-    PROGRESSION_PNG,
-    TEST_PNG,
+    render_stage_pictures,
+    size_limit,
     wanted_pictures,
+    write_stage_pictures,
 )
 from currigen.curriculum._progress import NullProgress, ProgressSink
 from currigen.curriculum._protocols import (
@@ -278,7 +278,7 @@ class CurriculumLoop:
         record = measure_validation(self.plugin.optimizer, state, cases, names, scale)
         atomic_write_json(folder / VALIDATION_JSON, record.model_dump(mode="json"))
         if "b" in self.config.feedback:
-            size = {} if self.config.image_size is None else {"max_side_px": self.config.image_size}
+            size = size_limit(self.config)
             png = self.plugin.optimizer.render_behaviour(state, cases, names, **size)
             atomic_write_bytes(folder / VALIDATION_PNG, png)
         return record
@@ -293,27 +293,17 @@ class CurriculumLoop:
         """
         opt, folder = self.plugin.optimizer, self.rd.stage_dir(k)
         wanted = wanted_pictures(self.config)
-        # The size limit is passed only when set, so optimizers without it keep working.
-        size = {} if self.config.image_size is None else {"max_side_px": self.config.image_size}
-        drawn: dict[str, str] = {}
-        if "progression" in wanted:
-            png = opt.render_progression(state, names, **size)
-            atomic_write_bytes(folder / PROGRESSION_PNG, png)
-            drawn["progression"] = self.rd.relative(folder / PROGRESSION_PNG)
-        if "behaviour" in wanted:
-            png = opt.render_behaviour(state, cases, names, **size)
-            atomic_write_bytes(folder / BEHAVIOUR_PNG, png)
-            drawn["behaviour"] = self.rd.relative(folder / BEHAVIOUR_PNG)
+        drawn = render_stage_pictures(self.plugin, self.config, state, cases, names, wanted)
         if "test" in wanted:
             assessment = self.plugin.assessor.assess(state, cases, names)
         else:
             assessment = self.plugin.assessor.assess(state, cases, names, picture=False)
-        if assessment.test_png is not None:
-            atomic_write_bytes(folder / TEST_PNG, assessment.test_png)
-            drawn["test"] = self.rd.relative(folder / TEST_PNG)
+        drawn["test"] = assessment.test_png
+        written = write_stage_pictures(folder, drawn)
         atomic_write_json(folder / "metrics.json", assessment.metrics.model_dump(mode="json"))
         opt.save_best(state, self.rd.best_path)
-        return assessment.metrics, StageImages(**drawn)
+        paths = {key: self.rd.relative(path) for key, path in written.items()}
+        return assessment.metrics, StageImages(**paths)
 
     def _stage_record(
         self,

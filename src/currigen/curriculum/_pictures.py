@@ -42,6 +42,41 @@ def wanted_pictures(config: RunConfig) -> frozenset[str]:
     )
 
 
+def size_limit(config: RunConfig) -> dict[str, int]:
+    """The ``max_side_px`` keyword of the render calls, passed only when the run sets one (so
+    optimizers without it keep working)."""
+    return {} if config.image_size is None else {"max_side_px": config.image_size}
+
+
+def render_stage_pictures(
+    plugin: DomainPlugin,
+    config: RunConfig,
+    state: Any,
+    cases: Sequence[Any],
+    names: Sequence[str],
+    keys: Collection[str],
+) -> dict[str, bytes | None]:
+    """The optimizer's pictures among ``keys`` (progression, behaviour) of one stage's state.
+    The test sheet comes from the assessor, with its numbers."""
+    opt, size = plugin.optimizer, size_limit(config)
+    drawn: dict[str, bytes | None] = {}
+    if "progression" in keys:
+        drawn["progression"] = opt.render_progression(state, names, **size)
+    if "behaviour" in keys:
+        drawn["behaviour"] = opt.render_behaviour(state, cases, names, **size)
+    return drawn
+
+
+def write_stage_pictures(folder: Path, pictures: dict[str, bytes | None]) -> dict[str, Path]:
+    """Write each picture to its file in the stage folder; return the paths by key."""
+    written: dict[str, Path] = {}
+    for key, png in pictures.items():
+        if png is not None:
+            written[key] = folder / STAGE_PICTURES[key]
+            atomic_write_bytes(written[key], png)
+    return written
+
+
 def stage_pictures(run_dir: RunDirectory, record: StageRecord) -> dict[str, Path]:
     """The pictures stage ``record`` has on disk, recorded or drawn later, by key."""
     recorded = record.images.model_dump()
@@ -108,21 +143,10 @@ def _draw(
     folder = rd.stage_dir(record.stage)
     state = plugin.optimizer.load_state(folder)
     cases, names = _stage_cases(plugin, record, stages)
-    size = {} if config.image_size is None else {"max_side_px": config.image_size}
-    drawn: dict[str, bytes | None] = {}
-    if "progression" in missing:
-        drawn["progression"] = plugin.optimizer.render_progression(state, names, **size)
-    if "behaviour" in missing:
-        drawn["behaviour"] = plugin.optimizer.render_behaviour(state, cases, names, **size)
+    drawn = render_stage_pictures(plugin, config, state, cases, names, missing)
     if "test" in missing:
         drawn["test"] = plugin.assessor.assess(state, cases, names).test_png
-    written: dict[str, Path] = {}
-    for key, png in drawn.items():
-        if png is not None:
-            path = folder / STAGE_PICTURES[key]
-            atomic_write_bytes(path, png)
-            written[key] = path
-    return written
+    return write_stage_pictures(folder, drawn)
 
 
 def _stage_cases(

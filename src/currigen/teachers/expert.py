@@ -33,6 +33,21 @@ EXPERT_REASONS: dict[str, str] = {
 }
 
 
+def expert_cases(domain) -> list:
+    """The domain's expert curriculum (``builtin:expert``), in order.
+
+    Raises:
+        TeacherError: the domain has none.
+    """
+    try:
+        return list(domain.load_cases(ExpertTeacher.SPEC))
+    except (OSError, ValueError, LookupError) as exc:
+        raise TeacherError(
+            f"the {domain.name!r} domain has no expert curriculum ({ExpertTeacher.SPEC}: "
+            f"{exc}); use file:PATH for a fixed curriculum there"
+        ) from exc
+
+
 class ExpertTeacher(TeacherBase):
     """Serves the domain's expert cases in their fixed order."""
 
@@ -48,14 +63,7 @@ class ExpertTeacher(TeacherBase):
     def _load(self) -> list:
         assert self.context is not None
         if self._cases is None:
-            domain = self.context.domain
-            try:
-                self._cases = list(domain.load_cases(self.SPEC))
-            except (OSError, ValueError, LookupError) as exc:
-                raise TeacherError(
-                    f"the {domain.name!r} domain has no expert curriculum ({self.SPEC}: {exc}); "
-                    "use file:PATH for a fixed curriculum there"
-                ) from exc
+            self._cases = expert_cases(self.context.domain)
         return self._cases
 
     def _propose(self, stage: int) -> CaseProposal:

@@ -71,7 +71,7 @@ from currigen.curriculum import (
 )
 from currigen.teachers._base import TeacherBase
 from currigen.teachers._screen import Candidate, Screen, ScreenWeights
-from currigen.teachers.expert import EXPERT_REASONS, ExpertTeacher
+from currigen.teachers.expert import EXPERT_REASONS, expert_cases
 
 __all__ = ["ProceduralTeacher", "ScreenWeights"]
 
@@ -157,14 +157,7 @@ class ProceduralTeacher(TeacherBase):
 
     def _expert_case(self, stage: int) -> CaseProposal:
         """Case ``stage`` of the domain's expert curriculum (lab option ``expert_prefix``)."""
-        domain = self.context.domain
-        try:
-            cases = list(domain.load_cases(ExpertTeacher.SPEC))
-        except (OSError, ValueError, LookupError) as exc:
-            raise TeacherError(
-                f"procedural: expert_prefix needs the {domain.name!r} domain's expert "
-                f"curriculum ({ExpertTeacher.SPEC}: {exc}); drop the option"
-            ) from exc
+        cases = expert_cases(self.context.domain)
         if self.expert_prefix > len(cases):
             raise TeacherError(
                 f"procedural: expert_prefix={self.expert_prefix} but the expert curriculum has "

@@ -4,6 +4,16 @@ from __future__ import annotations
 from currigen.teachers.procedural import ProceduralTeacher
 
 
+def _expert_proposal(teacher: ProceduralTeacher, stage: int, where: str):
+    """The expert curriculum's case ``stage``, proposed by ``teacher``."""
+    case = list(teacher.context.domain.load_cases("builtin:expert"))[stage - 1]
+    return teacher._proposal(
+        case,
+        f"The {where} stages follow the expert curriculum.",
+        f"Stage {stage}: the expert curriculum's arena {case.name}.",
+    )
+
+
 class ExpertPrefix(ProceduralTeacher):
     """The expert curriculum's first ``prefix`` arenas in its order, then v2's screened picks.
 
@@ -18,12 +28,7 @@ class ExpertPrefix(ProceduralTeacher):
 
     def _propose(self, stage: int):
         if stage <= self.prefix:
-            case = list(self.context.domain.load_cases("builtin:expert"))[stage - 1]
-            return self._proposal(
-                case,
-                "The first stages follow the expert curriculum.",
-                f"Stage {stage}: the expert curriculum's arena {case.name}.",
-            )
+            return _expert_proposal(self, stage, "first")
         return super()._propose(stage)
 
 
@@ -43,12 +48,7 @@ class ExpertSuffix(ProceduralTeacher):
     def _propose(self, stage: int):
         n = self.context.n_stages
         if stage > n - self.suffix:
-            case = list(self.context.domain.load_cases("builtin:expert"))[stage - 1]
-            return self._proposal(
-                case,
-                "The last stages follow the expert curriculum.",
-                f"Stage {stage}: the expert curriculum's arena {case.name}.",
-            )
+            return _expert_proposal(self, stage, "last")
         return super()._propose(stage)
 
 
