@@ -40,7 +40,7 @@ from currigen.sim._kernels import (
 )
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
 def _replay_tree(code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr,
                  traj, steps, outs):  # fmt: skip
     for p in range(code_ptr.shape[0] - 1):
@@ -64,7 +64,7 @@ def _replay_tree(code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, ta
                 outs[t0 + j, s] = reg[out_rows[p], j]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
 def _replay_rays(traj, steps, need, tasks_arena, bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr,
                  targets, cap):  # fmt: skip
     acc = 0.0
@@ -88,7 +88,7 @@ def _replay_rays(traj, steps, need, tasks_arena, bins, box, ray_h, ray_h_ptr, ra
     return acc
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
 def _candidates(traj, steps, outs, v_max):
     cand = np.empty((traj.shape[0], steps, 2))
     for t in range(traj.shape[0]):
@@ -100,7 +100,7 @@ def _candidates(traj, steps, outs, v_max):
     return cand
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
 def _replay_collisions(cand, tasks_arena, bins, box, hit_h, hit_h_ptr, hit_v, hit_v_ptr, radius):
     hits = 0
     per_arena = bins * bins + 1

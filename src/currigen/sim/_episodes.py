@@ -23,6 +23,14 @@ step-by-step simulation, which the reference tests check):
   the same distances added to the running sum one by one in step order (so the mean is the
   same float), the same collisions, poses and inputs. The arena leaves the program's active
   columns, so the tree runs on fewer of them.
+
+**No zero-division checks.** The kernel modules (this one, ``_kernels``, ``_interpreter``) are
+compiled with numba's NumPy error model. Under the default Python model every ``/`` first tests
+its divisor so that it can raise ``ZeroDivisionError``; that test costs about 2% of a robot-step
+(``docs/reproduction/bench/error_model_ab.py``). Nothing here divides by zero: every divisor is
+a positive constant of the configuration or is guarded (``_cast`` skips rows parallel to the
+ray, ``_div`` replaces a zero divisor), so the results are exactly those of the Python model.
+Functions inlined into a caller take the caller's model, so every kernel function states it.
 """
 
 from __future__ import annotations
@@ -53,7 +61,7 @@ _RING = 8  # recent poses, distances and collisions kept per arena (> MAX_PERIOD
 _ARITY = ARITY
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _used_inputs(code, c0, c1, out_row, all_inputs):
     """Input rows the program reads, and which of the 7 readings it needs to compute."""
     used = np.zeros(N_INPUTS, dtype=np.bool_)
@@ -72,7 +80,7 @@ def _used_inputs(code, c0, c1, out_row, all_inputs):
     return np.flatnonzero(used), need
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _simulate_program(
     code, c0, c1, consts, k0, k1, n_memo, out_row, n_rows, tasks_arena, t0, t1,
     bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v, hit_v_ptr,
@@ -273,7 +281,7 @@ def _simulate_program(
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _note_pose(ring, match, m, x, y, th, d, blocked, moved):
     """Records pose m (after step m-1) and returns the period of an exact repeat, or 0."""
     r = m % _RING
@@ -299,7 +307,7 @@ def _note_pose(ring, match, m, x, y, th, d, blocked, moved):
     return 0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _fill_in(ring, q, m0, steps, t, record, record_inputs, out_traj, sum_d, coll, j):
     """Steps ``m0 .. steps-1`` repeat the steps ``q`` earlier: add their distances in order."""
     for m in range(m0, steps):
@@ -319,7 +327,7 @@ def _fill_in(ring, q, m0, steps, t, record, record_inputs, out_traj, sum_d, coll
                     out_traj[t, m, i] = out_traj[t, m - q, i]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _finish(t, simulated, pose, sum_d, min_d, coll, steps,
             out_final, out_mean, out_min, out_coll, out_pos, out_steps):  # fmt: skip
     """Writes task t's record; ``pose`` is ``(x, y, heading, d, _)`` after the last step."""
@@ -332,7 +340,7 @@ def _finish(t, simulated, pose, sum_d, min_d, coll, steps,
     out_steps[t] = simulated
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _move_column(
     src, dst, reg, col_task, xs, ys, ths, cs, sn, ang, moved, turned, hist,
     sum_d, min_d, last_d, coll, cell, last_out, last_left, last_right, match, ring,
@@ -351,7 +359,7 @@ def _move_column(
     ring[dst] = ring[src]
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def _simulate_batch(
     n_workers, code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
     bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v, hit_v_ptr,

@@ -28,31 +28,31 @@ from currigen.gp._opcodes import ADD, DIV, GT, LOG, LT, MAX, MIN, MUL, SUB, TANH
 # the arithmetic of both sides. Each matches ``currigen.gp.apply_op`` bit for bit.
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _sign(x):
     s = (1.0 if x > 0.0 else 0.0) - (1.0 if x < 0.0 else 0.0)  # +-0 -> 0.0
     return x if x != x else s  # NaN stays NaN
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _max(x, y):
     m = x if x >= y else y
     return np.nan if (x != x) | (y != y) else m
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _min(x, y):
     m = x if x <= y else y
     return np.nan if (x != x) | (y != y) else m
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _div(x, y):
     q = x / (1.0 if y == 0.0 else y)
     return 1.0 if y == 0.0 else q
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _tanh_memo(x, reg, m, j):
     if x == reg[m, j] and x != 0.0:
         return reg[m + 1, j]
@@ -62,7 +62,7 @@ def _tanh_memo(x, reg, m, j):
     return y
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _log_memo(x, reg, m, j):
     if not x > 0.0:  # protected: log of a non-positive or NaN operand is 0
         return 0.0
@@ -74,7 +74,7 @@ def _log_memo(x, reg, m, j):
     return y
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def run_code(code, c0, c1, reg, n):
     """Executes register instructions ``code[c0:c1]`` on columns ``0..n-1`` of ``reg``.
 
@@ -127,7 +127,7 @@ def run_code(code, c0, c1, reg, n):
                 reg[d, j] = reg[b, j] if reg[a, j] > 0.0 else reg[c, j]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def run_code_scalar(code, c0, c1, reg, j):
     """``run_code`` for the single column ``j`` of ``reg``, without the column loops."""
     for i in range(c0, c1):

@@ -27,7 +27,7 @@ N_READINGS = 7
 HISTORY = 5  # o(k-4) .. o(k)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _cast(px, py, dx, dy, hseg, h0, h1, vseg, v0, v1, cap):
     """Distance along the unit ray (dx, dy) from (px, py) to the nearest segment, capped.
 
@@ -50,7 +50,7 @@ def _cast(px, py, dx, dy, hseg, h0, h1, vseg, v0, v1, cap):
     return best
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _bin_of(x, y, box, a, bins):
     """The bin of ``(x, y)`` in arena ``a``'s grid, or ``bins * bins`` outside its box."""
     fx = (x - box[a, 0]) * box[a, 2]
@@ -60,7 +60,7 @@ def _bin_of(x, y, box, a, bins):
     return bins * bins
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _cast_near(px, py, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap):
     """:func:`_cast` against the rows a :class:`SegmentIndex` lists for the ray's direction.
 
@@ -72,7 +72,7 @@ def _cast_near(px, py, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap):
                  ray_v_ptr[iv + 1], cap)  # fmt: skip
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
     """True if the point is within ``radius`` of any segment (distance <= r).
 
@@ -98,12 +98,12 @@ def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
     return False
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _wrap(a):
     return a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out):
     """Writes the 7 normalized readings of one pose into ``out`` (7,)."""
     c = math.cos(th)
@@ -120,7 +120,7 @@ def _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out):
     out[6] = _wrap(math.atan2(ddy, ddx) - th) / math.pi
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def wheel_speeds(out, v_max):
     """Tree output ``a'`` -> ``(left, right)`` wheel speeds in metres per step."""
     if not math.isfinite(out):
@@ -128,13 +128,13 @@ def wheel_speeds(out, v_max):
     return steering_speeds(math.tanh(out), v_max)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def steering_speeds(h, v_max):
     """Steering ``h = tanh(a')`` in [-1, 1] -> ``(left, right)`` wheel speeds."""
     return v_max * (1.0 + 2.0 * min(0.0, h)), v_max * (1.0 - 2.0 * max(0.0, h))
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius):
     """Moves along the heading unless blocked, then turns.
 
@@ -151,14 +151,14 @@ def drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius):
     return nx, ny, th + (right - left) / (2.0 * radius), blocked
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def move(x, y, th, out, hseg, h0, h1, vseg, v0, v1, radius, v_max):
     """One actuation from the raw tree output: wheel speeds, then ``drive``."""
     left, right = wheel_speeds(out, v_max)
     return drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap):
     """The 7 normalized readings of one pose, ``(7,)``."""
     out = np.empty(N_READINGS)
