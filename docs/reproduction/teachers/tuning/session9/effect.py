@@ -1,0 +1,90 @@
+"""How big is v2's edge over expert and random on our own sets? Sixteen seeds each at 8 x 10,000.
+
+Reads the lab rows of the seventh to ninth sessions (``results.jsonl`` and
+``rescore_lab_foreign2.jsonl`` in ``../session7``, ``../session8`` and this folder; the ninth
+session added seeds 9-16 of expert and random, see ``queue.sh``; ``builtin:test`` is read by
+none) and prints, for each measure,
+v2's median against each reference's, the two-sided Mann-Whitney p, Holm over the two
+references, and A12 (below 0.5: v2 better). Then it estimates, by resampling the observed seeds
+with replacement, how often a 10-repetition campaign would pass the issue's bar on that measure
+(v2 below both, Holm p < 0.05), and how many repetitions would make it pass 80% of the time.
+
+    python effect.py [SEEDS]      (default 1-16; run from this folder)
+"""
+
+import collections
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+from scipy.stats import mannwhitneyu
+
+HERE = Path(__file__).resolve().parent
+FOLDERS = (HERE.parent / "session7", HERE.parent / "session8", HERE)
+V2, REFS = "v2chk_10k", ("expert7_10k", "random7_10k")
+
+
+def rows(name: str) -> dict:
+    out = collections.defaultdict(dict)
+    for folder in FOLDERS:
+        with (folder / name).open() as f:
+            for r in map(json.loads, f):
+                out[r["tag"]][r["seed"]] = r
+    return out
+
+
+def a12(x, y) -> float:
+    """Vargha-Delaney A12 = P(X > Y) + P(X = Y) / 2; lower is better here, so below 0.5 means
+    that a v2 seed tends to beat a reference seed."""
+    x, y = np.asarray(x)[:, None], np.asarray(y)[None, :]
+    return float(((x > y) + 0.5 * (x == y)).mean())
+
+
+def holm(ps):
+    order = np.argsort(ps)
+    out, running = np.empty(len(ps)), 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (len(ps) - rank) * ps[i]))
+        out[i] = running
+    return out
+
+
+def passes(v2, refs) -> bool:
+    ps = [mannwhitneyu(v2, r).pvalue for r in refs]
+    better = all(np.median(v2) < np.median(r) for r in refs)
+    return better and bool((holm(ps) < 0.05).all())
+
+
+lo, hi = map(int, (sys.argv[1] if len(sys.argv) > 1 else "1-16").split("-"))
+lab, f2 = rows("results.jsonl"), rows("rescore_lab_foreign2.jsonl")
+measures = [("f(s*) lab", lab, "f_lab"), ("archive-best lab", lab, "arch_best"),
+            ("f(s*) foreign2", f2, "f_star"), ("archive-best foreign2", f2, "arch_best")]  # fmt: skip
+rng = np.random.default_rng(2026_12_22)
+print(f"seeds {lo}-{hi}\n")
+print("| measure | v2 | expert | p | A12 | random | p | A12 | Holm p (expert, random) "
+      "| a 10-rep campaign passes | reps for 80% |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
+for label, src, key in measures:
+    vals = {t: np.array([src[t][s][key] for s in range(lo, hi + 1) if s in src[t]])
+            for t in (V2, *REFS)}  # fmt: skip
+    v2 = vals[V2]
+    ps = [mannwhitneyu(v2, vals[t]).pvalue for t in REFS]
+    hp = holm(ps)
+    cells = [f"{np.median(v2):.3f} (n {len(v2)})"]
+    for t, p in zip(REFS, ps, strict=True):
+        cells += [f"{np.median(vals[t]):.3f} (n {len(vals[t])})", f"{p:.3f}",
+                  f"{a12(v2, vals[t]):.2f}"]  # fmt: skip
+    cells.append(f"{hp[0]:.3f}, {hp[1]:.3f}")
+
+    def rate(n, trials=400):
+        hits = 0
+        for _ in range(trials):
+            draw = [rng.choice(vals[t], n) for t in (V2, *REFS)]
+            hits += passes(draw[0], draw[1:])
+        return hits / trials
+
+    cells.append(f"{rate(10):.0%}")
+    need = next((n for n in (10, 20, 40, 80, 160) if rate(n) >= 0.8), None)
+    cells.append(f"{need}" if need else "> 160")
+    print(f"| {label} | " + " | ".join(cells) + " |")
