@@ -8,6 +8,7 @@ of definition is one edit and every implementation keeps agreeing to the last bi
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TypeVar
 
@@ -68,6 +69,24 @@ class SimConfig:
             raise ValueError(f"steps must be >= 1, got {self.steps}")
         if not 0.0 <= self.final_weight <= 1.0:
             raise ValueError(f"final_weight must lie in [0, 1], got {self.final_weight}")
+        # The kernels divide by 2 * radius (the turn) and by sensor_range / 2 (the readings),
+        # and are compiled without zero-division checks, so these are checked here instead.
+        for name, unit, zero_ok in (
+            ("radius", "metres", False),
+            ("sensor_range", "metres", False),
+            ("v_max", "metres per step", True),
+        ):
+            value = getattr(self, name)
+            try:
+                number = float(value)
+            except (TypeError, ValueError):
+                number = math.nan
+            if not (math.isfinite(number) and (number >= 0 if zero_ok else number > 0)):
+                bound = ">= 0" if zero_ok else "> 0"
+                raise ValueError(
+                    f"sim option {name} must be a finite number {bound} ({unit}), got "
+                    f"{value!r}; the default is {getattr(SimConfig, name)!r}"
+                )
 
     def fitness(self, final_distance: _Value, mean_distance: _Value) -> _Value:
         """:func:`episode_fitness` with this configuration's weight."""

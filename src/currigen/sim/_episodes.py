@@ -28,8 +28,9 @@ step-by-step simulation, which the reference tests check):
 compiled with numba's NumPy error model. Under the default Python model every ``/`` first tests
 its divisor so that it can raise ``ZeroDivisionError``; that test costs about 2% of a robot-step
 (``docs/reproduction/bench/error_model_ab.py``). Nothing here divides by zero: every divisor is
-a positive constant of the configuration or is guarded (``_cast`` skips rows parallel to the
-ray, ``_div`` replaces a zero divisor), so the results are exactly those of the Python model.
+a positive constant of the configuration (``SimConfig`` refuses others) or is guarded
+(``_cast`` skips rows parallel to the ray, ``_div`` replaces a zero divisor), so the results are
+exactly those of the Python model.
 Functions inlined into a caller take the caller's model, so every kernel function states it.
 """
 
