@@ -1,8 +1,9 @@
 #!/bin/bash
 # The ninth session's lab commands (2026-12-22, 2 workers of one thread each), run in the
-# seventh session's folder with its lab.py and rescore.py: eight more seeds of the expert and
-# random references, to measure how large v2's edge is. No new teacher; builtin:test read by none.
-# The rows they added are this folder's results.jsonl and rescore_lab_foreign2.jsonl.
+# seventh session's folder with its lab.py and rescore.py: first eight more seeds of the expert
+# and random references, to measure how large v2's edge is (effect.py), then two lab variants
+# (labt9.py). builtin:test is read by none. The rows they added are this folder's results.jsonl
+# and rescore_lab_foreign2.jsonl.
 set -e
 cd "$(dirname "$0")/../session7"
 python lab.py --spec expert --tag expert7_10k --evals 10000 --seeds 9-16 --workers 2
