@@ -12,8 +12,6 @@ with replacement, how often a 10-repetition campaign would pass the issue's bar 
     python effect.py [SEEDS]      (default 1-16; run from this folder)
 """
 
-import collections
-import json
 import sys
 from pathlib import Path
 
@@ -21,17 +19,11 @@ import numpy as np
 from scipy.stats import mannwhitneyu
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent / "session8"))
+from table import rows  # noqa: E402  (the eighth session's reader of the lab rows)
+
 FOLDERS = (HERE.parent / "session7", HERE.parent / "session8", HERE)
 V2, REFS = "v2chk_10k", ("expert7_10k", "random7_10k")
-
-
-def rows(name: str) -> dict:
-    out = collections.defaultdict(dict)
-    for folder in FOLDERS:
-        with (folder / name).open() as f:
-            for r in map(json.loads, f):
-                out[r["tag"]][r["seed"]] = r
-    return out
 
 
 def a12(x, y) -> float:
@@ -57,7 +49,7 @@ def passes(v2, refs) -> bool:
 
 
 lo, hi = map(int, (sys.argv[1] if len(sys.argv) > 1 else "1-16").split("-"))
-lab, f2 = rows("results.jsonl"), rows("rescore_lab_foreign2.jsonl")
+lab, f2 = rows("results.jsonl", FOLDERS), rows("rescore_lab_foreign2.jsonl", FOLDERS)
 measures = [("f(s*) lab", lab, "f_lab"), ("archive-best lab", lab, "arch_best"),
             ("f(s*) foreign2", f2, "f_star"), ("archive-best foreign2", f2, "arch_best")]  # fmt: skip
 rng = np.random.default_rng(2026_12_22)
