@@ -294,10 +294,10 @@ class CurriculumLoop:
         opt, folder = self.plugin.optimizer, self.rd.stage_dir(k)
         wanted = wanted_pictures(self.config)
         drawn = render_stage_pictures(self.plugin, self.config, state, cases, names, wanted)
-        if "test" in wanted:
-            assessment = self.plugin.assessor.assess(state, cases, names)
-        else:
-            assessment = self.plugin.assessor.assess(state, cases, names, picture=False)
+        # Like the size limit, ``picture=False`` is passed only when wanted, so assessors
+        # written before the keyword keep working in runs that draw everything.
+        no_sheet = {} if "test" in wanted else {"picture": False}
+        assessment = self.plugin.assessor.assess(state, cases, names, **no_sheet)
         drawn["test"] = assessment.test_png
         written = write_stage_pictures(folder, drawn)
         atomic_write_json(folder / "metrics.json", assessment.metrics.model_dump(mode="json"))

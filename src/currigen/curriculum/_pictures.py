@@ -119,8 +119,10 @@ def draw_missing_pictures(
         if stages is not None and record.stage not in stages:
             continue
         have = stage_pictures(rd, record)
-        missing = [key for key in STAGE_PICTURES if key not in have]
-        if missing and not (missing == ["test"] and record.metrics.f_test is None):
+        # A run without test cases has no test sheet to draw.
+        drawable = [k for k in STAGE_PICTURES if k != "test" or record.metrics.f_test is not None]
+        missing = [key for key in drawable if key not in have]
+        if missing:
             config = config or rd.load_config()
             if plugin is None:
                 from currigen.curriculum._runner import resolve_plugin

@@ -216,7 +216,7 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
     return title, subtitle, "\n".join(body)
 
 
-def _stage_pictures(run_dir: Path, record: RunSummary, body: list[str]) -> dict:
+def _stage_pictures(run_dir: Path, summary: RunSummary, body: list[str]) -> dict:
     """Every stage's pictures, drawing first those the run left for later
     (``RunConfig.pictures``); if they cannot be drawn, the report says why and goes on."""
     try:
@@ -227,7 +227,7 @@ def _stage_pictures(run_dir: Path, record: RunSummary, body: list[str]) -> dict:
             f"{esc(error)}); the report shows those the run wrote.</p>"
         )
         rd = RunDirectory(run_dir)
-        return {s.stage: stage_pictures(rd, s) for s in record.stages}
+        return {s.stage: stage_pictures(rd, s) for s in summary.stages}
 
 
 def _estimate(summary: dict, transcript: list[dict]) -> str:

@@ -48,6 +48,13 @@ def expert_cases(domain) -> list:
         ) from exc
 
 
+def expert_reason(case, stage: int) -> tuple[str, str]:
+    """``(label, why)`` of the expert curriculum's case ``stage``: its name (``#stage`` if it
+    has none) and why it comes where it does."""
+    label = getattr(case, "name", "") or f"#{stage}"
+    return label, EXPERT_REASONS.get(label, f"Case {label} of the expert curriculum.")
+
+
 class ExpertTeacher(TeacherBase):
     """Serves the domain's expert cases in their fixed order."""
 
@@ -75,8 +82,7 @@ class ExpertTeacher(TeacherBase):
                 f"{self.context.n_stages} stages; run with --stages {len(cases)} or fewer"
             )
         case = cases[stage - 1]
-        label = getattr(case, "name", "") or f"#{stage}"
-        why = EXPERT_REASONS.get(label, f"Case {label} of the expert curriculum.")
+        label, why = expert_reason(case, stage)
         return CaseProposal(
             case_text=self.context.domain.case_text(case),
             understood=self._understood(),

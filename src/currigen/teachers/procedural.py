@@ -71,9 +71,11 @@ from currigen.curriculum import (
 )
 from currigen.teachers._base import TeacherBase
 from currigen.teachers._screen import Candidate, Screen, ScreenWeights
-from currigen.teachers.expert import EXPERT_REASONS, expert_cases
+from currigen.teachers.expert import expert_cases, expert_reason
 
 __all__ = ["ProceduralTeacher", "ScreenWeights"]
+
+_NO_FEEDBACK = "No policy exists yet, so there is no feedback to read."
 
 
 @dataclass(frozen=True)
@@ -141,7 +143,7 @@ class ProceduralTeacher(TeacherBase):
             )[0]
             return self._proposal(
                 cand.case,
-                "No policy exists yet, so there is no feedback to read.",
+                _NO_FEEDBACK,
                 f"The first case is a {cand.origin}: gentle enough to learn from scratch. From the "
                 "next stage on, every case is chosen by screening candidates on the archive.",
             )
@@ -164,14 +166,9 @@ class ProceduralTeacher(TeacherBase):
                 f"{len(cases)} cases; use expert_prefix={len(cases)} or fewer"
             )
         case = cases[stage - 1]
-        label = getattr(case, "name", "") or f"#{stage}"
+        label, why = expert_reason(case, stage)
         fb = self.feedback
-        understood = (
-            "No policy exists yet, so there is no feedback to read."
-            if fb is None
-            else self._understood(fb)
-        )
-        why = EXPERT_REASONS.get(label, f"Case {label} of the expert curriculum.")
+        understood = _NO_FEEDBACK if fb is None else self._understood(fb)
         return self._proposal(
             case,
             understood,
