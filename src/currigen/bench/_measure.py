@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from currigen.arena import load_builtin
+from currigen.bench._environment import environment
 from currigen.bench._split import step_split
 from currigen.domains.navigation import train_stage as run_stage
 from currigen.gp import Tree, mutate, simplify_program
@@ -158,6 +159,7 @@ def run_benchmarks(
         w = (i - 1) / 7
         estimate += config.stage_evals * i * ((1 - w) * per_ep_1 + w * per_ep_8)
     out = {
+        "environment": environment(),
         "config": config.__dict__,
         "trees": {
             "count": len(trees),

@@ -135,6 +135,7 @@ def _print_table(r: dict) -> None:
     from rich.table import Table
 
     console = Console()
+    console.print(_environment_line(r["environment"]))
     s = r["trees"]["size"]
     ss = r["trees"]["simplified_size"]
     console.print(
@@ -179,6 +180,18 @@ def _print_table(r: dict) -> None:
         if key in r:
             _comparison_rows(table, r[key], title)
     console.print(table)
+
+
+def _environment_line(env: dict) -> str:
+    p = env["packages"]
+    commit = env["commit"]
+    source = (f"commit {commit['sha'][:10]}{' with uncommitted changes' if commit['dirty'] else ''}"
+              if commit else "not a git checkout")  # fmt: skip
+    return (
+        f"machine: {env['cpu']}, {env['usable_cpus']} usable CPUs, {env['numba_threads']} numba "
+        f"threads; Python {env['python']}, numpy {p['numpy']}, numba {p['numba']}, llvmlite "
+        f"{p['llvmlite']}; {source}"
+    )
 
 
 def _comparison_rows(table, comparison: dict, title: str) -> None:
