@@ -1,83 +1,16 @@
 """numba's NumPy error model against its default Python model, side by side in one process.
 
-The batch kernel on 100 real archive trees x the 8 arenas of the paper's appendix run (and on
-one arena), one thread. The kernel modules are loaded twice, as two separate packages: as
-committed (``error_model="numpy"``), and with that option removed (numba's default, which tests
-every divisor for zero before dividing). Checks that both give identical records, then prints
-the median of interleaved timings of each.
+The kernel modules are loaded twice (kernel_ab.py): as committed (``error_model="numpy"``), and
+with that option removed (numba's default, which tests every divisor for zero before dividing).
 
     python docs/reproduction/bench/error_model_ab.py [REPEATS]   (from the checkout, in its venv)
 """
-import importlib, pathlib, sys, tempfile, time
+import sys
 
-import numba
-import numpy as np
-
-from currigen.arena import resolve_arenas
-from currigen.bench import BenchConfig
-from currigen.bench._measure import realistic_trees
-from currigen.sim import SimConfig, pack_arenas
-from currigen.sim._compile import compile_program, pack_programs, prepare_program
-from currigen.sim._geometry_pack import index_segments
-
-SIM = pathlib.Path(__file__).resolve().parents[3] / "src" / "currigen" / "sim"
-MODULES = ["_work_queue", "_kernels", "_interpreter", "_episodes"]
-ROOT = pathlib.Path(tempfile.mkdtemp())
-sys.path.insert(0, str(ROOT))
-
-
-def load(package, transform):
-    (ROOT / package).mkdir()
-    (ROOT / package / "__init__.py").write_text("")
-    for name in MODULES:
-        text = (SIM / f"{name}.py").read_text().replace("currigen.sim._", f"{package}._")
-        (ROOT / package / f"{name}.py").write_text(transform(text))
-    return importlib.import_module(f"{package}._episodes")
-
+from kernel_ab import compare, load
 
 variants = {
     "numpy model (committed)": load("em_numpy", lambda t: t),
     "python model (default)": load("em_python", lambda t: t.replace(', error_model="numpy"', "")),
 }
-trees = realistic_trees(BenchConfig())
-arenas = resolve_arenas(str(SIM.parents[2] / "campaigns" / "paper-appendix.txt"))
-cfg = SimConfig()
-programs = pack_programs([compile_program(*prepare_program(t.ops, t.vals)) for t in trees])
-pack = pack_arenas(arenas)
-index = index_segments(pack, ray_reach=cfg.sensor_range, disc_reach=cfg.radius)
-n_p, n_a = len(trees), len(arenas)
-
-
-def run(module, task_ptr, tasks_arena):
-    n_t = len(tasks_arena)
-    outs = [np.empty(n_t), np.empty(n_t), np.empty(n_t), np.empty(n_t, np.int64),
-            np.empty((n_t, 2)), np.empty(n_t, np.int64)]
-    module.simulate_batch(*programs, task_ptr, tasks_arena, *index.kernel_arrays(), pack.starts,
-                          pack.targets, cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range, *outs,
-                          False, np.empty((0, cfg.steps + 1, 3)))
-    return outs
-
-
-numba.set_num_threads(1)
-repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 30
-layouts = {
-    "8 arenas": (np.arange(n_p + 1, dtype=np.int64) * n_a, np.tile(np.arange(n_a), n_p)),
-    "1 arena": (np.arange(n_p + 1, dtype=np.int64), np.zeros(n_p, dtype=np.int64)),
-}
-for layout, (task_ptr, tasks_arena) in layouts.items():
-    records = {name: run(m, task_ptr, tasks_arena) for name, m in variants.items()}
-    first = next(iter(records.values()))
-    for name, rec in records.items():
-        assert all(np.array_equal(a, b) for a, b in zip(rec, first)), f"{name} differs"
-    times = {name: [] for name in variants}
-    for _ in range(repeats):
-        for name, m in variants.items():
-            t = time.process_time()
-            run(m, task_ptr, tasks_arena)
-            times[name].append(time.process_time() - t)
-    steps = int(first[5].sum())
-    base = np.median(times["python model (default)"])
-    print(f"{layout}: identical records; {steps:,} simulated robot-steps, median of {repeats}")
-    for name, ts in times.items():
-        print(f"  {name:24s} {np.median(ts):.4f} s  {np.median(ts) / steps * 1e9:.0f} ns/step"
-              f"  {base / np.median(ts):.3f}x the default")
+compare(variants, int(sys.argv[1]) if len(sys.argv) > 1 else 30, "python model (default)")
