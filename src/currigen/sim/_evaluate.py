@@ -99,11 +99,14 @@ class Evaluator:
         config: Physical and episode parameters.
         cache_size: Maximum number of cached episode records (least recently used go first);
             0 disables the cache.
+        program_cache_size: Compiled programs kept between calls; when a call would pass it,
+            the programs of earlier calls are forgotten (those of the call itself are kept).
     """
 
     config: SimConfig = field(default_factory=SimConfig)
     cache_size: int = 2_000_000
     stats: EvaluatorStats = field(default_factory=EvaluatorStats)
+    program_cache_size: int = 200_000
 
     def __post_init__(self) -> None:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()
@@ -119,8 +122,13 @@ class Evaluator:
             if tree.key not in self._programs:
                 new.setdefault(tree.key, tree)
         if new:
-            if len(self._programs) + len(new) > 200_000:
-                self._programs.clear()
+            if len(self._programs) + len(new) > self.program_cache_size:
+                # Bounded memory over long runs. The programs this call already knows stay:
+                # the lookup below needs one for every tree of the call (clearing them all
+                # made a call with known and new trees fail with a KeyError).
+                self._programs = {
+                    t.key: self._programs[t.key] for t in trees if t.key in self._programs
+                }
             prepared = prepare_and_compile_all(
                 [t.ops for t in new.values()], [t.vals for t in new.values()]
             )
