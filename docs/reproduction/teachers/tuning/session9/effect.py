@@ -48,35 +48,42 @@ def passes(v2, refs) -> bool:
     return better and bool((holm(ps) < 0.05).all())
 
 
-lo, hi = map(int, (sys.argv[1] if len(sys.argv) > 1 else "1-16").split("-"))
-lab, f2 = rows("results.jsonl", FOLDERS), rows("rescore_lab_foreign2.jsonl", FOLDERS)
-measures = [("f(s*) lab", lab, "f_lab"), ("archive-best lab", lab, "arch_best"),
-            ("f(s*) foreign2", f2, "f_star"), ("archive-best foreign2", f2, "arch_best")]  # fmt: skip
-rng = np.random.default_rng(2026_12_22)
-print(f"seeds {lo}-{hi}\n")
-print("| measure | v2 | expert | p | A12 | random | p | A12 | Holm p (expert, random) "
-      "| a 10-rep campaign passes | reps for 80% |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
-for label, src, key in measures:
-    vals = {t: np.array([src[t][s][key] for s in range(lo, hi + 1) if s in src[t]])
-            for t in (V2, *REFS)}  # fmt: skip
-    v2 = vals[V2]
-    ps = [mannwhitneyu(v2, vals[t]).pvalue for t in REFS]
-    hp = holm(ps)
-    cells = [f"{np.median(v2):.3f} (n {len(v2)})"]
-    for t, p in zip(REFS, ps, strict=True):
-        cells += [f"{np.median(vals[t]):.3f} (n {len(vals[t])})", f"{p:.3f}",
-                  f"{a12(v2, vals[t]):.2f}"]  # fmt: skip
-    cells.append(f"{hp[0]:.3f}, {hp[1]:.3f}")
+def report(tag: str = V2, folders=FOLDERS, seeds: str = "1-16") -> None:
+    """The table above for teacher ``tag`` against the references (later sessions pass their
+    own tag and folders)."""
+    lo, hi = map(int, seeds.split("-"))
+    lab, f2 = rows("results.jsonl", folders), rows("rescore_lab_foreign2.jsonl", folders)
+    measures = [("f(s*) lab", lab, "f_lab"), ("archive-best lab", lab, "arch_best"),
+                ("f(s*) foreign2", f2, "f_star"), ("archive-best foreign2", f2, "arch_best")]  # fmt: skip
+    rng = np.random.default_rng(2026_12_22)
+    print(f"{tag}, seeds {lo}-{hi}\n")
+    print(f"| measure | {tag} | expert | p | A12 | random | p | A12 | Holm p (expert, random) "
+          "| a 10-rep campaign passes | reps for 80% |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for label, src, key in measures:
+        vals = {t: np.array([src[t][s][key] for s in range(lo, hi + 1) if s in src[t]])
+                for t in (tag, *REFS)}  # fmt: skip
+        v2 = vals[tag]
+        ps = [mannwhitneyu(v2, vals[t]).pvalue for t in REFS]
+        hp = holm(ps)
+        cells = [f"{np.median(v2):.3f} (n {len(v2)})"]
+        for t, p in zip(REFS, ps, strict=True):
+            cells += [f"{np.median(vals[t]):.3f} (n {len(vals[t])})", f"{p:.3f}",
+                      f"{a12(v2, vals[t]):.2f}"]  # fmt: skip
+        cells.append(f"{hp[0]:.3f}, {hp[1]:.3f}")
 
-    def rate(n, trials=400):
-        hits = 0
-        for _ in range(trials):
-            draw = [rng.choice(vals[t], n) for t in (V2, *REFS)]
-            hits += passes(draw[0], draw[1:])
-        return hits / trials
+        def rate(n, trials=400):
+            hits = 0
+            for _ in range(trials):
+                draw = [rng.choice(vals[t], n) for t in (tag, *REFS)]
+                hits += passes(draw[0], draw[1:])
+            return hits / trials
 
-    cells.append(f"{rate(10):.0%}")
-    need = next((n for n in (10, 20, 40, 80, 160) if rate(n) >= 0.8), None)
-    cells.append(f"{need}" if need else "> 160")
-    print(f"| {label} | " + " | ".join(cells) + " |")
+        cells.append(f"{rate(10):.0%}")
+        need = next((n for n in (10, 20, 40, 80, 160) if rate(n) >= 0.8), None)
+        cells.append(f"{need}" if need else "> 160")
+        print(f"| {label} | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    report(seeds=sys.argv[1] if len(sys.argv) > 1 else "1-16")
