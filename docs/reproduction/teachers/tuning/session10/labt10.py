@@ -1,5 +1,7 @@
 """Lab teachers of the tenth session: replay the bag that oracle.py chose for this seed."""
+
 from pathlib import Path
+
 from currigen.teachers.file_teacher import FileTeacher
 
 HERE = Path(__file__).resolve().parent

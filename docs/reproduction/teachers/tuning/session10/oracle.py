@@ -16,6 +16,7 @@ a real run (labt10.replay) and score it like every other lab row.
 
 python oracle.py TAG M SEEDS(a-b) [WORKERS]
 """
+
 from __future__ import annotations
 
 import json
@@ -35,6 +36,7 @@ def one(args):
         return _one(args)
     except Exception:
         import traceback
+
         print(f"seed {args[2]} FAILED:\n{traceback.format_exc()}", flush=True)
         return args[2], float("nan")
 
@@ -68,22 +70,39 @@ def _one(args):
                 cand = domain.generate_case(rng, name=f"s{k - 1}", kind=kind, difficulty=level)
                 if domain.case_text(cand) not in val_text:
                     break
-            outcome = opt.run_stage(bag + [cand], case_names=names, evaluations=10_000,
-                                    seed=stage_seed(seed, k), warm_start=state)
+            outcome = opt.run_stage(
+                bag + [cand],
+                case_names=names,
+                evaluations=10_000,
+                seed=stage_seed(seed, k),
+                warm_start=state,
+            )
             with tempfile.TemporaryDirectory() as tmp:
                 opt.save_state(outcome, Path(tmp))
                 st = opt.load_state(Path(tmp))
             elites = st.archive.best_k(TOP)
             fit = ev.evaluate([e.solution for e in elites], val).fitness.mean(axis=1)
             score = float(fit[0] + fit.min())
-            log.append(dict(stage=k, cand=c, kind=kind, level=round(level, 3),
-                            f_star_val=float(fit[0]), arch_val=float(fit.min()), score=score))
+            log.append(
+                dict(
+                    stage=k,
+                    cand=c,
+                    kind=kind,
+                    level=round(level, 3),
+                    f_star_val=float(fit[0]),
+                    arch_val=float(fit.min()),
+                    score=score,
+                )
+            )
             if best is None or score < best[0]:
                 best = (score, cand, st, kind, level)
         _, cand, state, kind, level = best
         bag.append(cand)
-        print(f"seed {seed} stage {k}: picked {kind} {level:.2f} score {best[0]:.4f} "
-              f"({time.perf_counter() - t0:.0f} s)", flush=True)
+        print(
+            f"seed {seed} stage {k}: picked {kind} {level:.2f} score {best[0]:.4f} "
+            f"({time.perf_counter() - t0:.0f} s)",
+            flush=True,
+        )
     out = HERE / "oracle" / tag
     out.mkdir(parents=True, exist_ok=True)
     (out / f"bag_{teacher_seed(seed)}.txt").write_text(dump_arenas(bag))
