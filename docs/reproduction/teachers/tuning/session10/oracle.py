@@ -6,7 +6,8 @@ difficulties), runs the real stage (10,000 evaluations, the loop's stage seed, w
 from the chosen state) once per candidate, and keeps the candidate whose resulting archive
 does best on a validation bag of its own (the generator's validation draw with seed VSEED,
 which no lab, foreign or test set comes from):
-    score = f(s*; V) + archive-best(V)   (the two measures of the done-when bar)
+    score = f(s*; V) + archive-best(V)   (the two measures of the done-when bar; RULE "sum")
+    score = archive-best(V)              (RULE "archive": only the measure v2 loses on)
 It costs M full stages per stage, far beyond a teacher's 10% budget, so it is not a teacher we
 could ship. What it answers: how much better can a curriculum of generator arenas make s* and
 the archive, if its designer could see the outcome of each choice on held-out cases?
@@ -14,7 +15,7 @@ the archive, if its designer could see the outcome of each choice on held-out ca
 The chosen bag is written to oracle/TAG/bag_<teacher_seed>.txt, so that lab.py can replay it as
 a real run (labt10.replay) and score it like every other lab row.
 
-python oracle.py TAG M SEEDS(a-b) [WORKERS]
+python oracle.py TAG M SEEDS(a-b) [WORKERS] [RULE]      (RULE: sum, the default, or archive)
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ def one(args):
 
 
 def _one(args):
-    tag, m, seed = args
+    tag, m, seed, rule = args
     os.environ["NUMBA_NUM_THREADS"] = "1"
     import numpy as np
 
@@ -82,7 +83,7 @@ def _one(args):
                 st = opt.load_state(Path(tmp))
             elites = st.archive.best_k(TOP)
             fit = ev.evaluate([e.solution for e in elites], val).fitness.mean(axis=1)
-            score = float(fit[0] + fit.min())
+            score = float(fit.min() if rule == "archive" else fit[0] + fit.min())
             log.append(
                 dict(
                     stage=k,
@@ -113,7 +114,10 @@ def _one(args):
 if __name__ == "__main__":
     tag, m, seeds = sys.argv[1], int(sys.argv[2]), sys.argv[3]
     workers = int(sys.argv[4]) if len(sys.argv) > 4 else 2
+    rule = sys.argv[5] if len(sys.argv) > 5 else "sum"
+    if rule not in ("sum", "archive"):
+        sys.exit(f"RULE is sum or archive, not {rule!r}")
     lo, hi = map(int, seeds.split("-"))
     with ProcessPoolExecutor(workers) as ex:
-        for seed, wall in ex.map(one, [(tag, m, s) for s in range(lo, hi + 1)]):
+        for seed, wall in ex.map(one, [(tag, m, s, rule) for s in range(lo, hi + 1)]):
             print(f"seed {seed} done in {wall:.0f} s", flush=True)
