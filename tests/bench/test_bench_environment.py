@@ -37,7 +37,8 @@ def test_cpu_model_reads_the_model_name_and_falls_back_without_cpuinfo(tmp_path)
 
 
 def _git(root, *args):
-    subprocess.run(["git", "-C", str(root), *args], check=True, capture_output=True)
+    return subprocess.run(["git", "-C", str(root), *args], check=True, capture_output=True,
+                          text=True).stdout.strip()  # fmt: skip
 
 
 @pytest.mark.skipif(shutil.which("git") is None, reason="git is not installed")
@@ -46,8 +47,7 @@ def test_source_commit_gives_the_sha_and_flags_uncommitted_changes(tmp_path):
     (tmp_path / "a.txt").write_text("one")
     _git(tmp_path, "add", "a.txt")
     _git(tmp_path, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "one")
-    sha = subprocess.run(["git", "-C", str(tmp_path), "rev-parse", "HEAD"], check=True,
-                         capture_output=True, text=True).stdout.strip()  # fmt: skip
+    sha = _git(tmp_path, "rev-parse", "HEAD")
     assert source_commit(tmp_path) == {"sha": sha, "dirty": False}
     (tmp_path / "untracked.txt").write_text("not part of the code")
     assert source_commit(tmp_path)["dirty"] is False

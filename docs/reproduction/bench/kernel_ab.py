@@ -1,4 +1,5 @@
-"""Side-by-side A/B harness for kernel variants (used by error_model_ab.py and tanh_saturation_ab.py).
+"""Side-by-side A/B harness for kernel variants (error_model_ab.py, tanh_saturation_ab.py), and
+the workload that they and kernel_profile.py run.
 
 Each variant is the committed kernel modules with a text transform applied, loaded as a
 separate package, so that all variants run in one process on the same inputs: 100 real
@@ -20,12 +21,15 @@ from currigen.sim._geometry_pack import index_segments
 
 SIM = pathlib.Path(__file__).resolve().parents[3] / "src" / "currigen" / "sim"
 MODULES = ["_work_queue", "_kernels", "_interpreter", "_episodes"]
-ROOT = pathlib.Path(tempfile.mkdtemp())
-sys.path.insert(0, str(ROOT))
+_root = []  # the folder of the loaded variants, made on the first load()
 
 
 def load(package, transform):
-    """The kernel modules, transformed, as package ``package``; fails if nothing changed."""
+    """The kernel modules, transformed, as package ``package``; prints how many changed."""
+    if not _root:
+        _root.append(pathlib.Path(tempfile.mkdtemp()))
+        sys.path.insert(0, str(_root[0]))
+    ROOT = _root[0]
     (ROOT / package).mkdir()
     (ROOT / package / "__init__.py").write_text("")
     changed = 0
@@ -38,8 +42,13 @@ def load(package, transform):
     return importlib.import_module(f"{package}._episodes")
 
 
-def compare(variants, repeats, base):
-    """Checks identical records, then prints interleaved median timings against ``base``."""
+def workload():
+    """The inputs every kernel script here runs: ``(run, layouts)``.
+
+    ``run(simulate_batch, task_ptr, tasks_arena)`` calls a kernel's ``simulate_batch`` on the
+    100 archive trees and returns its outputs (the last one is the steps simulated per task);
+    ``layouts`` maps "8 arenas" and "1 arena" to their ``(task_ptr, tasks_arena)``.
+    """
     trees = realistic_trees(BenchConfig())
     arenas = resolve_arenas(str(SIM.parents[2] / "campaigns" / "paper-appendix.txt"))
     cfg = SimConfig()
@@ -48,20 +57,30 @@ def compare(variants, repeats, base):
     index = index_segments(pack, ray_reach=cfg.sensor_range, disc_reach=cfg.radius)
     n_p, n_a = len(trees), len(arenas)
 
-    def run(module, task_ptr, tasks_arena):
+    def run(simulate_batch, task_ptr, tasks_arena):
         n_t = len(tasks_arena)
         outs = [np.empty(n_t), np.empty(n_t), np.empty(n_t), np.empty(n_t, np.int64),
                 np.empty((n_t, 2)), np.empty(n_t, np.int64)]
-        module.simulate_batch(*programs, task_ptr, tasks_arena, *index.kernel_arrays(),
-                              pack.starts, pack.targets, cfg.steps, cfg.radius, cfg.v_max,
-                              cfg.sensor_range, *outs, False, np.empty((0, cfg.steps + 1, 3)))
+        simulate_batch(*programs, task_ptr, tasks_arena, *index.kernel_arrays(), pack.starts,
+                       pack.targets, cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range, *outs,
+                       False, np.empty((0, cfg.steps + 1, 3)))
         return outs
 
-    numba.set_num_threads(1)
     layouts = {
         "8 arenas": (np.arange(n_p + 1, dtype=np.int64) * n_a, np.tile(np.arange(n_a), n_p)),
         "1 arena": (np.arange(n_p + 1, dtype=np.int64), np.zeros(n_p, dtype=np.int64)),
     }
+    return run, layouts
+
+
+def compare(variants, repeats, base):
+    """Checks identical records, then prints interleaved median timings against ``base``."""
+    kernel, layouts = workload()
+
+    def run(module, task_ptr, tasks_arena):
+        return kernel(module.simulate_batch, task_ptr, tasks_arena)
+
+    numba.set_num_threads(1)
     for layout, (task_ptr, tasks_arena) in layouts.items():
         records = {name: run(m, task_ptr, tasks_arena) for name, m in variants.items()}
         first = next(iter(records.values()))

@@ -14,35 +14,17 @@ The setup (building the trees runs MAP-Elites, with the kernel) lands in the sam
 import sys, time
 
 import numba
-import numpy as np
 
-from currigen.arena import resolve_arenas
-from currigen.bench import BenchConfig
-from currigen.bench._measure import realistic_trees
-from currigen.sim import SimConfig, pack_arenas
-from currigen.sim._compile import compile_program, pack_programs, prepare_program
 from currigen.sim._episodes import simulate_batch
-from currigen.sim._geometry_pack import index_segments
+from kernel_ab import workload
 
 seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 60.0
-trees = realistic_trees(BenchConfig())
-arenas = resolve_arenas("campaigns/paper-appendix.txt")
-cfg = SimConfig()
-programs = pack_programs([compile_program(*prepare_program(t.ops, t.vals)) for t in trees])
-pack = pack_arenas(arenas)
-index = index_segments(pack, ray_reach=cfg.sensor_range, disc_reach=cfg.radius)
-n_p, n_a = len(trees), len(arenas)
-task_ptr = np.arange(n_p + 1, dtype=np.int64) * n_a
-tasks_arena = np.tile(np.arange(n_a, dtype=np.int64), n_p)
-n_t = n_p * n_a
-outs = [np.empty(n_t), np.empty(n_t), np.empty(n_t), np.empty(n_t, np.int64),
-        np.empty((n_t, 2)), np.empty(n_t, np.int64)]
+run, layouts = workload()
+task_ptr, tasks_arena = layouts["8 arenas"]
 numba.set_num_threads(1)
 start, calls = time.perf_counter(), 0
 while time.perf_counter() - start < seconds:
-    simulate_batch(*programs, task_ptr, tasks_arena, *index.kernel_arrays(), pack.starts,
-                   pack.targets, cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range, *outs,
-                   False, np.empty((0, cfg.steps + 1, 3)))
+    outs = run(simulate_batch, task_ptr, tasks_arena)
     calls += 1
 steps = int(outs[5].sum()) * calls
 print(f"{calls} kernel calls, {steps:,} simulated robot-steps, "

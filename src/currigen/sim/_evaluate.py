@@ -105,8 +105,8 @@ class Evaluator:
 
     config: SimConfig = field(default_factory=SimConfig)
     cache_size: int = 2_000_000
-    stats: EvaluatorStats = field(default_factory=EvaluatorStats)
     program_cache_size: int = 200_000
+    stats: EvaluatorStats = field(default_factory=EvaluatorStats)
 
     def __post_init__(self) -> None:
         self._records: OrderedDict[tuple[bytes, bytes], np.ndarray] = OrderedDict()

@@ -78,6 +78,8 @@ def _one(args):
                 seed=stage_seed(seed, k),
                 warm_start=state,
             )
+            # Through the saved state, as the loop does (it warm-starts only from load_state),
+            # so that replaying the chosen bag reproduces the state that was scored.
             with tempfile.TemporaryDirectory() as tmp:
                 opt.save_state(outcome, Path(tmp))
                 st = opt.load_state(Path(tmp))

@@ -22,24 +22,11 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "session8"))
 from table import rows  # noqa: E402  (the eighth session's reader of the lab rows)
 
+from currigen.experiments import holm  # noqa: E402
+from currigen.experiments import vargha_delaney_a12 as a12  # noqa: E402
+
 FOLDERS = (HERE.parent / "session7", HERE.parent / "session8", HERE)
 V2, REFS = "v2chk_10k", ("expert7_10k", "random7_10k")
-
-
-def a12(x, y) -> float:
-    """Vargha-Delaney A12 = P(X > Y) + P(X = Y) / 2; lower is better here, so below 0.5 means
-    that a v2 seed tends to beat a reference seed."""
-    x, y = np.asarray(x)[:, None], np.asarray(y)[None, :]
-    return float(((x > y) + 0.5 * (x == y)).mean())
-
-
-def holm(ps):
-    order = np.argsort(ps)
-    out, running = np.empty(len(ps)), 0.0
-    for rank, i in enumerate(order):
-        running = max(running, min(1.0, (len(ps) - rank) * ps[i]))
-        out[i] = running
-    return out
 
 
 def passes(v2, refs) -> bool:
@@ -48,13 +35,27 @@ def passes(v2, refs) -> bool:
     return better and bool((holm(ps) < 0.05).all())
 
 
+def pass_rate(groups, n, rng, trials=400) -> float:
+    """Share of ``trials`` campaigns of ``n`` seeds per group, drawn with replacement from
+    ``groups`` (the teacher's values first, then the references'), that pass."""
+    hits = 0
+    for _ in range(trials):
+        draw = [rng.choice(g, n) for g in groups]
+        hits += passes(draw[0], draw[1:])
+    return hits / trials
+
+
 def report(tag: str = V2, folders=FOLDERS, seeds: str = "1-16") -> None:
     """The table above for teacher ``tag`` against the references (later sessions pass their
     own tag and folders)."""
     lo, hi = map(int, seeds.split("-"))
     lab, f2 = rows("results.jsonl", folders), rows("rescore_lab_foreign2.jsonl", folders)
-    measures = [("f(s*) lab", lab, "f_lab"), ("archive-best lab", lab, "arch_best"),
-                ("f(s*) foreign2", f2, "f_star"), ("archive-best foreign2", f2, "arch_best")]  # fmt: skip
+    measures = [
+        ("f(s*) lab", lab, "f_lab"),
+        ("archive-best lab", lab, "arch_best"),
+        ("f(s*) foreign2", f2, "f_star"),
+        ("archive-best foreign2", f2, "arch_best"),
+    ]
     rng = np.random.default_rng(2026_12_22)
     print(f"{tag}, seeds {lo}-{hi}\n")
     print(f"| measure | {tag} | expert | p | A12 | random | p | A12 | Holm p (expert, random) "
@@ -71,16 +72,9 @@ def report(tag: str = V2, folders=FOLDERS, seeds: str = "1-16") -> None:
             cells += [f"{np.median(vals[t]):.3f} (n {len(vals[t])})", f"{p:.3f}",
                       f"{a12(v2, vals[t]):.2f}"]  # fmt: skip
         cells.append(f"{hp[0]:.3f}, {hp[1]:.3f}")
-
-        def rate(n, trials=400):
-            hits = 0
-            for _ in range(trials):
-                draw = [rng.choice(vals[t], n) for t in (tag, *REFS)]
-                hits += passes(draw[0], draw[1:])
-            return hits / trials
-
-        cells.append(f"{rate(10):.0%}")
-        need = next((n for n in (10, 20, 40, 80, 160) if rate(n) >= 0.8), None)
+        groups = [vals[t] for t in (tag, *REFS)]
+        cells.append(f"{pass_rate(groups, 10, rng):.0%}")
+        need = next((n for n in (10, 20, 40, 80, 160) if pass_rate(groups, n, rng) >= 0.8), None)
         cells.append(f"{need}" if need else "> 160")
         print(f"| {label} | " + " | ".join(cells) + " |")
 
