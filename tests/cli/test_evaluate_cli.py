@@ -96,9 +96,17 @@ def test_a_bad_policy_file_is_a_one_line_error_naming_the_file(tmp_path, content
     assert_one_line_error(result, "bad.json", fragment)
 
 
-def test_a_folder_given_as_the_policy_points_at_the_file_inside(tmp_path):
+def test_a_run_folder_stands_for_its_best_json(policy_file):
+    by_file = run("evaluate", policy_file, "--arenas", "builtin:classic", "--json")
+    by_folder = run("evaluate", policy_file.parent, "--arenas", "builtin:classic", "--json")
+    assert by_file.exit_code == 0 and by_folder.exit_code == 0, by_folder.output
+    assert json.loads(by_folder.stdout) == json.loads(by_file.stdout)
+
+
+def test_a_folder_without_a_best_json_says_what_to_pass(tmp_path):
+    (tmp_path / "other.json").write_text("{}")
     result = run("evaluate", tmp_path, "--arenas", "builtin:test")
-    assert_one_line_error(result, "is a folder", "best.json")
+    assert_one_line_error(result, "is a folder without a best.json", "currigen run")
 
 
 def test_a_missing_arena_file_is_a_one_line_error(policy_file, tmp_path):

@@ -167,6 +167,13 @@ def test_a_bad_policy_file_is_a_one_line_error(tmp_path):
     assert len(lines) == 1 and lines[0].startswith("Error: ") and "bad.json" in lines[0]
 
 
+def test_show_on_a_run_folder_prints_the_formula_of_its_best_json(tmp_path):
+    by_file = run("policy", "show", write(tmp_path, SMALL), "--python")
+    by_folder = run("policy", "show", tmp_path, "--python")
+    assert by_file.exit_code == 0 and by_folder.exit_code == 0, by_folder.output
+    assert by_folder.stdout == by_file.stdout and "ray_m90 + 6" in by_folder.stdout
+
+
 def test_a_missing_policy_file_is_a_one_line_error(tmp_path):
     result = run("policy", "show", tmp_path / "gone.json")
     assert result.exit_code == 2

@@ -116,13 +116,21 @@ def load_bag(spec: str) -> list[Arena]:
 
 
 def load_policy_file(path: str) -> PolicyFile:
-    """A policy file, or a :class:`CliError` naming the file and what to pass instead."""
+    """A policy file, or a :class:`CliError` naming the file and what to pass instead.
+
+    A folder stands for the ``best.json`` inside it: the ``--out`` folder of ``currigen run``
+    or ``currigen train``, whose best policy is the one people mean.
+    """
     from currigen.gp import TreeFormatError, load_policy
 
     if Path(path).is_dir():
-        raise CliError(
-            f"{path} is a folder; pass the policy file inside it, e.g. {Path(path) / 'best.json'}"
-        )
+        inside = Path(path) / "best.json"
+        if not inside.is_file():
+            raise CliError(
+                f"{path} is a folder without a best.json; pass a policy file, or the --out "
+                "folder of a `currigen run` or `currigen train`"
+            )
+        path = str(inside)
     try:
         return load_policy(path)
     except TreeFormatError as exc:

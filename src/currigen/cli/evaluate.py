@@ -17,7 +17,7 @@ from currigen.cli._common import console, friendly_errors, load_bag, load_policy
 
 
 @click.command(epilog=col.help_epilog(col.F, col.FINAL_DISTANCE, col.REACHED))
-@click.argument("policy", metavar="POLICY.json")
+@click.argument("policy", metavar="POLICY")
 @click.option(
     "--arenas",
     "arenas_spec",
@@ -29,14 +29,17 @@ from currigen.cli._common import console, friendly_errors, load_bag, load_policy
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of a table.")
 @friendly_errors
 def evaluate(policy: str, arenas_spec: str, as_json: bool) -> None:
-    """Evaluate the policy in POLICY.json (e.g. a best.json) on the arenas in FILE.
+    """Evaluate the policy in POLICY on the arenas in FILE.
+
+    POLICY is a best.json, or the run folder holding one.
 
     --json prints {"arenas": [{"name", "fitness", "final_distance", "reached", ...}],
     "mean_fitness", "mean_final_distance", "reached_fraction"}; fitness is the column f.
 
     \b
     Example:
-      currigen evaluate runs/train1/best.json --arenas builtin:test
+      currigen evaluate runs/demo --arenas builtin:classic
+      currigen evaluate runs/train1/best.json --arenas my_arenas.txt
     """
     from currigen.sim import evaluate_trees
 

@@ -53,7 +53,7 @@ def _time_limit_option(func):
 
 
 @policy.command()
-@click.argument("policy_path", metavar="POLICY.json")
+@click.argument("policy_path", metavar="POLICY")
 @click.option("--latex", is_flag=True, help="Print only the formula as LaTeX.")
 @click.option(
     "--python", "as_python", is_flag=True, help="Print a standalone Python function inputs -> a'."
@@ -83,7 +83,9 @@ def show(
     digits: int,
     width: int | None,
 ) -> None:
-    """Print the policy in POLICY.json as an exact formula, with a glossary of its inputs.
+    """Print the policy in POLICY as an exact formula, with a glossary of its inputs.
+
+    POLICY is a best.json, or the run folder holding one.
 
     The formula's variables are the 21 controller inputs: 7 sensor readings (5 rays, the
     target distance and angle, each scaled to [-1, 1]), their trends and their means; the
