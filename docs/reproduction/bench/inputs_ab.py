@@ -16,8 +16,9 @@ variants (kernel_ab.py), each keeping the order of every sum, so the records are
 
 Measured 2026-12-22 (thirteenth session), 20 repeats, identical records: 8 arenas 244-248
 ns/step for all four (doubled 1.004x, split 1.000x, both 0.989x); one arena 279-284 ns (1.008x,
-0.990x, 0.995x). A first call with 10 repeats gave 0.99-1.01x too. Within this machine's noise,
-so neither was kept: the input assembly is not where the rest goes.
+0.990x, 0.995x). Two more calls (10 repeats, and 20 after the split-rows transform was rewritten
+as three small edits) gave 0.99-1.01x too. Within this machine's noise, so neither was kept:
+the input assembly is not where the rest goes.
 """
 
 import sys
@@ -60,25 +61,17 @@ def doubled(text):
     return text
 
 
-OLD_ROWS = """            for u in used_rows:
-                if u < N_READINGS:
-                    reg[u, j] = obs[u]
-                elif u < 2 * N_READINGS:
-                    i = u - N_READINGS
-                    reg[u, j] = obs[i] - hist[j, old, i]
-                else:
-                    i = u - 2 * N_READINGS
-                    # Oldest first, as the reference sums: o(k-4) + ... + o(k).
-                    acc = hist[j, old, i]"""
-NEW_ROWS = """            for u in plain_rows:
-                reg[u, j] = obs[u]
-            for u in trend_rows:
-                i = u - N_READINGS
-                reg[u, j] = obs[i] - hist[j, old, i]
-            for u in mean_rows:
-                if True:  # keeps the indentation of the mean's loop that follows
-                    i = u - 2 * N_READINGS
-                    acc = hist[j, old, i]"""
+# The used rows, split by kind: each kind's loop replaces one branch of the committed loop (the
+# "if True:" lines keep the indentation of the code under them).
+ROWS = (
+    ("            for u in used_rows:\n                if u < N_READINGS:",
+     "            for u in plain_rows:\n                if True:"),
+    ("                elif u < 2 * N_READINGS:",
+     "            for u in trend_rows:\n                if True:"),
+    ("                else:\n                    i = u - 2 * N_READINGS",
+     "            for u in mean_rows:\n                if True:\n"
+     "                    i = u - 2 * N_READINGS"),
+)  # fmt: skip
 OLD_SETUP = "    half = cap / 2.0\n"
 NEW_SETUP = """    half = cap / 2.0
     plain_rows = used_rows[used_rows < N_READINGS]
@@ -88,7 +81,9 @@ NEW_SETUP = """    half = cap / 2.0
 
 
 def split_rows(text):
-    return sub(sub(text, OLD_ROWS, NEW_ROWS), OLD_SETUP, NEW_SETUP)
+    for old, new in ROWS:
+        text = sub(text, old, new)
+    return sub(text, OLD_SETUP, NEW_SETUP)
 
 
 variants = {

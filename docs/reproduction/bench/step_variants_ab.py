@@ -19,11 +19,11 @@ identical (kernel_ab.py checks it), and targets one finding:
 
     python docs/reproduction/bench/step_variants_ab.py [REPEATS]   (from the checkout, in its venv)
 
-Measured 2026-12-22 (thirteenth session), 16 interleaved repeats, identical records. On 8 arenas
-the variants were 1.001x, 0.990x, 1.003x and 1.009x (242-246 ns per step), and on one arena
-1.000x, 0.997x, 1.004x and 1.011x (276-280 ns). Earlier calls of each, with 10-12 repeats,
-gave the same: 0.99-1.01x. None was kept. The samples sit where the pipeline waits, but
-removing that work does not shorten the wait.
+Measured 2026-12-22 (thirteenth session), 16 interleaved repeats, identical records: on 8
+arenas 0.997x, 0.996x, 1.004x and 1.009x (243-246 ns per step), on one arena 0.970x, 0.989x,
+1.004x and 1.010x (276-288 ns). A first call, before the transforms were rewritten as the edits
+below, gave 0.99-1.01x too. None was kept: the samples sit where the core waits, and removing
+that work does not shorten the wait.
 """
 
 import sys
@@ -31,154 +31,76 @@ import sys
 from kernel_ab import compare, load
 
 
-def sub(text, old, new):
-    if "def _simulate_program" not in text:
+def sub(text, old, new, where="def _simulate_program"):
+    """Replaces every ``old`` in the module that defines ``where`` (and checks it is there)."""
+    if where not in text:
         return text
-    assert old in text, old[:80]
+    assert old in text, f"the kernel no longer has: {old[:60]!r}"
     return text.replace(old, new)
 
 
+def function(text, name):
+    """The source of the top-level function ``name`` in a module's text."""
+    start = text.index(f"def {name}(")
+    end = text.find("\n\n\n", start)
+    return text[start : end if end >= 0 else len(text)]
+
+
 def no_views(t):
-    t = sub(
-        t,
-        "period = _note_pose(ring[j], match[j], k + 1, nx, ny, nth, d, blocked, moved[j])",
-        "period = _note_pose(ring, match, j, k + 1, nx, ny, nth, d, blocked, moved[j])",
+    call = "_note_pose(ring[j], match[j], k + 1,"
+    t = sub(t, call, "_note_pose(ring, match, j, k + 1,")
+    if "def _note_pose(" not in t:
+        return t
+    old = function(t, "_note_pose")
+    new = (
+        old.replace("(ring, match, m,", "(ring, match, j, m,")
+        .replace("match[:] = 0", "match[j, :] = 0")
+        .replace("ring[", "ring[j, ")
+        .replace("match[q]", "match[j, q]")
     )
-    t = sub(
-        t,
-        '''def _note_pose(ring, match, m, x, y, th, d, blocked, moved):
-    """Records pose m (after step m-1) and returns the period of an exact repeat, or 0."""
-    r = m % _RING
-    ring[r, 0] = x
-    ring[r, 1] = y
-    ring[r, 2] = th
-    ring[r, 3] = d
-    ring[r, 4] = 1.0 if blocked else 0.0
-    if moved:
-        # Cycles are looked for only while the robot stands still (where they occur).
-        match[:] = 0
-        return 0
-    for q in range(1, MAX_PERIOD + 1):
-        if q > m:
-            break
-        p = (m - q) % _RING
-        if ring[p, 0] == x and ring[p, 1] == y and ring[p, 2] == th:
-            match[q] += 1
-            if match[q] >= HISTORY:
-                return q
-        else:
-            match[q] = 0
-    return 0''',
-        '''def _note_pose(ring, match, j, m, x, y, th, d, blocked, moved):
-    """Records pose m (after step m-1) and returns the period of an exact repeat, or 0."""
-    r = m % _RING
-    ring[j, r, 0] = x
-    ring[j, r, 1] = y
-    ring[j, r, 2] = th
-    ring[j, r, 3] = d
-    ring[j, r, 4] = 1.0 if blocked else 0.0
-    if moved:
-        # Cycles are looked for only while the robot stands still (where they occur).
-        for q in range(MAX_PERIOD + 1):
-            match[j, q] = 0
-        return 0
-    for q in range(1, MAX_PERIOD + 1):
-        if q > m:
-            break
-        p = (m - q) % _RING
-        if ring[j, p, 0] == x and ring[j, p, 1] == y and ring[j, p, 2] == th:
-            match[j, q] += 1
-            if match[j, q] >= HISTORY:
-                return q
-        else:
-            match[j, q] = 0
-    return 0''',
-    )
-    return t
-
-
-OLD_COLL = """    for s in range(h0, h1):
-        ddy = py - hseg[s, 0]
-        if abs(ddy) <= radius:
-            if hseg[s, 1] <= px <= hseg[s, 2]:
-                return True
-            ddx = hseg[s, 1] - px if px < hseg[s, 1] else px - hseg[s, 2]
-            if math.sqrt(ddx * ddx + ddy * ddy) <= radius:
-                return True
-    for s in range(v0, v1):
-        ddx = px - vseg[s, 0]
-        if abs(ddx) <= radius:
-            if vseg[s, 1] <= py <= vseg[s, 2]:
-                return True
-            ddy = vseg[s, 1] - py if py < vseg[s, 1] else py - vseg[s, 2]
-            if math.sqrt(ddx * ddx + ddy * ddy) <= radius:
-                return True
-    return False"""
-NEW_COLL = """    # One exit, so that numba can drop the reference counts of the array arguments.
-    hit = False
-    s = h0
-    while not hit and s < h1:
-        ddy = py - hseg[s, 0]
-        if abs(ddy) <= radius:
-            if hseg[s, 1] <= px <= hseg[s, 2]:
-                hit = True
-            else:
-                ddx = hseg[s, 1] - px if px < hseg[s, 1] else px - hseg[s, 2]
-                hit = math.sqrt(ddx * ddx + ddy * ddy) <= radius
-        s += 1
-    s = v0
-    while not hit and s < v1:
-        ddx = px - vseg[s, 0]
-        if abs(ddx) <= radius:
-            if vseg[s, 1] <= py <= vseg[s, 2]:
-                hit = True
-            else:
-                ddy = vseg[s, 1] - py if py < vseg[s, 1] else py - vseg[s, 2]
-                hit = math.sqrt(ddx * ddx + ddy * ddy) <= radius
-        s += 1
-    return hit"""
+    return t.replace(old, new)
 
 
 def single_exit(t):
-    if "def _collides" in t:
-        assert OLD_COLL in t
-        t = t.replace(OLD_COLL, NEW_COLL)
-    return t
-
-
-OLD_H = """            hit = (t >= 0.0) & (t < best) & (hseg[s, 1] <= x) & (x <= hseg[s, 2])
-            best = t if hit else best"""
-NEW_H = """            ok = (t >= 0.0) & (hseg[s, 1] <= x) & (x <= hseg[s, 2])
-            cand = t if ok else cap
-            best = cand if cand < best else best"""
-OLD_V = """            hit = (t >= 0.0) & (t < best) & (vseg[s, 1] <= y) & (y <= vseg[s, 2])
-            best = t if hit else best"""
-NEW_V = """            ok = (t >= 0.0) & (vseg[s, 1] <= y) & (y <= vseg[s, 2])
-            cand = t if ok else cap
-            best = cand if cand < best else best"""
+    """``_collides`` with one return: a hit sets a flag and ends both loops."""
+    if "def _collides(" not in t:
+        return t
+    old = function(t, "_collides")
+    new = old.replace("return True", "hit = True").replace("return False", "return hit")
+    new = new.replace(
+        '"""\n    for s in range(h0, h1):', '"""\n    hit = False\n    for s in range(h0, h1):'
+    )
+    for loop in ("for s in range(h0, h1):", "for s in range(v0, v1):"):
+        new = new.replace(loop, f"{loop}\n        if hit:\n            break")
+    assert new.count("hit = True") == 4 and "hit = False" in new
+    return t.replace(old, new)
 
 
 def min_chain(t):
-    if "def _cast(" in t:
-        assert OLD_H in t and OLD_V in t
-        t = t.replace(OLD_H, NEW_H).replace(OLD_V, NEW_V)
-    return t
-
-
-OLD_HALF = "                    obs[r] = d / half - 1.0"
-NEW_HALF = "                    obs[r] = (d * inv_half if half_pow2 else d / half) - 1.0"
-OLD_SET = "    half = cap / 2.0\n"
-NEW_SET = """    half = cap / 2.0
-    inv_half = 1.0 / half
-    half_pow2 = math.frexp(half)[0] == 0.5  # then d / half == d * (1 / half) exactly
-"""
+    """In ``_cast``: a segment's candidate first, then one select against the running best."""
+    where = "def _cast("
+    t = sub(t, "hit = (t >= 0.0) & (t < best) & (", "ok = (t >= 0.0) & (", where)
+    return sub(
+        t,
+        "best = t if hit else best",
+        "cand = t if ok else cap\n            best = cand if cand < best else best",
+        where,
+    )
 
 
 def mul_half(t):
-    if "def _simulate_program" in t:
-        assert OLD_HALF in t and OLD_SET in t
-        t = t.replace(OLD_HALF, NEW_HALF).replace(OLD_SET, NEW_SET, 1)
-    return t
+    """``d / half`` as ``d * (1 / half)`` when half is a power of two (the same bits)."""
+    t = sub(
+        t,
+        "obs[r] = d / half - 1.0",
+        "obs[r] = (d * inv_half if half_pow2 else d / half) - 1.0",
+    )
+    return sub(
+        t,
+        "    half = cap / 2.0\n",
+        "    half = cap / 2.0\n    inv_half = 1.0 / half\n"
+        "    half_pow2 = math.frexp(half)[0] == 0.5\n",
+    )
 
 
 variants = {
