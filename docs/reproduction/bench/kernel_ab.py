@@ -7,7 +7,7 @@ archive trees x the 8 arenas of the paper's appendix run (and x one arena), one 
 checks that every variant gives records identical to the first, then prints the median of
 interleaved timings (every repeat runs each variant once, in turn).
 """
-import importlib, pathlib, sys, tempfile, time
+import importlib, pathlib, subprocess, sys, tempfile, time
 
 import numba
 import numpy as np
@@ -24,8 +24,18 @@ MODULES = ["_work_queue", "_kernels", "_interpreter", "_episodes"]
 _root = []  # the folder of the loaded variants, made on the first load()
 
 
-def load(package, transform):
-    """The kernel modules, transformed, as package ``package``; prints how many changed."""
+def source(name, rev=None):
+    """The text of kernel module ``name``: as checked out, or at git revision ``rev``."""
+    if rev is None:
+        return (SIM / f"{name}.py").read_text()
+    path = f"src/currigen/sim/{name}.py"
+    return subprocess.run(["git", "show", f"{rev}:{path}"], cwd=SIM, check=True,
+                          capture_output=True, text=True).stdout  # fmt: skip
+
+
+def load(package, transform, rev=None):
+    """The kernel modules (at git revision ``rev``, or as checked out), transformed, as package
+    ``package``; prints how many changed."""
     if not _root:
         _root.append(pathlib.Path(tempfile.mkdtemp()))
         sys.path.insert(0, str(_root[0]))
@@ -34,7 +44,7 @@ def load(package, transform):
     (ROOT / package / "__init__.py").write_text("")
     changed = 0
     for name in MODULES:
-        text = (SIM / f"{name}.py").read_text().replace("currigen.sim._", f"{package}._")
+        text = source(name, rev).replace("currigen.sim._", f"{package}._")
         new = transform(text)
         changed += new != text
         (ROOT / package / f"{name}.py").write_text(new)

@@ -32,6 +32,12 @@ a positive constant of the configuration (``SimConfig`` refuses others) or is gu
 (``_cast`` skips rows parallel to the ray, ``_div`` replaces a zero divisor), so the results are
 exactly those of the Python model.
 Functions inlined into a caller take the caller's model, so every kernel function states it.
+
+**No reference counts in a step.** numba keeps a reference count on an array passed into an
+inlined function whose loops exit early, which costs two atomic calls a robot-step. So the
+collision test and the exact-repeat check are written in the step loop over this function's own
+arrays (sharing the scalar per-row test ``_near_segment`` with ``_collides``): 1.04-1.06x,
+identical records (``docs/reproduction/bench/refcount_ab.py``).
 """
 
 from __future__ import annotations
@@ -50,7 +56,7 @@ from currigen.sim._kernels import (
     RAY_SIN,
     _bin_of,
     _cast_near,
-    _collides,
+    _near_segment,
     _wrap,
     wheel_speeds,
 )
@@ -229,10 +235,17 @@ def _simulate_program(
             nx = x + speed * cs[j]
             ny = y + speed * sn[j]
             ic = a * per_arena + _bin_of(nx, ny, box, a, bins)
-            blocked = _collides(
-                nx, ny, hit_h, hit_h_ptr[ic], hit_h_ptr[ic + 1], hit_v, hit_v_ptr[ic],
-                hit_v_ptr[ic + 1], radius,
-            )  # fmt: skip
+            # _collides, over this function's own arrays (see _near_segment for why).
+            blocked = False
+            for w in range(hit_h_ptr[ic], hit_h_ptr[ic + 1]):
+                if _near_segment(nx, ny, hit_h[w, 0], hit_h[w, 1], hit_h[w, 2], radius):
+                    blocked = True
+                    break
+            if not blocked:
+                for w in range(hit_v_ptr[ic], hit_v_ptr[ic + 1]):
+                    if _near_segment(ny, nx, hit_v[w, 0], hit_v[w, 1], hit_v[w, 2], radius):
+                        blocked = True
+                        break
             if blocked:
                 nx = x
                 ny = y
@@ -260,7 +273,31 @@ def _simulate_program(
                 out_traj[t, k + 1, 0] = nx
                 out_traj[t, k + 1, 1] = ny
                 out_traj[t, k + 1, 2] = nth
-            period = _note_pose(ring[j], match[j], k + 1, nx, ny, nth, d, blocked, moved[j])
+            # Record pose m = k + 1 and look for an exact repeat (period q), written here rather
+            # than in an inlined helper so that numba keeps no reference counts on ring and
+            # match every step (see _near_segment).
+            m = k + 1
+            slot_m = m % _RING
+            ring[j, slot_m, 0] = nx
+            ring[j, slot_m, 1] = ny
+            ring[j, slot_m, 2] = nth
+            ring[j, slot_m, 3] = d
+            ring[j, slot_m, 4] = 1.0 if blocked else 0.0
+            period = 0
+            if moved[j]:
+                # Cycles are looked for only while the robot stands still (where they occur).
+                for q in range(MAX_PERIOD + 1):
+                    match[j, q] = 0
+            else:
+                for q in range(1, min(MAX_PERIOD, m) + 1):
+                    pq = (m - q) % _RING  # pose m - q
+                    if ring[j, pq, 0] == nx and ring[j, pq, 1] == ny and ring[j, pq, 2] == nth:
+                        match[j, q] += 1
+                        if match[j, q] >= HISTORY:
+                            period = q
+                            break
+                    else:
+                        match[j, q] = 0
             if period > 0 and k + 1 < steps:
                 _fill_in(
                     ring[j], period, k + 1, steps, t, record, record_inputs, out_traj,
@@ -280,32 +317,6 @@ def _simulate_program(
         pose = np.array([xs[j], ys[j], ths[j], last_d[j], 0.0])
         _finish(col_task[j], steps, pose, sum_d[j], min_d[j], coll[j], steps,
                 out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
-
-
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def _note_pose(ring, match, m, x, y, th, d, blocked, moved):
-    """Records pose m (after step m-1) and returns the period of an exact repeat, or 0."""
-    r = m % _RING
-    ring[r, 0] = x
-    ring[r, 1] = y
-    ring[r, 2] = th
-    ring[r, 3] = d
-    ring[r, 4] = 1.0 if blocked else 0.0
-    if moved:
-        # Cycles are looked for only while the robot stands still (where they occur).
-        match[:] = 0
-        return 0
-    for q in range(1, MAX_PERIOD + 1):
-        if q > m:
-            break
-        p = (m - q) % _RING
-        if ring[p, 0] == x and ring[p, 1] == y and ring[p, 2] == th:
-            match[q] += 1
-            if match[q] >= HISTORY:
-                return q
-        else:
-            match[q] = 0
-    return 0
 
 
 @numba.njit(cache=True, error_model="numpy")

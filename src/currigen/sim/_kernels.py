@@ -73,28 +73,37 @@ def _cast_near(px, py, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
-    """True if the point is within ``radius`` of any segment (distance <= r).
+def _near_segment(along, across, c, lo, hi, radius):
+    """True if a point is within ``radius`` of the axis-aligned segment ``lo..hi`` at ``c``.
 
-    Beside a segment the distance is the plain coordinate gap (no squaring), so a robot that
-    drives square onto a wall stops exactly where the spec's ``distance <= r`` says.
+    ``along`` is the point's coordinate along the segment, ``across`` the other one: for a
+    horizontal row ``(y, x_lo, x_hi)`` that is ``(px, py)``, for a vertical row ``(px, py)``
+    swapped. Beside a segment the distance is the plain coordinate gap (no squaring), so a robot
+    that drives square onto a wall stops exactly where the spec's ``distance <= r`` says.
+
+    It takes scalars, not the segment arrays: numba keeps a reference count on every array
+    passed into an inlined function with loops and early exits, two atomic calls a robot-step
+    (``docs/reproduction/bench/kernel_profile.md``), so the batch kernel runs the loops over
+    its own arrays and calls this per row.
     """
+    gap = across - c
+    if not abs(gap) <= radius:  # not "> radius": a NaN gap must not count as near
+        return False
+    if lo <= along <= hi:
+        return True
+    beyond = lo - along if along < lo else along - hi
+    return math.sqrt(beyond * beyond + gap * gap) <= radius
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
+    """True if the point is within ``radius`` of any segment (distance <= r)."""
     for s in range(h0, h1):
-        ddy = py - hseg[s, 0]
-        if abs(ddy) <= radius:
-            if hseg[s, 1] <= px <= hseg[s, 2]:
-                return True
-            ddx = hseg[s, 1] - px if px < hseg[s, 1] else px - hseg[s, 2]
-            if math.sqrt(ddx * ddx + ddy * ddy) <= radius:
-                return True
+        if _near_segment(px, py, hseg[s, 0], hseg[s, 1], hseg[s, 2], radius):
+            return True
     for s in range(v0, v1):
-        ddx = px - vseg[s, 0]
-        if abs(ddx) <= radius:
-            if vseg[s, 1] <= py <= vseg[s, 2]:
-                return True
-            ddy = vseg[s, 1] - py if py < vseg[s, 1] else py - vseg[s, 2]
-            if math.sqrt(ddx * ddx + ddy * ddy) <= radius:
-                return True
+        if _near_segment(py, px, vseg[s, 0], vseg[s, 1], vseg[s, 2], radius):
+            return True
     return False
 
 
