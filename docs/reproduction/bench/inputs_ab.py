@@ -25,6 +25,9 @@ import sys
 
 from kernel_ab import compare, load
 
+# The kernel these variants were written against and measured on (the kernel has changed since).
+REV = "f82f1a7"
+
 
 def sub(text, old, new):
     """Replaces ``old`` in the batch kernel's module (and checks that it is there)."""
@@ -87,9 +90,9 @@ def split_rows(text):
 
 
 variants = {
-    "committed": load("in_main", lambda t: t),
-    "doubled history": load("in_dbl", doubled),
-    "split rows": load("in_split", split_rows),
-    "both": load("in_both", lambda t: split_rows(doubled(t))),
+    "at " + REV: load("in_main", lambda t: t, REV),
+    "doubled history": load("in_dbl", doubled, REV),
+    "split rows": load("in_split", split_rows, REV),
+    "both": load("in_both", lambda t: split_rows(doubled(t)), REV),
 }
-compare(variants, int(sys.argv[1]) if len(sys.argv) > 1 else 10, "committed")
+compare(variants, int(sys.argv[1]) if len(sys.argv) > 1 else 10, "at " + REV)

@@ -11,7 +11,10 @@ out, checks identical records and times them interleaved (kernel_ab.py).
 
     python docs/reproduction/bench/refcount_ab.py [REPEATS] [REV]   (from the checkout, in its venv)
 
-RESULTS_PLACEHOLDER
+Measured 2026-12-22 (thirteenth session), 20 interleaved repeats, identical records: 8 arenas
+232 against 245 ns per step (1.057x), one arena 270 against 281 ns (1.039x). The generated code
+keeps one reference count in the step loop, down from four, and that one sits on a path taken
+once an episode.
 """
 
 import sys

@@ -30,6 +30,9 @@ import sys
 
 from kernel_ab import compare, load
 
+# The kernel these variants were written against and measured on (the kernel has changed since).
+REV = "f82f1a7"
+
 
 def sub(text, old, new, where="def _simulate_program"):
     """Replaces every ``old`` in the module that defines ``where`` (and checks it is there)."""
@@ -104,10 +107,10 @@ def mul_half(t):
 
 
 variants = {
-    "committed": load("sv_main", lambda t: t),
-    "no views in _note_pose": load("sv_views", no_views),
-    "single-exit collision": load("sv_coll", single_exit),
-    "min chain": load("sv_min", min_chain),
-    "min chain, multiply by 1/half": load("sv_half", lambda t: mul_half(min_chain(t))),
+    "at " + REV: load("sv_main", lambda t: t, REV),
+    "no views in _note_pose": load("sv_views", no_views, REV),
+    "single-exit collision": load("sv_coll", single_exit, REV),
+    "min chain": load("sv_min", min_chain, REV),
+    "min chain, multiply by 1/half": load("sv_half", lambda t: mul_half(min_chain(t)), REV),
 }
-compare(variants, int(sys.argv[1]) if len(sys.argv) > 1 else 12, "committed")
+compare(variants, int(sys.argv[1]) if len(sys.argv) > 1 else 12, "at " + REV)
