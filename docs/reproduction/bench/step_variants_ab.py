@@ -7,8 +7,9 @@ identical (kernel_ab.py checks it), and targets one finding:
 - *no views in _note_pose*: the exact-repeat check is passed ``ring[j]`` and ``match[j]``, two
   array views a step, whose reference counts numba keeps (NRT_incref/decref are 6.9% of the
   JIT samples); this variant passes the whole arrays and ``j``;
-- *single-exit collision*: ``_collides`` returns from inside its loops, and an inlined function
-  that does keeps a reference count on its array arguments; this variant has one exit;
+- *single-exit collision*: ``_collides`` returns from inside its loops; this variant has one
+  exit. Neither of these two removed the counts: numba counts any array passed into an inlined
+  function whose loops exit early. What did is refcount_ab.py's change, now committed;
 - *min chain*: in ``_cast`` the nearest hit is carried through four selects per segment; this
   variant first builds the segment's candidate (its distance or ``cap``) from what does not
   depend on the running best, then keeps the smaller, so one select per segment depends on the
