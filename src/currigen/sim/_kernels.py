@@ -33,16 +33,18 @@ def _cast(px, py, dx, dy, hseg, h0, h1, vseg, v0, v1, cap):
 
     Branch-free: every segment's hit distance is computed and kept by a select, because
     whether a wall is ahead of the ray is a coin flip the branch predictor keeps losing.
+    The row index is unsigned, so numba leaves out its negative-index wraparound on every
+    access (1.02x per robot-step, ``docs/reproduction/bench/unsigned_index_ab.py``).
     """
     best = cap
     if dy != 0.0:
-        for s in range(h0, h1):
+        for s in range(np.uint64(h0), np.uint64(h1)):
             t = (hseg[s, 0] - py) / dy
             x = px + t * dx
             hit = (t >= 0.0) & (t < best) & (hseg[s, 1] <= x) & (x <= hseg[s, 2])
             best = t if hit else best
     if dx != 0.0:
-        for s in range(v0, v1):
+        for s in range(np.uint64(v0), np.uint64(v1)):
             t = (vseg[s, 0] - px) / dx
             y = py + t * dy
             hit = (t >= 0.0) & (t < best) & (vseg[s, 1] <= y) & (y <= vseg[s, 2])
