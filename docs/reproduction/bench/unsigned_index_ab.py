@@ -5,12 +5,15 @@ maps a negative index to one counted from the end (three instructions). In the r
 segment loops the indices are never negative; with unsigned ones numba leaves it out. Two
 variants (kernel_ab.py), at REV (the commit before the change; default ``f288baf``):
 
-- *unsigned in _cast*: the segment loops run over ``np.uint64`` ranges (kept, in ``ad7d5d1``);
+- *unsigned in _cast*: the segment loops run over ``np.uint64`` ranges (kept, thirteenth session);
 - *unsigned in run_code*: the interpreter's rows and columns too (not kept: 1.01x alone).
 
     python docs/reproduction/bench/unsigned_index_ab.py [REPEATS] [REV]   (from the checkout)
 
-RESULTS_PLACEHOLDER
+Measured 2026-12-22 (thirteenth session), 16 interleaved repeats, identical records. On 8
+arenas: unsigned in _cast 1.026x (227 against 232 ns per step), in run_code 1.005x, both
+1.035x. On one arena: 1.020x, 0.999x and 1.019x. An earlier call with 12 repeats gave 1.023x
+and 1.008x.
 """
 
 import sys
