@@ -1,9 +1,10 @@
 """The per-row collision test: `_near_segment` and `_collides` decide as the two-loop test did.
 
-The thirteenth session split the collision test into a scalar per-row test, so that the batch
-kernel can loop over its own arrays without numba's reference counts. `_previous_collides` is
-the test as it was written before (plain Python floats are the same IEEE doubles), and the
-points include the cases where a rounding or a NaN would tell the two apart.
+The thirteenth session split the collision test into a scalar per-row test and loops that end
+on their condition, so that numba keeps no reference counts when it is inlined into the batch
+kernel. `_previous_collides` is the test as it was written before (plain Python floats are the
+same IEEE doubles), and the points include the cases where a rounding or a NaN would tell the
+two apart.
 """
 
 from __future__ import annotations

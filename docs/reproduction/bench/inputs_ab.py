@@ -23,18 +23,10 @@ the input assembly is not where the rest goes.
 
 import sys
 
-from kernel_ab import compare, load
+from kernel_ab import compare, edit, load
 
 # The kernel these variants were written against and measured on (the kernel has changed since).
 REV = "f82f1a7"
-
-
-def sub(text, old, new):
-    """Replaces ``old`` in the batch kernel's module (and checks that it is there)."""
-    if "def _simulate_program" not in text:
-        return text
-    assert old in text, f"the kernel no longer has: {old[:60]!r}"
-    return text.replace(old, new, 1)
 
 
 OLD_MEAN = """                    acc = hist[j, old, i]
@@ -60,7 +52,7 @@ NEW_WRITE = """                    if k == 0:
 
 def doubled(text):
     for old, new in ((OLD_MEAN, NEW_MEAN), (OLD_ALLOC, NEW_ALLOC), (OLD_WRITE, NEW_WRITE)):
-        text = sub(text, old, new)
+        text = edit(text, old, new)
     return text
 
 
@@ -85,8 +77,8 @@ NEW_SETUP = """    half = cap / 2.0
 
 def split_rows(text):
     for old, new in ROWS:
-        text = sub(text, old, new)
-    return sub(text, OLD_SETUP, NEW_SETUP)
+        text = edit(text, old, new)
+    return edit(text, OLD_SETUP, NEW_SETUP)
 
 
 variants = {

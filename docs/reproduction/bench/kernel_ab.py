@@ -33,6 +33,15 @@ def source(name, rev=None):
                           capture_output=True, text=True).stdout  # fmt: skip
 
 
+def edit(text, old, new, where="def _simulate_program"):
+    """A variant's text edit: every ``old`` replaced by ``new`` in the kernel module that
+    defines ``where`` (other modules pass through), failing if ``old`` is not there."""
+    if where not in text:
+        return text
+    assert old in text, f"the kernel no longer has: {old[:60]!r}"
+    return text.replace(old, new)
+
+
 def load(package, transform, rev=None):
     """The kernel modules (at git revision ``rev``, or as checked out), transformed, as package
     ``package``; prints how many changed."""

@@ -8,8 +8,8 @@ identical (kernel_ab.py checks it), and targets one finding:
   array views a step, whose reference counts numba keeps (NRT_incref/decref are 6.9% of the
   JIT samples); this variant passes the whole arrays and ``j``;
 - *single-exit collision*: ``_collides`` returns from inside its loops; this variant has one
-  exit. Neither of these two removed the counts: numba counts any array passed into an inlined
-  function whose loops exit early. What did is refcount_ab.py's change, now committed;
+  exit, with ``break``. Neither of these two removed the counts. What did is in
+  refcount_ab.py: the check written in the step loop, and ``while`` loops in ``_collides``;
 - *min chain*: in ``_cast`` the nearest hit is carried through four selects per segment; this
   variant first builds the segment's candidate (its distance or ``cap``) from what does not
   depend on the running best, then keeps the smaller, so one select per segment depends on the
@@ -29,18 +29,10 @@ that work does not shorten the wait.
 
 import sys
 
-from kernel_ab import compare, load
+from kernel_ab import compare, edit, load
 
 # The kernel these variants were written against and measured on (the kernel has changed since).
 REV = "f82f1a7"
-
-
-def sub(text, old, new, where="def _simulate_program"):
-    """Replaces every ``old`` in the module that defines ``where`` (and checks it is there)."""
-    if where not in text:
-        return text
-    assert old in text, f"the kernel no longer has: {old[:60]!r}"
-    return text.replace(old, new)
 
 
 def function(text, name):
@@ -52,7 +44,7 @@ def function(text, name):
 
 def no_views(t):
     call = "_note_pose(ring[j], match[j], k + 1,"
-    t = sub(t, call, "_note_pose(ring, match, j, k + 1,")
+    t = edit(t, call, "_note_pose(ring, match, j, k + 1,")
     if "def _note_pose(" not in t:
         return t
     old = function(t, "_note_pose")
@@ -83,8 +75,8 @@ def single_exit(t):
 def min_chain(t):
     """In ``_cast``: a segment's candidate first, then one select against the running best."""
     where = "def _cast("
-    t = sub(t, "hit = (t >= 0.0) & (t < best) & (", "ok = (t >= 0.0) & (", where)
-    return sub(
+    t = edit(t, "hit = (t >= 0.0) & (t < best) & (", "ok = (t >= 0.0) & (", where)
+    return edit(
         t,
         "best = t if hit else best",
         "cand = t if ok else cap\n            best = cand if cand < best else best",
@@ -94,12 +86,12 @@ def min_chain(t):
 
 def mul_half(t):
     """``d / half`` as ``d * (1 / half)`` when half is a power of two (the same bits)."""
-    t = sub(
+    t = edit(
         t,
         "obs[r] = d / half - 1.0",
         "obs[r] = (d * inv_half if half_pow2 else d / half) - 1.0",
     )
-    return sub(
+    return edit(
         t,
         "    half = cap / 2.0\n",
         "    half = cap / 2.0\n    inv_half = 1.0 / half\n"

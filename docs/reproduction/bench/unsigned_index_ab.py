@@ -18,24 +18,17 @@ and 1.008x.
 
 import sys
 
-from kernel_ab import compare, load
+from kernel_ab import compare, edit, load
 
 REPEATS = int(sys.argv[1]) if len(sys.argv) > 1 else 12
 REV = sys.argv[2] if len(sys.argv) > 2 else "f288baf"
 
 
-def sub(text, old, new):
-    assert old in text, f"the kernel no longer has: {old[:60]!r}"
-    return text.replace(old, new)
-
-
 def unsigned_cast(t):
-    if "def _cast(" not in t:
-        return t
     for side, seg in (("h", "hseg"), ("v", "vseg")):
         loop = f"for s in range({side}0, {side}1):\n            t = ({seg}"
-        t = sub(t, loop, f"for s in range(np.uint64({side}0), np.uint64({side}1)):\n"
-                         f"            t = ({seg}")  # fmt: skip
+        new = f"for s in range(np.uint64({side}0), np.uint64({side}1)):\n            t = ({seg}"
+        t = edit(t, loop, new, where="def _cast(")
     return t
 
 
@@ -46,11 +39,12 @@ def unsigned_interpreter(t):
     body = t[start:end]
     for name, col in (("d", 1), ("a", 2), ("b", 3)):
         old = f"        {name} = code[i, {col}]\n"
-        body = sub(body, old, old.replace(f"code[i, {col}]", f"np.uint64(code[i, {col}])"))
+        new = old.replace(f"code[i, {col}]", f"np.uint64(code[i, {col}])")
+        body = edit(body, old, new, where="def run_code(")
     first = "        op = code[i, 0]\n"
-    body = sub(body, first, first + "        nn = np.uint64(n)\n")
-    body = sub(body, "for j in range(n):", "for j in range(nn):")
-    body = sub(body, "c = code[i, 4]", "c = np.uint64(code[i, 4])")
+    body = edit(body, first, first + "        nn = np.uint64(n)\n", where="def run_code(")
+    body = edit(body, "for j in range(n):", "for j in range(nn):", where="def run_code(")
+    body = edit(body, "c = code[i, 4]", "c = np.uint64(code[i, 4])", where="def run_code(")
     return t[:start] + body + t[end:]
 
 

@@ -34,7 +34,7 @@ from currigen.sim._kernels import (
     RAY_SIN,
     _bin_of,
     _cast_near,
-    _near_segment,
+    _collides,
     _wrap,
     wheel_speeds,
 )
@@ -109,18 +109,8 @@ def _replay_collisions(cand, tasks_arena, bins, box, hit_h, hit_h_ptr, hit_v, hi
         for k in range(cand.shape[1]):
             x, y = cand[t, k, 0], cand[t, k, 1]
             i = a * per_arena + _bin_of(x, y, box, a, bins)
-            # As the kernel loops (over its own arrays; see _kernels._near_segment).
-            hit = False
-            for w in range(hit_h_ptr[i], hit_h_ptr[i + 1]):
-                if _near_segment(x, y, hit_h[w, 0], hit_h[w, 1], hit_h[w, 2], radius):
-                    hit = True
-                    break
-            if not hit:
-                for w in range(hit_v_ptr[i], hit_v_ptr[i + 1]):
-                    if _near_segment(y, x, hit_v[w, 0], hit_v[w, 1], hit_v[w, 2], radius):
-                        hit = True
-                        break
-            hits += hit
+            hits += _collides(x, y, hit_h, hit_h_ptr[i], hit_h_ptr[i + 1], hit_v, hit_v_ptr[i],
+                              hit_v_ptr[i + 1], radius)  # fmt: skip
     return hits
 
 

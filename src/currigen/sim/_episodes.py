@@ -33,11 +33,11 @@ a positive constant of the configuration (``SimConfig`` refuses others) or is gu
 exactly those of the Python model.
 Functions inlined into a caller take the caller's model, so every kernel function states it.
 
-**No reference counts in a step.** numba keeps a reference count on an array passed into an
-inlined function whose loops exit early, which costs two atomic calls a robot-step. So the
-collision test and the exact-repeat check are written in the step loop over this function's own
-arrays (sharing the scalar per-row test ``_near_segment`` with ``_collides``): 1.04-1.06x,
-identical records (``docs/reproduction/bench/refcount_ab.py``).
+**No reference counts in a step.** numba's reference-count pruning can fail for an array
+passed into an inlined function, and every count left is an atomic call pair a robot-step. The
+exact-repeat check is therefore written in the step loop, and ``_collides`` ends its loops on
+their condition, which the pruner handles: 1.04-1.06x, identical records
+(``docs/reproduction/bench/refcount_ab.py``).
 """
 
 from __future__ import annotations
@@ -56,7 +56,7 @@ from currigen.sim._kernels import (
     RAY_SIN,
     _bin_of,
     _cast_near,
-    _near_segment,
+    _collides,
     _wrap,
     wheel_speeds,
 )
@@ -235,17 +235,10 @@ def _simulate_program(
             nx = x + speed * cs[j]
             ny = y + speed * sn[j]
             ic = a * per_arena + _bin_of(nx, ny, box, a, bins)
-            # _collides, over this function's own arrays (see _near_segment for why).
-            blocked = False
-            for w in range(hit_h_ptr[ic], hit_h_ptr[ic + 1]):
-                if _near_segment(nx, ny, hit_h[w, 0], hit_h[w, 1], hit_h[w, 2], radius):
-                    blocked = True
-                    break
-            if not blocked:
-                for w in range(hit_v_ptr[ic], hit_v_ptr[ic + 1]):
-                    if _near_segment(ny, nx, hit_v[w, 0], hit_v[w, 1], hit_v[w, 2], radius):
-                        blocked = True
-                        break
+            blocked = _collides(
+                nx, ny, hit_h, hit_h_ptr[ic], hit_h_ptr[ic + 1], hit_v, hit_v_ptr[ic],
+                hit_v_ptr[ic + 1], radius,
+            )  # fmt: skip
             if blocked:
                 nx = x
                 ny = y
@@ -273,9 +266,9 @@ def _simulate_program(
                 out_traj[t, k + 1, 0] = nx
                 out_traj[t, k + 1, 1] = ny
                 out_traj[t, k + 1, 2] = nth
-            # Record pose m = k + 1 and look for an exact repeat (period q), written here rather
-            # than in an inlined helper so that numba keeps no reference counts on ring and
-            # match every step (see _near_segment).
+            # Record pose m = k + 1 and look for an exact repeat (period q). Written here: as
+            # an inlined helper taking ring and match, in every form tried, it made numba keep
+            # reference counts on both every step.
             m = k + 1
             slot_m = m % _RING
             ring[j, slot_m, 0] = nx
@@ -298,12 +291,12 @@ def _simulate_program(
                             break
                     else:
                         match[j, q] = 0
-            if period > 0 and k + 1 < steps:
+            if period > 0 and m < steps:
                 _fill_in(
-                    ring[j], period, k + 1, steps, t, record, record_inputs, out_traj,
+                    ring[j], period, m, steps, t, record, record_inputs, out_traj,
                     sum_d, coll, j,
                 )  # fmt: skip
-                _finish(t, k + 1, ring[j, steps % _RING], sum_d[j], min_d[j], coll[j], steps,
+                _finish(t, m, ring[j, steps % _RING], sum_d[j], min_d[j], coll[j], steps,
                         out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
                 n_act -= 1
                 if j != n_act:

@@ -82,11 +82,6 @@ def _near_segment(along, across, c, lo, hi, radius):
     horizontal row ``(y, x_lo, x_hi)`` that is ``(px, py)``, for a vertical row ``(px, py)``
     swapped. Beside a segment the distance is the plain coordinate gap (no squaring), so a robot
     that drives square onto a wall stops exactly where the spec's ``distance <= r`` says.
-
-    It takes scalars, not the segment arrays: numba keeps a reference count on every array
-    passed into an inlined function with loops and early exits, two atomic calls a robot-step
-    (``docs/reproduction/bench/kernel_profile.md``), so the batch kernel runs the loops over
-    its own arrays and calls this per row.
     """
     gap = across - c
     if not abs(gap) <= radius:  # not "> radius": a NaN gap must not count as near
@@ -99,14 +94,22 @@ def _near_segment(along, across, c, lo, hi, radius):
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
-    """True if the point is within ``radius`` of any segment (distance <= r)."""
-    for s in range(h0, h1):
-        if _near_segment(px, py, hseg[s, 0], hseg[s, 1], hseg[s, 2], radius):
-            return True
-    for s in range(v0, v1):
-        if _near_segment(py, px, vseg[s, 0], vseg[s, 1], vseg[s, 2], radius):
-            return True
-    return False
+    """True if the point is within ``radius`` of any segment (distance <= r).
+
+    The loops end on their condition, not by returning from inside: inlined into the batch
+    kernel, a version that returned early made numba keep a reference count on ``vseg``, an
+    atomic call pair every robot-step (``docs/reproduction/bench/kernel_profile.md``).
+    """
+    hit = False
+    s = h0
+    while not hit and s < h1:
+        hit = _near_segment(px, py, hseg[s, 0], hseg[s, 1], hseg[s, 2], radius)
+        s += 1
+    s = v0
+    while not hit and s < v1:
+        hit = _near_segment(py, px, vseg[s, 0], vseg[s, 1], vseg[s, 2], radius)
+        s += 1
+    return hit
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
