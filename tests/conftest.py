@@ -4,7 +4,37 @@ pytest puts this folder (``tests/``) on ``sys.path`` because this conftest lives
 ``tests/fake_llm`` imports as ``fake_llm`` from any test module.
 """
 
+import os
+import secrets
+import shutil
+import tempfile
+from pathlib import Path
+
 from fake_llm import fake_llm  # noqa: F401  (fixture re-export)
+
+
+def pytest_configure(config):
+    """One Ray authentication token for the whole session, in a file of its own.
+
+    Ray 2.61 turned token authentication on by default: every node and driver of a cluster
+    must hold the same token. A bare local ``ray.init()`` would write one to ``~/.ray`` and
+    the test cluster's ``ray start --head`` would refuse to start without one; one file named
+    by ``RAY_AUTH_TOKEN_PATH``, inherited by every node and worker started from here, serves
+    both and keeps the tests out of the home directory. Older Ray versions ignore it.
+    """
+    if os.environ.get("RAY_AUTH_TOKEN_PATH") or os.environ.get("RAY_AUTH_TOKEN"):
+        return
+    path = Path(tempfile.mkdtemp(prefix="crg-ray-token-")) / "auth_token"
+    path.write_text(secrets.token_hex(32), encoding="utf-8")
+    path.chmod(0o600)
+    os.environ["RAY_AUTH_TOKEN_PATH"] = str(path)
+    config._currigen_ray_token = path
+
+
+def pytest_unconfigure(config):
+    path = getattr(config, "_currigen_ray_token", None)
+    if path is not None:
+        shutil.rmtree(path.parent, ignore_errors=True)
 
 
 def pytest_terminal_summary(terminalreporter):

@@ -19,6 +19,9 @@ import tempfile
 import time
 from pathlib import Path
 
+# Ray's own processes that carry a ``ray::`` title without running a task.
+_NOT_TASKS = {"IDLE", "DashboardAgent", "RuntimeEnvAgent"}
+
 # Waits that are generous on a loaded 2-core machine but still bound the test.
 _NODE_TIMEOUT_S = 90.0
 
@@ -103,6 +106,37 @@ class LocalRayCluster:
             if time.time() > deadline:  # the head may still be starting its GCS
                 raise RuntimeError(f"ray cluster at {self.address} not ready:\n{self.logs()}")
             time.sleep(1.0)
+
+    def running_tasks(self, name: str) -> list[str]:
+        """The tasks node ``name``'s workers run now, by the process title Ray gives a busy
+        worker (``ray::FUNCTION``; an idle one is ``ray::IDLE``)."""
+        session = self._nodes[name].pid
+        tasks = []
+        for entry in Path("/proc").iterdir():
+            if not entry.name.isdigit():
+                continue
+            try:
+                if os.getsid(int(entry.name)) != session:
+                    continue
+                title = (entry / "cmdline").read_bytes().split(b"\0")[0].decode(errors="replace")
+            except (OSError, ValueError):
+                continue  # the process ended while we looked
+            task = title.strip().removeprefix("ray::")
+            if title.startswith("ray::") and task not in _NOT_TASKS:
+                tasks.append(task)
+        return tasks
+
+    @contextlib.contextmanager
+    def frozen(self, name: str):
+        """Stops every process of node ``name`` (SIGSTOP) while the block runs, so what the
+        block sees of it (its tasks, their files) cannot change before the block acts."""
+        group = self._nodes[name].pid
+        os.killpg(group, signal.SIGSTOP)
+        try:
+            yield
+        finally:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(group, signal.SIGCONT)
 
     def kill_node(self, name: str) -> None:
         """SIGKILLs every process of node ``name``: a node dying without warning."""

@@ -45,15 +45,21 @@ def _runs_in_progress(out: Path) -> list[Path]:
     return [d for d in runs.glob("*/rep_*") if d.is_dir() and run_status(d) != "complete"]
 
 
-def _kill_when_both_nodes_work(cluster, out: Path, killed: threading.Event, stop):
-    # Each node has one CPU and each job takes one, so two runs in progress means the second
-    # node is running one of them; kill it once that run has finished a stage (mid-way).
+def _kill_mid_job(cluster, out: Path, killed: threading.Event, stop):
+    # Kill the second node while it is certainly mid-job: frozen, one of its workers still
+    # titled with the job function, and two runs unfinished (each node has one CPU, so the
+    # second node's run is one of them and has not written its summary). Unfrozen, a short
+    # run could end between the look and the kill, and its result would reach the driver.
     while not stop.is_set():
         busy = _runs_in_progress(out)
         if len(busy) >= 2 and any(list(d.glob("stages/*/metrics.json")) for d in busy):
-            cluster.kill_node("second_node")
-            killed.set()
-            return
+            with cluster.frozen("second_node"):
+                if "execute_job" in cluster.running_tasks("second_node") and (
+                    len(_runs_in_progress(out)) >= 2
+                ):
+                    cluster.kill_node("second_node")
+                    killed.set()
+                    return
         time.sleep(0.2)
 
 
@@ -70,7 +76,7 @@ def test_smoke_campaign_on_a_two_node_cluster_survives_a_node_kill_with_local_nu
 
     killed, stop = threading.Event(), threading.Event()
     out = tmp_path / "cluster"
-    watcher = threading.Thread(target=_kill_when_both_nodes_work,
+    watcher = threading.Thread(target=_kill_mid_job,
                                args=(cluster, out, killed, stop), daemon=True)  # fmt: skip
     watcher.start()
     try:
