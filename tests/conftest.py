@@ -10,7 +10,11 @@ import shutil
 import tempfile
 from pathlib import Path
 
+import pytest
+
 from fake_llm import fake_llm  # noqa: F401  (fixture re-export)
+
+_RAY_TOKEN = pytest.StashKey[Path]()
 
 
 def pytest_configure(config):
@@ -28,11 +32,11 @@ def pytest_configure(config):
     path.write_text(secrets.token_hex(32), encoding="utf-8")
     path.chmod(0o600)
     os.environ["RAY_AUTH_TOKEN_PATH"] = str(path)
-    config._currigen_ray_token = path
+    config.stash[_RAY_TOKEN] = path
 
 
 def pytest_unconfigure(config):
-    path = getattr(config, "_currigen_ray_token", None)
+    path = config.stash.get(_RAY_TOKEN, None)
     if path is not None:
         shutil.rmtree(path.parent, ignore_errors=True)
 

@@ -14,31 +14,22 @@ first k at which the bound rejects it (on all its arenas at once, as the kernel 
     python docs/reproduction/bench/early_reject_potential.py [EVALS_PER_STAGE]
 """
 import sys, time, numpy as np
-from currigen.arena import load_builtin
+from expert_stages import expert_stages
 from currigen.domains.navigation._optimizer import NavigationProblem, bag_evaluation
-from currigen.qd._stage import MapElitesStage
 from currigen.sim import SimConfig
 
 EVALS = int(sys.argv[1]) if len(sys.argv) > 1 else 2000
-arenas = load_builtin("expert")
 cfg = SimConfig()
 problem = NavigationProblem(None)
 T = cfg.steps; v = cfg.v_max * (1 + 1e-9) + 1e-12
 j_idx = np.arange(1, T + 1)
 tot_steps = 0; saved_steps = 0; n_cand = 0; n_rej = 0; n_ent = 0
-warm = None
-for stage_i in range(1, 9):
-    bag = arenas[:stage_i]
+for stage_i, bag, st, batches in expert_stages(problem, EVALS):
     targets = np.array([a.target for a in bag])
-    st = MapElitesStage(genotype=problem.genotype, case_names=[f"s{i}" for i in range(stage_i)],
-                        descriptor_ranges=problem.descriptor_ranges, evaluations=EVALS,
-                        seed=stage_i, config=problem.options.map_elites, warm_start=warm)
     arch = st._archive
     lo = np.array([r[0] for r in arch.ranges]); hi = np.array([r[1] for r in arch.ranges]); nb = np.array(arch.bins)
     s_saved = 0; s_tot = 0
-    while not st.done:
-        sols = st.ask()
-        batch = problem.evaluator.evaluate(sols, bag, trajectories=True)
+    for _sols, batch in batches:
         be = bag_evaluation(batch, bag)
         occ = arch._occupied.reshape(nb); fit = np.where(arch._occupied, arch._fitness, np.inf).reshape(nb)
         traj = batch.trajectories  # (P, C, T+1, 3)
@@ -78,8 +69,6 @@ for stage_i in range(1, 9):
                 n_rej += 1
                 assert f_true > fit.min()
             s_saved += C * (T - kreject); s_tot += C * T
-        st.tell(be)
-    warm = st.result().archive
     saved_steps += s_saved; tot_steps += s_tot
     print(f"stage {stage_i}: archive {len(arch)} cells, skippable {s_saved / s_tot:.1%} of steps", flush=True)
 print(f"all: {n_rej}/{n_cand} candidates provably rejected early; skippable {saved_steps / tot_steps:.1%} of nominal steps")

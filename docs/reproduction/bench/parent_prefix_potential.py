@@ -24,16 +24,14 @@ in ``kernel_profile.md``).
 import sys
 
 import numpy as np
+from expert_stages import expert_stages
 
-from currigen.arena import load_builtin
-from currigen.domains.navigation._optimizer import NavigationProblem, bag_evaluation
-from currigen.qd._stage import MapElitesStage
+from currigen.domains.navigation._optimizer import NavigationProblem
 from currigen.sim import SimConfig
 
 EVALS = int(sys.argv[1]) if len(sys.argv) > 1 else 2000
 TREE_NS, STEP_NS = 52.0, 228.0  # kernel_profile.md: the tree's share of one robot-step
 
-arenas = load_builtin("expert")
 cfg = SimConfig()
 problem = NavigationProblem(None)
 genotype_type = type(problem.genotype)
@@ -51,60 +49,51 @@ genotype_type.mutate_all = recording_mutate_all
 T = cfg.steps
 totals = dict(episodes=0, same=0, neutral=0, changed=0, steps=0, child_steps=0, shared=0)
 divergence_steps: list[int] = []
-warm = None
-for stage_i in range(1, 9):
-    bag = arenas[:stage_i]
-    stage = MapElitesStage(
-        genotype=problem.genotype,
-        case_names=[f"s{i}" for i in range(stage_i)],
-        descriptor_ranges=problem.descriptor_ranges,
-        evaluations=EVALS,
-        seed=stage_i,
-        config=problem.options.map_elites,
-        warm_start=warm,
-    )
+for stage_i, bag, _stage, batches in expert_stages(problem, EVALS):
     stage_shared = stage_steps = 0
-    while not stage.done:
+    for children, batch in batches:
+        # The parents this batch's ask mutated; cleared, so that a batch drawn without
+        # mutation (a stage's first) finds none.
+        sampled_parents = parents_of_batch.copy()
         parents_of_batch.clear()
-        children = stage.ask()
-        batch = problem.evaluator.evaluate(children, bag, trajectories=True)
         n_c = len(bag)
-        totals["steps"] += len(children) * n_c * T
-        stage_steps += len(children) * n_c * T
         # A warm-started stage's first batch mutates a quarter of itself: only later batches
         # are one child per sampled parent.
-        if len(parents_of_batch) == len(children):
-            parents = problem.evaluator.evaluate(parents_of_batch, bag, trajectories=True)
-            for i, (child, parent) in enumerate(zip(children, parents_of_batch, strict=True)):
-                # The evaluator's digest of the simplified program: equal digests are what
-                # its cache answers (x + 0 and x are one program).
-                (child_digest, _), (parent_digest, _) = problem.evaluator._programs_of(
-                    [child, parent]
-                )
-                same_program = child_digest == parent_digest
-                for c in range(n_c):
-                    totals["episodes"] += 1
-                    if same_program:  # a cache hit in a real run: never simulated
-                        totals["same"] += 1
-                        totals["steps"] -= T
-                        stage_steps -= T
-                        continue
-                    totals["child_steps"] += T
-                    differs = np.any(
-                        batch.trajectories[i, c, 1:] != parents.trajectories[i, c, 1:], axis=1
-                    )
-                    # Poses after steps 1..T; the first differing pose follows the first step
-                    # whose action differs, and every step before that one is shared.
-                    first = int(np.argmax(differs)) if differs.any() else T
-                    if first == T:
-                        totals["neutral"] += 1
-                    else:
-                        totals["changed"] += 1
-                        divergence_steps.append(first)
-                    totals["shared"] += first
-                    stage_shared += first
-        stage.tell(bag_evaluation(batch, bag))
-    warm = stage.result().archive
+        paired = len(sampled_parents) == len(children)
+        if paired:
+            parents = problem.evaluator.evaluate(sampled_parents, bag, trajectories=True)
+            # The evaluator's digests of the simplified programs: equal digests are what its
+            # cache answers (x + 0 and x are one program), so such a child is never simulated.
+            programs = problem.evaluator._programs_of
+            same = [
+                child[0] == parent[0]
+                for child, parent in zip(programs(children), programs(sampled_parents), strict=True)
+            ]
+        else:
+            same = [False] * len(children)
+        simulated = (len(children) - sum(same)) * n_c * T
+        totals["steps"] += simulated
+        stage_steps += simulated
+        if not paired:
+            continue
+        for i, same_program in enumerate(same):
+            totals["episodes"] += n_c
+            if same_program:
+                totals["same"] += n_c
+                continue
+            totals["child_steps"] += n_c * T
+            # Poses after steps 1..T; the first differing pose follows the first step whose
+            # action differs, and every step before that one is shared.
+            differs = np.any(batch.trajectories[i, :, 1:] != parents.trajectories[i, :, 1:], axis=2)
+            for c in range(n_c):
+                first = int(np.argmax(differs[c])) if differs[c].any() else T
+                if first == T:
+                    totals["neutral"] += 1
+                else:
+                    totals["changed"] += 1
+                    divergence_steps.append(first)
+                totals["shared"] += first
+                stage_shared += first
     print(f"stage {stage_i}: {stage_shared / stage_steps:.1%} of its robot-steps in a shared "
           "prefix", flush=True)  # fmt: skip
 
@@ -116,7 +105,11 @@ print(f"changed episodes: first differing step median {np.median(d):.0f}, quarti
       f"{np.percentile(d, 25):.0f}-{np.percentile(d, 75):.0f}, share at step 0 "
       f"{np.mean(d == 0):.1%} (of {T})")  # fmt: skip
 shared = totals["shared"] / totals["steps"]
-print(f"robot-steps in a shared prefix: {shared:.1%} of the steps a real run simulates "
-      f"({totals['shared'] / max(totals['child_steps'], 1):.1%} of mutated children's)")
-print(f"most that reuse could save of simulation, the tree still running in shared steps: "
-      f"{shared * (1 - TREE_NS / STEP_NS):.1%}")
+print(
+    f"robot-steps in a shared prefix: {shared:.1%} of the steps a real run simulates "
+    f"({totals['shared'] / max(totals['child_steps'], 1):.1%} of mutated children's)"
+)
+print(
+    f"most that reuse could save of simulation, the tree still running in shared steps: "
+    f"{shared * (1 - TREE_NS / STEP_NS):.1%}"
+)
