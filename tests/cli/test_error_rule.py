@@ -3,6 +3,9 @@ for a failure at run time, never a traceback."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import click
 import pytest
 from click.testing import CliRunner
@@ -102,3 +105,27 @@ def test_long_messages_are_capped_with_a_count_of_the_rest():
     text = capped("\n".join(f"line {i}" for i in range(100)), 5)
     assert text.splitlines()[-1] == "  ... and 96 more lines"
     assert CommandError("x", 2).exit_code == 2
+
+
+@pytest.mark.parametrize("command", ["campaign", "report", "bench", "selftest"])
+def test_a_commands_help_does_not_load_the_error_types_modules(command):
+    # ``--help`` ends in click's Exit, which the error rule passes through untouched. Matching
+    # it against the typed errors first imported SciPy, numba and pyribs: 2-3 s per help page.
+    # These commands import nothing heavy at module level, so their help must stay light.
+    probe = (
+        "import sys\n"
+        "from currigen.cli.main import main\n"
+        f"sys.argv = ['currigen', {command!r}, '--help']\n"
+        "try:\n"
+        "    main()\n"
+        "except SystemExit as stop:\n"
+        "    assert stop.code == 0, stop.code\n"
+        "heavy = [m for m in ('scipy.stats', 'numba', 'ribs', 'currigen.experiments')"
+        " if m in sys.modules]\n"
+        "print('HEAVY', heavy)\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, timeout=60, check=True
+    )
+    assert "Usage:" in done.stdout
+    assert "HEAVY []" in done.stdout, done.stdout[-300:]

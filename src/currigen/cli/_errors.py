@@ -74,10 +74,13 @@ def _validation_text(exc: Any) -> str:
 
 def translate(exc: BaseException) -> CommandError | None:
     """The :class:`CommandError` for a typed currigen error, or None for any other."""
+    if isinstance(exc, click.ClickException | click.exceptions.Exit | click.exceptions.Abort):
+        # Already a message with its exit code, or click's own control flow (``--help``,
+        # ``--version``, Ctrl-C). Checked first so that ``currigen run --help`` does not pay
+        # for importing every module below (SciPy, numba, pyribs: about 2 s).
+        return None
     from pydantic import ValidationError
 
-    if isinstance(exc, click.ClickException):
-        return None  # already a message with its exit code
     if isinstance(exc, _usage_types()):
         text = _validation_text(exc) if isinstance(exc, ValidationError) else str(exc)
         return CommandError(text, USAGE)
