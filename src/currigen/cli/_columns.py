@@ -6,6 +6,9 @@ use the same names as the report and the campaign tables (``f(s*; C_test)`` and 
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
+from typing import Any
+
 F = "f"
 FINAL_DISTANCE = "d(600) (m)"
 REACHED = "reached"
@@ -37,3 +40,22 @@ def help_epilog(*names: str) -> str:
     width = max(len(n) for n in names)
     lines = [f"  {n:<{width}}  {MEANINGS[n]}" for n in names]
     return "\b\nColumns:\n" + "\n".join(lines)
+
+
+def policy_table(title: Any, arenas: Iterable[Mapping[str, Any]]):
+    """The rich table of one policy's results per arena (``train``, ``evaluate``).
+
+    ``arenas`` are the per-arena records of a policy report: ``name``, ``fitness``,
+    ``final_distance`` and ``reached``. The caller may add a section of totals.
+    """
+    from rich.table import Table
+
+    table = Table(title=title, caption=POLICY_LEGEND, caption_justify="left")
+    table.add_column("arena")
+    table.add_column(F, justify="right")
+    table.add_column(FINAL_DISTANCE, justify="right")
+    table.add_column(REACHED, justify="center")
+    for r in arenas:
+        table.add_row(r["name"], f"{r['fitness']:.4f}", f"{r['final_distance']:.4f}",
+                      "yes" if r["reached"] else "no")  # fmt: skip
+    return table

@@ -60,21 +60,10 @@ def evaluate(policy: str, arenas_spec: str, as_json: bool) -> None:
 
 
 def _print_table(policy: str, arenas_spec: str, report: dict) -> None:
-    from rich.table import Table
     from rich.text import Text
 
-    table = Table(
-        title=Text(f"{policy} on {arenas_spec}"),  # Text: no markup in paths
-        caption=col.POLICY_LEGEND,
-        caption_justify="left",
-    )
-    table.add_column("arena")
-    table.add_column(col.F, justify="right")
-    table.add_column(col.FINAL_DISTANCE, justify="right")
-    table.add_column(col.REACHED, justify="center")
-    for r in report["arenas"]:
-        table.add_row(r["name"], f"{r['fitness']:.4f}", f"{r['final_distance']:.4f}",
-                      "yes" if r["reached"] else "no")  # fmt: skip
+    # Text: no markup in paths
+    table = col.policy_table(Text(f"{policy} on {arenas_spec}"), report["arenas"])
     n = len(report["arenas"])
     reached = round(report["reached_fraction"] * n)
     table.add_section()

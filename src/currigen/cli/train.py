@@ -191,20 +191,7 @@ def _palette(n: int) -> list:
 
 
 def _print_summary(out_dir: Path, summary: dict) -> None:
-    from rich.table import Table
-
-    table = Table(
-        title=f"s* on {len(summary['arenas'])} arena(s)",
-        caption=col.POLICY_LEGEND,
-        caption_justify="left",
-    )
-    table.add_column("arena")
-    table.add_column(col.F, justify="right")
-    table.add_column(col.FINAL_DISTANCE, justify="right")
-    table.add_column(col.REACHED, justify="center")
-    for a in summary["arenas"]:
-        table.add_row(a["name"], f"{a['fitness']:.4f}", f"{a['final_distance']:.4f}",
-                      "yes" if a["reached"] else "no")  # fmt: skip
+    table = col.policy_table(f"s* on {len(summary['arenas'])} arena(s)", summary["arenas"])
     out = console()
     out.print(table)
     out.print(
