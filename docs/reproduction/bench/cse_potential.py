@@ -1,0 +1,46 @@
+"""Would common-subexpression elimination shorten the trees' register code? Counts it.
+
+Takes the 100 real archive trees ``currigen bench`` uses, prepares each as the kernels do (exact
+simplification, then the range fold) and counts its instructions (non-leaf nodes) against the
+distinct subtrees among them. A repeated subtree is work a CSE pass could share.
+
+    python docs/reproduction/bench/cse_potential.py     (from the checkout, in its venv; ~10 s)
+
+2026-12-23, sixteenth session: instructions 1543, distinct 1543, CSE removes 0.0%.
+"""
+
+from currigen.bench import BenchConfig
+from currigen.bench._measure import realistic_trees
+from currigen.gp._opcodes import ARITY
+from currigen.sim._compile import prepare_program
+
+
+def count(ops, vals):
+    """(instructions, distinct instructions) of one prefix program."""
+    pos = 0
+    seen = set()
+    n = 0
+
+    def subtree():
+        nonlocal pos, n
+        i = pos
+        pos += 1
+        op = int(ops[i])
+        kids = tuple(subtree() for _ in range(int(ARITY[op])))
+        if not kids:
+            return (op, float(vals[i]))
+        n += 1
+        key = (op, *kids)
+        seen.add(key)
+        return key
+
+    subtree()
+    return n, len(seen)
+
+
+total = distinct = 0
+for tree in realistic_trees(BenchConfig()):
+    n, d = count(*prepare_program(tree.ops, tree.vals))
+    total += n
+    distinct += d
+print(f"instructions {total}, distinct {distinct}, CSE removes {100 * (1 - distinct / total):.1f}%")
