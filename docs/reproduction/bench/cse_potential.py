@@ -11,31 +11,21 @@ distinct subtrees among them. A repeated subtree is work a CSE pass could share.
 
 from currigen.bench import BenchConfig
 from currigen.bench._measure import realistic_trees
-from currigen.gp._opcodes import ARITY
+from currigen.gp._nodes import to_node
 from currigen.sim._compile import prepare_program
 
 
 def count(ops, vals):
-    """(instructions, distinct instructions) of one prefix program."""
-    pos = 0
-    seen = set()
-    n = 0
-
-    def subtree():
-        nonlocal pos, n
-        i = pos
-        pos += 1
-        op = int(ops[i])
-        kids = tuple(subtree() for _ in range(int(ARITY[op])))
-        if not kids:
-            return (op, float(vals[i]))
-        n += 1
-        key = (op, *kids)
-        seen.add(key)
-        return key
-
-    subtree()
-    return n, len(seen)
+    """(instructions, distinct instructions) of one prefix program: its non-leaf nodes, and
+    how many of them differ as subtrees (``Node`` tuples compare and hash by structure)."""
+    instructions = []
+    pending = [to_node(ops, vals)]
+    while pending:
+        node = pending.pop()
+        if node.children:
+            instructions.append(node)
+            pending.extend(node.children)
+    return len(instructions), len(set(instructions))
 
 
 total = distinct = 0
