@@ -1,7 +1,8 @@
 """The column names of the tables the CLI prints, and what each one means.
 
 One place, so that ``run``, ``resume``, ``train``, ``evaluate``, their ``--help`` and the README
-use the same names as the report and the campaign tables (``f(s*; C_test)`` and so on).
+use the same names as the report and the campaign tables (``f(s*; C_test)`` and so on), and
+the per-arena table of one policy that ``train`` and ``evaluate`` print with them.
 """
 
 from __future__ import annotations
