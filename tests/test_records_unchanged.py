@@ -14,14 +14,13 @@ their bytes depend on the installed matplotlib, not on our code.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
+from tests.test_reproducible_artifacts import _without_timing, timing_fields
 
 from currigen.cli.main import cli
-from tests.test_reproducible_artifacts import _without_timing, timing_fields
 
 RECORDS = Path(__file__).parent / "data" / "records_2026-12-23"
 

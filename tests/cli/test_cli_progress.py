@@ -8,10 +8,10 @@ import json
 from click.testing import CliRunner
 from rich.console import Console
 
-from currigen.arena import load_builtin
 from currigen.cli._progress import RunProgress
 from currigen.cli.main import cli
 from currigen.curriculum import CaseProposal, RunConfig, Usage
+from currigen.domains.navigation.arena import load_builtin
 from fake_llm import Reply
 
 KEY_ENV = "CURRIGEN_TEST_KEY"

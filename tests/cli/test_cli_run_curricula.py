@@ -8,8 +8,8 @@ import shutil
 import pytest
 from click.testing import CliRunner
 
-from currigen.arena import load_arenas, resolve_arenas
 from currigen.cli.main import cli
+from currigen.domains.navigation.arena import load_arenas, resolve_arenas
 
 
 def _invoke(*args):

@@ -10,10 +10,10 @@ import json
 import pytest
 from click.testing import CliRunner
 
-from currigen.arena import load_builtin
-from currigen.arena._render import legend_labels, picture_key
 from currigen.cli.main import cli
 from currigen.domains.navigation._plots import PROGRESSION_KEY
+from currigen.domains.navigation.arena import load_builtin
+from currigen.domains.navigation.arena._render import legend_labels, picture_key
 from fake_llm import Reply
 
 KEY_ENV = "CURRIGEN_TEST_KEY"

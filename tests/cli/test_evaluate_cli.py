@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from currigen.arena import load_builtin
 from currigen.cli.main import cli
+from currigen.domains.navigation.arena import load_builtin
+from currigen.domains.navigation.sim import evaluate_trees
 from currigen.gp import ADD, CONST, MUL, TANH, VAR, Tree, save_policy
-from currigen.sim import evaluate_trees
 
 # tanh(ray_0 * 2 + angle): a small tree that steers towards the target.
 TREE = Tree(

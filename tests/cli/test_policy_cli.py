@@ -11,6 +11,7 @@ import pytest
 from click.testing import CliRunner
 
 from currigen.cli.main import cli
+from currigen.domains.navigation.sim._reference import reference_tree_value
 from currigen.gp import (
     ADD,
     CONST,
@@ -24,7 +25,6 @@ from currigen.gp import (
     ramped_half_and_half,
     save_policy,
 )
-from currigen.sim._reference import reference_tree_value
 from formula_cases import input_vectors, real_trees, same_value
 
 # ray_m90 + 2 * 3: exact folding turns the constant product into 6.

@@ -9,9 +9,9 @@ import pytest
 from click.testing import CliRunner
 
 from currigen.cli.main import cli
+from currigen.domains.navigation.sim import evaluate_trees
 from currigen.gp import TreeGenotype, load_policy
 from currigen.qd import ArchiveSnapshot
-from currigen.sim import evaluate_trees
 
 EMPTY = "e" * 15
 
@@ -86,7 +86,7 @@ def test_train_writes_the_policy_results_archive_progression_and_both_plots(bag_
 
 
 def test_the_saved_policy_scores_what_result_json_reports(bag_file, tmp_path):
-    from currigen.arena import resolve_arenas
+    from currigen.domains.navigation.arena import resolve_arenas
 
     out = tmp_path / "out"
     assert run("train", "--arenas", bag_file, "--evals", 200, "--out", out).exit_code == 0

@@ -9,7 +9,13 @@ import sys
 from pathlib import Path
 
 HERE = Path(__file__).parent
-NAVIGATION = ("currigen.arena", "currigen.sim", "currigen.qd", "currigen.gp", "currigen.domains")
+NAVIGATION = (
+    "currigen.domains.navigation.arena",
+    "currigen.domains.navigation.sim",
+    "currigen.qd",
+    "currigen.gp",
+    "currigen.domains",
+)
 
 
 def _loaded_after(code: str) -> list[str]:

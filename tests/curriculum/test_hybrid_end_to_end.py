@@ -11,8 +11,8 @@ import json
 import numpy as np
 import pytest
 
-from currigen.arena import generate_arena
 from currigen.curriculum import NullProgress, RunConfig, resume_run, run_curriculum
+from currigen.domains.navigation.arena import generate_arena
 from fake_llm import FakeLLMServer, Reply
 
 SECRET = "sk-test-HYBRID-SECRET"

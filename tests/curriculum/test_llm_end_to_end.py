@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from currigen.arena import load_builtin
 from currigen.curriculum import RunConfig, TeacherOptions, run_curriculum
+from currigen.domains.navigation.arena import load_builtin
 from currigen.teachers import make_teacher
 from fake_llm import FakeLLMServer, Reply
 

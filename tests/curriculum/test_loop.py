@@ -1,4 +1,4 @@
-"""The stage loop on the toy number domain (SPEC §1)."""
+"""The stage loop on the toy number domain (design §1)."""
 
 from __future__ import annotations
 

@@ -7,12 +7,12 @@ import json
 import pytest
 from toy_number_domain import number_plugin
 
-from currigen.arena import load_builtin
 from currigen.curriculum import NullProgress, RunConfig, resume_run, run_curriculum
 from currigen.curriculum._feedback import feedback_text
 from currigen.curriculum._validation import ValidationBagError, ValidationRecord
 from currigen.domains import make_plugin
 from currigen.domains.navigation import NavigationDomain
+from currigen.domains.navigation.arena import load_builtin
 from currigen.teachers.random_teacher import RandomTeacher
 
 

@@ -7,12 +7,12 @@ import json
 import numpy as np
 import pytest
 
-from currigen.arena import load_builtin
 from currigen.curriculum import CaseError, RunConfig, StageFeedback, TeacherContext, run_curriculum
 from currigen.domains import make_plugin
 from currigen.domains.navigation import NavigationDomain
+from currigen.domains.navigation.arena import load_builtin
+from currigen.domains.navigation.sim._evaluate import arena_key
 from currigen.gp import load_policy
-from currigen.sim._evaluate import arena_key
 from currigen.teachers.procedural import ProceduralTeacher
 
 TEST_GRIDS = [a.grid for a in load_builtin("test")]

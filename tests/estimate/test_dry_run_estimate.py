@@ -10,9 +10,9 @@ import json
 import pytest
 from click.testing import CliRunner
 
-from currigen.arena import load_builtin
 from currigen.cli.main import cli
 from currigen.curriculum import RunConfig
+from currigen.domains.navigation.arena import load_builtin
 from currigen.estimate import Calibration, estimate_run
 from currigen.estimate._tokens import anthropic_image_tokens, openai_image_tokens
 from fake_llm import FakeLLMServer, Reply
@@ -192,7 +192,7 @@ def _paper_texts_and_full_legends(body: dict) -> None:
     """The paper's text with nothing added, and every behaviour sheet with its whole legend."""
     from PIL import Image
 
-    from currigen.arena._render import legend_labels
+    from currigen.domains.navigation.arena._render import legend_labels
 
     legend = f"legend: {', '.join(legend_labels(with_trajectories=True))}"
     assert "system" not in body  # the paper preset sends no system prompt

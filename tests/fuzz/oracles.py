@@ -1,6 +1,6 @@
 """Independent validators the fuzz suites check the parsers against.
 
-Written from the documented formats (docs/arenas.md, SPEC §4), sharing no code with
+Written from the documented formats (docs/arenas.md, design §4), sharing no code with
 ``currigen``: a parser that accepts what these reject, or rejects what they accept, is wrong.
 """
 

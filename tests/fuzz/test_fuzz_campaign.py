@@ -26,8 +26,8 @@ from pydantic import ValidationError
 from strategies import hostile_text
 from toml_text import document
 
-from currigen.arena import load_builtin
 from currigen.curriculum import RunConfig
+from currigen.domains.navigation.arena import load_builtin
 from currigen.experiments import CampaignError, load_campaign
 from reliability import checked, count, fuzz_settings
 

@@ -15,7 +15,13 @@ from hypothesis import strategies as st
 from oracles import canonical_grid
 from strategies import HOSTILE_CHARS, any_grid_text, damaged_grids, well_formed_grids
 
-from currigen.arena import ArenaError, ArenaFileError, load_arenas, minimal_repair, parse_grid
+from currigen.domains.navigation.arena import (
+    ArenaError,
+    ArenaFileError,
+    load_arenas,
+    minimal_repair,
+    parse_grid,
+)
 from reliability import checked, fuzz_settings
 
 QUICK = 200

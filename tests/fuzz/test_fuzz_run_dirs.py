@@ -55,7 +55,7 @@ def interrupted(tmp_path_factory):
     """A run stopped after stage 1 of 2 (as a kill between stages leaves it)."""
     root = tmp_path_factory.mktemp("rundirs")
     run = root / "base"
-    from currigen.arena import load_builtin
+    from currigen.domains.navigation.arena import load_builtin
 
     one = load_builtin("expert")[0]  # one small test set keeps every resume quick
     (root / "test.txt").write_text(f"{one.name} {one.grid}\n")

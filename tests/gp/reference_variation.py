@@ -1,6 +1,6 @@
 """The tree builders and mutation operators as plain Python, as they were before the numba port.
 
-This is the readable statement of the draw order (SPEC §4, §5b): which random numbers are drawn,
+This is the readable statement of the draw order (design §4, §5b): which random numbers are drawn,
 from which distribution, in which order. ``currigen.gp`` runs the same algorithm compiled with
 numba, and the tests check that both produce identical trees *and* leave the generator in the
 same state, so a run's results do not depend on the implementation.

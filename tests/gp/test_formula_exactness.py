@@ -17,13 +17,13 @@ import math
 import numpy as np
 import pytest
 
+from currigen.domains.navigation.sim._reference import reference_tree_value
+from currigen.domains.navigation.sim._single import kernel_tree_value
 from currigen.gp import INPUT_NAMES, Tree, readable_formula, simplify_for_display, to_python
 from currigen.gp._intervals import apply, constant, input_box
 from currigen.gp._nodes import Node, to_node
 from currigen.gp._program_print import PYTHON_HELPERS
 from currigen.gp._simplify import display_node
-from currigen.sim._reference import reference_tree_value
-from currigen.sim._single import kernel_tree_value
 from formula_cases import input_vectors, random_trees, real_trees, same_value
 
 DOMAINS = ("any", "finite", "in-range")

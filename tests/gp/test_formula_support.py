@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from currigen.arena import load_builtin
+from currigen.domains.navigation.arena import load_builtin
+from currigen.domains.navigation.sim._single import kernel_episode
 from currigen.gp import (
     INPUT_NAMES,
     INPUTS,
@@ -23,7 +24,6 @@ from currigen.gp import (
 )
 from currigen.gp._intervals import input_box
 from currigen.gp._timelimit import TimeLimitExceeded, call_with_time_limit
-from currigen.sim._single import kernel_episode
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "inputs.md"
 

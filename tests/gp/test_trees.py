@@ -9,6 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from currigen.domains.navigation.sim._reference import reference_tree_value
 from currigen.gp import (
     ADD,
     CONST,
@@ -41,7 +42,6 @@ from currigen.gp import (
     to_latex,
     to_python,
 )  # fmt: skip
-from currigen.sim._reference import reference_tree_value
 
 
 @pytest.mark.parametrize(

@@ -19,7 +19,11 @@ from currigen.qd import MapElitesOptimizer
 from currigen.teachers import available_teachers, teacher_uses_llm
 from fake_llm import Reply
 
-NAVIGATION = ("currigen.arena", "currigen.sim", "currigen.domains.navigation")
+NAVIGATION = (
+    "currigen.domains.navigation.arena",
+    "currigen.domains.navigation.sim",
+    "currigen.domains.navigation",
+)
 
 
 def test_without_the_package_none_of_its_names_exist():

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from currigen.arena import load_builtin
 from currigen.domains.navigation import train_stage as run_stage
+from currigen.domains.navigation.arena import load_builtin
 from currigen.gp import Tree, TreeGenotype, ramped_half_and_half
 from currigen.qd import ArchiveSnapshot, BagArchive, MapElitesConfig
 from currigen.qd import warm_start_population as warm

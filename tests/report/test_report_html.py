@@ -161,7 +161,7 @@ def test_grid_strings_in_messages_keep_whole_rows(run_html):
 
 
 def test_case_grid_marks_start_and_target_like_the_plots_with_a_legend(run_html):
-    from currigen.arena._render import SYMBOLS
+    from currigen.domains.navigation.arena._render import SYMBOLS
 
     section = _section(run_html, "stage-1")
     start, target = SYMBOLS["start"].color, SYMBOLS["target"].color

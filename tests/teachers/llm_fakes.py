@@ -16,7 +16,6 @@ from pathlib import Path
 
 import numpy as np
 
-from currigen.arena import load_builtin
 from currigen.curriculum import (
     Assessment,
     CaseScore,
@@ -27,6 +26,7 @@ from currigen.curriculum import (
     StageOutcome,
 )
 from currigen.domains.navigation import NavigationDomain
+from currigen.domains.navigation.arena import load_builtin
 
 KEY_ENV = "CURRIGEN_TEST_KEY"
 # currigen selftest plants a fresh key of its own and searches every file and log for it.

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 from toy_number_domain import NumberDomain, number_plugin
 
-from currigen.arena import load_builtin
 from currigen.curriculum import (
     ProbeResult,
     RunConfig,
@@ -16,6 +15,7 @@ from currigen.curriculum import (
     TeacherOptions,
     run_curriculum,
 )
+from currigen.domains.navigation.arena import load_builtin
 from currigen.teachers import make_teacher
 from currigen.teachers.procedural_v1 import ProceduralTeacherV1
 

@@ -9,7 +9,6 @@ from pathlib import Path
 
 import pytest
 
-from currigen.arena._render import picture_key
 from currigen.curriculum import (
     CaseProblem,
     CaseProposal,
@@ -21,6 +20,7 @@ from currigen.curriculum._protocols import FEEDBACK_MODALITIES
 from currigen.curriculum._validation import ValidationRecord
 from currigen.domains.navigation import NavigationDomain
 from currigen.domains.navigation._plots import PROGRESSION_KEY
+from currigen.domains.navigation.arena._render import picture_key
 from currigen.teachers._presets import (
     BUILTIN_PRESETS,
     TEMPLATES,

@@ -9,10 +9,10 @@ distinct subtrees among them. A repeated subtree is work a CSE pass could share.
 2026-12-23, sixteenth session: instructions 1543, distinct 1543, CSE removes 0.0%.
 """
 
-from currigen.bench import BenchConfig
-from currigen.bench._measure import realistic_trees
+from currigen.domains.navigation.bench import BenchConfig
+from currigen.domains.navigation.bench._measure import realistic_trees
 from currigen.gp._nodes import to_node
-from currigen.sim._compile import prepare_program
+from currigen.domains.navigation.sim._compile import prepare_program
 
 
 def count(ops, vals):

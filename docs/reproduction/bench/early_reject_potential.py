@@ -16,7 +16,7 @@ first k at which the bound rejects it (on all its arenas at once, as the kernel 
 import sys, time, numpy as np
 from expert_stages import expert_stages
 from currigen.domains.navigation._optimizer import NavigationProblem, bag_evaluation
-from currigen.sim import SimConfig
+from currigen.domains.navigation.sim import SimConfig
 
 EVALS = int(sys.argv[1]) if len(sys.argv) > 1 else 2000
 cfg = SimConfig()

@@ -11,7 +11,7 @@ told, so a script can look at the archive as it was before the batch:
 
 from collections.abc import Iterator
 
-from currigen.arena import load_builtin
+from currigen.domains.navigation.arena import load_builtin
 from currigen.domains.navigation._optimizer import bag_evaluation
 from currigen.qd._stage import MapElitesStage
 

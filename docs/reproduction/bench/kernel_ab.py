@@ -12,12 +12,12 @@ import importlib, pathlib, subprocess, sys, tempfile, time
 import numba
 import numpy as np
 
-from currigen.arena import resolve_arenas
-from currigen.bench import BenchConfig
-from currigen.bench._measure import realistic_trees
-from currigen.sim import SimConfig, pack_arenas
-from currigen.sim._compile import compile_program, pack_programs, prepare_program
-from currigen.sim._geometry_pack import index_segments
+from currigen.domains.navigation.arena import resolve_arenas
+from currigen.domains.navigation.bench import BenchConfig
+from currigen.domains.navigation.bench._measure import realistic_trees
+from currigen.domains.navigation.sim import SimConfig, pack_arenas
+from currigen.domains.navigation.sim._compile import compile_program, pack_programs, prepare_program
+from currigen.domains.navigation.sim._geometry_pack import index_segments
 
 SIM = pathlib.Path(__file__).resolve().parents[3] / "src" / "currigen" / "sim"
 MODULES = ["_work_queue", "_kernels", "_interpreter", "_episodes"]
@@ -28,7 +28,7 @@ def source(name, rev=None):
     """The text of kernel module ``name``: as checked out, or at git revision ``rev``."""
     if rev is None:
         return (SIM / f"{name}.py").read_text()
-    path = f"src/currigen/sim/{name}.py"
+    path = f"src/currigen/domains/navigation/sim/{name}.py"
     return subprocess.run(["git", "show", f"{rev}:{path}"], cwd=SIM, check=True,
                           capture_output=True, text=True).stdout  # fmt: skip
 
@@ -53,7 +53,7 @@ def load(package, transform, rev=None):
     (ROOT / package / "__init__.py").write_text("")
     changed = 0
     for name in MODULES:
-        text = source(name, rev).replace("currigen.sim._", f"{package}._")
+        text = source(name, rev).replace("currigen.domains.navigation.sim._", f"{package}._")
         new = transform(text)
         changed += new != text
         (ROOT / package / f"{name}.py").write_text(new)

@@ -45,7 +45,7 @@ def run(out: Path, seconds: float) -> None:
     import numpy as np
     from kernel_ab import workload
 
-    from currigen.sim import _episodes
+    from currigen.domains.navigation.sim import _episodes
 
     numba.set_num_threads(1)
 

@@ -15,7 +15,7 @@ import sys, time
 
 import numba
 
-from currigen.sim._episodes import simulate_batch
+from currigen.domains.navigation.sim._episodes import simulate_batch
 from kernel_ab import workload
 
 seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 60.0

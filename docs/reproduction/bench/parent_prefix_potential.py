@@ -27,7 +27,7 @@ import numpy as np
 from expert_stages import expert_stages
 
 from currigen.domains.navigation._optimizer import NavigationProblem
-from currigen.sim import SimConfig
+from currigen.domains.navigation.sim import SimConfig
 
 EVALS = int(sys.argv[1]) if len(sys.argv) > 1 else 2000
 TREE_NS, STEP_NS = 52.0, 228.0  # kernel_profile.md: the tree's share of one robot-step

@@ -15,7 +15,7 @@ def wrap(obj, name, key):
         t = time.perf_counter(); r = f(*a, **k); acc[key] += time.perf_counter() - t; return r
     setattr(obj, name, g)
 from currigen.domains.navigation import _optimizer as O, _plots as P
-from currigen.arena import _render as R
+from currigen.domains.navigation.arena import _render as R
 import currigen.qd._assessor as A
 cls = [v for v in vars(O).values() if isinstance(v, type) and hasattr(v, "render_behaviour")][0]
 wrap(cls, "render_progression", "render_progression")

@@ -6,13 +6,13 @@ identical records, then prints the median of 15 interleaved timings of each.
     python docs/reproduction/bench/segment_index_ab.py     (from the checkout, in its venv)
 """
 import time, numpy as np, numba
-from currigen.bench import BenchConfig
-from currigen.bench._measure import realistic_trees
-from currigen.sim import SimConfig, pack_arenas
-from currigen.sim._geometry_pack import index_segments
-from currigen.sim._compile import compile_program, pack_programs, prepare_program
-from currigen.sim._episodes import simulate_batch
-from currigen.arena import resolve_arenas
+from currigen.domains.navigation.bench import BenchConfig
+from currigen.domains.navigation.bench._measure import realistic_trees
+from currigen.domains.navigation.sim import SimConfig, pack_arenas
+from currigen.domains.navigation.sim._geometry_pack import index_segments
+from currigen.domains.navigation.sim._compile import compile_program, pack_programs, prepare_program
+from currigen.domains.navigation.sim._episodes import simulate_batch
+from currigen.domains.navigation.arena import resolve_arenas
 trees = realistic_trees(BenchConfig())
 arenas = resolve_arenas("campaigns/paper-appendix.txt")
 cfg = SimConfig()

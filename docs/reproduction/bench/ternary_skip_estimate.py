@@ -12,9 +12,9 @@ import sys, glob, json, numpy as np
 from currigen.qd import ArchiveSnapshot
 from currigen.gp import TreeGenotype
 from currigen.gp._opcodes import ARITY, IF, CONST, VAR, ADD, SUB, MUL, DIV, LOG, MAX, MIN, TANH, GT, LT
-from currigen.sim._compile import prepare_program
-from currigen.sim._single import kernel_episode
-from currigen.arena import parse_grid
+from currigen.domains.navigation.sim._compile import prepare_program
+from currigen.domains.navigation.sim._single import kernel_episode
+from currigen.domains.navigation.arena import parse_grid
 
 def ev(ops, vals, X):
     n = len(ops); end = np.zeros(n, int); out = [None]*n

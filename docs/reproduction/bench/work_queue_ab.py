@@ -15,10 +15,10 @@ import time
 import numba
 import numpy as np
 
-import currigen.sim._evaluate as E
-from currigen.bench import BenchConfig
-from currigen.bench._measure import time_full_run
-from currigen.sim import _episodes as EP
+import currigen.domains.navigation.sim._evaluate as E
+from currigen.domains.navigation.bench import BenchConfig
+from currigen.domains.navigation.bench._measure import time_full_run
+from currigen.domains.navigation.sim import _episodes as EP
 
 
 @numba.njit(parallel=True)

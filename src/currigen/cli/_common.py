@@ -25,7 +25,7 @@ from rich.console import Console
 from currigen._atomic import atomic_write_bytes  # noqa: F401  (re-exported for the commands)
 
 if TYPE_CHECKING:
-    from currigen.arena import Arena
+    from currigen.domains.navigation.arena import Arena
     from currigen.gp import PolicyFile
     from currigen.qd import ArchiveSnapshot, IterationInfo
 
@@ -49,7 +49,7 @@ def friendly_errors(func: F) -> F:
     The loaders below already give specific messages; this is the backstop for an arena or
     tree error raised deeper down, so that the user never sees a traceback for bad input.
     """
-    from currigen.arena import ArenaError, ArenaFileError, UnknownArenaSetError
+    from currigen.domains.navigation.arena import ArenaError, ArenaFileError, UnknownArenaSetError
     from currigen.gp import TreeFormatError
 
     @functools.wraps(func)
@@ -97,8 +97,12 @@ def load_bag(spec: str) -> list[Arena]:
     Raises:
         CliError: Missing file, unknown built-in set, bad lines, or no arenas.
     """
-    from currigen.arena import ArenaFileError, UnknownArenaSetError, resolve_arenas
     from currigen.curriculum import RunCasesError
+    from currigen.domains.navigation.arena import (
+        ArenaFileError,
+        UnknownArenaSetError,
+        resolve_arenas,
+    )
 
     try:
         arenas = resolve_arenas(spec)

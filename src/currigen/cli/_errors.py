@@ -45,8 +45,8 @@ def _usage_types() -> tuple[type[BaseException], ...]:
 
     from currigen._plugins import PluginError
     from currigen._safe_json import JSONInputError
-    from currigen.arena import ArenaError, ArenaFileError, UnknownArenaSetError
     from currigen.curriculum import RunDirectoryError
+    from currigen.domains.navigation.arena import ArenaError, ArenaFileError, UnknownArenaSetError
     from currigen.experiments import CampaignError
     from currigen.gp import TreeFormatError
     from currigen.teachers._presets import PromptError

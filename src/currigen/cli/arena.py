@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from currigen.arena import (
+from currigen.domains.navigation.arena import (
     ARENA_KINDS,
     Arena,
     ArenaFileError,
@@ -214,8 +214,8 @@ def export(run_dir: str, out: str) -> None:
       currigen arena export runs/demo --out demo.txt && currigen arena check demo.txt
     """
     from currigen._atomic import atomic_write_text
-    from currigen.arena._runs import run_arena_file
     from currigen.curriculum import RunCasesError
+    from currigen.domains.navigation.arena._runs import run_arena_file
 
     try:
         text, count = run_arena_file(run_dir)

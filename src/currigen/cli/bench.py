@@ -69,7 +69,7 @@ def bench(
     """
     from rich.console import Console
 
-    from currigen.bench import BenchConfig, run_benchmarks
+    from currigen.domains.navigation.bench import BenchConfig, run_benchmarks
 
     err = Console(stderr=True)
 
@@ -80,13 +80,13 @@ def bench(
     versions = _versions(baseline) if (full_run or run_teacher) else []
     result = run_benchmarks(BenchConfig(stage_evals=evals, seed=seed), log=log)
     if full_run:
-        from currigen.bench._baseline import compare_full_runs
+        from currigen.domains.navigation.bench._baseline import compare_full_runs
 
         result["full_run"] = compare_full_runs(
             versions, evals=evals, seed=seed, repeats=repeats, log=log
         )
     if run_teacher:
-        from currigen.bench._baseline import compare_cli_runs
+        from currigen.domains.navigation.bench._baseline import compare_cli_runs
 
         result["cli_run"] = compare_cli_runs(
             versions, teacher=_absolute_teacher(run_teacher), seeds=seed_list, log=log
@@ -107,7 +107,7 @@ def _seeds(text: str) -> list[int]:
 
 
 def _versions(baseline: str) -> list:
-    from currigen.bench._baseline import BaselineError, Version, baseline_source
+    from currigen.domains.navigation.bench._baseline import BaselineError, Version, baseline_source
 
     current = Version("this version", None)
     if baseline == "none":

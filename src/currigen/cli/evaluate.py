@@ -1,7 +1,7 @@
 """``currigen evaluate``: run a saved policy on arenas and report how it does on each.
 
-Per arena: ``f`` (the fitness, ``0.9 d(600) + 0.1 mean_k d(k)``; SPEC's ``f_single``), the final
-distance ``d(600)`` in metres, and whether it reached the target (``d(600) < 0.05``); then the
+Per arena: ``f`` (the fitness, ``0.9 d(600) + 0.1 mean_k d(k)``; the design's ``f_single``), the
+final distance ``d(600)`` in metres, and whether it reached the target (``d(600) < 0.05``); then the
 means. The column names are those of every other table (:mod:`currigen.cli._columns`).
 ``--json`` prints one JSON object and nothing else on stdout, for scripts.
 """
@@ -41,7 +41,7 @@ def evaluate(policy: str, arenas_spec: str, as_json: bool) -> None:
       currigen evaluate runs/demo --arenas builtin:classic
       currigen evaluate runs/train1/best.json --arenas my_arenas.txt
     """
-    from currigen.sim import evaluate_trees
+    from currigen.domains.navigation.sim import evaluate_trees
 
     tree = load_policy_file(policy).tree
     arenas = load_bag(arenas_spec)

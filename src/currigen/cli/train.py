@@ -74,7 +74,7 @@ def train(
     """
     from currigen.curriculum import case_name
     from currigen.domains.navigation import train_stage
-    from currigen.sim import Evaluator, evaluate_trees
+    from currigen.domains.navigation.sim import Evaluator, evaluate_trees
 
     check_evaluations(evals)
     out_dir = Path(out)
@@ -123,7 +123,7 @@ def _check_out_dir(out_dir: Path, force: bool) -> None:
 
 def _write_outputs(out_dir: Path, result, summary: dict, arenas, trajectories) -> None:
     from currigen._atomic import atomic_write_text
-    from currigen.arena import render_arenas
+    from currigen.domains.navigation.arena import render_arenas
     from currigen.gp import TreeGenotype, save_policy
 
     out_dir.mkdir(parents=True, exist_ok=True)

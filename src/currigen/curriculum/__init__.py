@@ -1,4 +1,4 @@
-"""The domain-agnostic curriculum loop (SPEC §1).
+"""The domain-agnostic curriculum loop (design §1).
 
 A teacher proposes cases one at a time; after each stage an optimizer reports how its best
 policy does on the accumulated bag, and the teacher answers with the next case. This package

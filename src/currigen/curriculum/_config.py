@@ -48,7 +48,7 @@ class RunConfig(BaseModel):
         seed: Run seed; every stage and teacher seed derives from it.
         test_cases: Held-out cases for generalization metrics (``"builtin:test"`` or a path);
             never shown to the teacher or the optimizer.
-        administration: ``"progressive"`` (SPEC §1) or ``"batch"``: ONE stage on all cases of
+        administration: ``"progressive"`` (design §1) or ``"batch"``: ONE stage on all cases of
             a fixed curriculum with ``batch_evaluations``.
         batch_evaluations: Budget of the batch stage; None means equal episodes with the
             progressive schedule, ``evaluations * (stages + 1) / 2`` (45,000 for 8 x 10,000).

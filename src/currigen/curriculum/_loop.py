@@ -1,4 +1,4 @@
-"""The stage loop of SPEC §1, which also continues a run from its directory.
+"""The stage loop of design §1, which also continues a run from its directory.
 
 Stage k optimizes on the bag ``s0 .. s(k-1)``, warm-started from the state that stage k-1 saved.
 After every stage but the last, the teacher gets the feedback and answers with the next case.

@@ -1,6 +1,6 @@
 """The contracts between the stage loop, a problem domain, its optimizer and a teacher.
 
-The loop (SPEC §1) knows nothing about any problem. A *domain* plug-in tells it how to read,
+The loop (design §1) knows nothing about any problem. A *domain* plug-in tells it how to read,
 write, check, repair, generate and draw *cases*; an *optimizer* runs one stage on a bag of cases;
 an *assessor* measures generalization on held-out cases that nobody else ever sees; a *teacher*
 proposes the next case from the feedback.

@@ -17,7 +17,7 @@ from currigen._plugins import DOMAINS, installed, load
 from currigen.curriculum import DomainPlugin, PluginFactory
 
 _REGISTRY: dict[str, str | PluginFactory] = {
-    "navigation": "currigen.domains.navigation:make_plugin",
+    "navigation": "currigen.domains.navigation._plugin:make_plugin",
 }
 
 

@@ -39,9 +39,9 @@ def calibrate(domain: str = "navigation") -> Calibration | None:
     """A quick measurement (a few seconds), or None for a domain the estimate cannot time."""
     if domain != "navigation":
         return None
-    from currigen.arena import load_builtin
     from currigen.domains.navigation import train_stage
-    from currigen.sim import Evaluator
+    from currigen.domains.navigation.arena import load_builtin
+    from currigen.domains.navigation.sim import Evaluator
 
     arenas = load_builtin("expert")[:CALIBRATION_ARENAS]
     train_stage(arenas, evaluations=50, seed=1)  # compiles the kernels; not timed

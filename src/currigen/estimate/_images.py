@@ -38,6 +38,6 @@ def _progression(config: RunConfig) -> tuple[int, int]:
 def _behaviour(config: RunConfig, stage: int) -> tuple[int, int]:
     if config.domain != "navigation":
         return UNKNOWN_DOMAIN_IMAGE
-    from currigen.arena import sheet_size_px
+    from currigen.domains.navigation.arena import sheet_size_px
 
     return sheet_size_px(stage, max_side_px=config.image_size)

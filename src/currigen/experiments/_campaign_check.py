@@ -290,8 +290,8 @@ def _plugin_or_problems(config: Any, test_field: str, where: str) -> tuple[Any, 
     optimizer options) and the problems found. When only the test cases are at fault, the
     plug-in is built with the domain's own default test set, so that the optimizer options
     and the teacher's case file are still checked."""
-    from currigen.arena import ArenaFileError, UnknownArenaSetError
     from currigen.domains import make_plugin
+    from currigen.domains.navigation.arena import ArenaFileError, UnknownArenaSetError
 
     unreadable = (OSError, UnicodeDecodeError, ArenaFileError, UnknownArenaSetError)
     try:

@@ -136,7 +136,8 @@ def read_cases(run_dir: str | Path) -> list[tuple[str, str]]:
 
 
 def write_curriculum_file(cases: list[tuple[str, str]], path: Path, *, source: str) -> Path:
-    """Write cases as an arena file (``currigen.arena``): ``name grid`` per line."""
+    """Write cases as an arena file (``currigen.domains.navigation.arena``): ``name grid`` per
+    line."""
     lines = [f"# curriculum of {source}", *(f"{name} {case}" for name, case in cases)]
     atomic_write_text(path, "\n".join(lines) + "\n")
     return path

@@ -1,7 +1,8 @@
 """Genetic-programming trees as flat prefix opcode arrays.
 
 A :class:`Tree` is two arrays in prefix order (DEAP's encoding, as integer opcodes): a subtree
-is a slice, and the numba stack machine in :mod:`currigen.sim` evaluates it without Python
+is a slice, and the numba stack machine in :mod:`currigen.domains.navigation.sim` evaluates it
+without Python
 objects. This package builds trees (full, grow, ramped half-and-half), mutates them (subtree
 and Gaussian constant mutation), simplifies them exactly before simulation, and prints them as
 readable, exact formulas (:func:`readable_formula`: text, LaTeX, SymPy; :func:`to_python`: a

@@ -1,4 +1,4 @@
-"""Tree builders: full, grow and ramped half-and-half (SPEC §4 and §5b).
+"""Tree builders: full, grow and ramped half-and-half (design §4 and §5b).
 
 Heights count nodes, so a leaf has height 1. The builders emit prefix lists directly.
 """
@@ -175,7 +175,7 @@ def ramped_half_and_half(
 ) -> list[Tree]:
     """Builds ``n`` trees: the first half full, the second half grow, heights cycling.
 
-    Heights cycle through ``min_height .. max_height`` within each half (SPEC §5b).
+    Heights cycle through ``min_height .. max_height`` within each half (design §5b).
     """
     cycle = list(range(shape.min_height, shape.max_height + 1))
     n_full = n // 2

@@ -14,7 +14,7 @@ from currigen.gp._tree import Tree
 
 @dataclass(frozen=True)
 class TreeGenotype:
-    """Ramped half-and-half initialization, the SPEC §4 mutation and the tree JSON codec.
+    """Ramped half-and-half initialization, the design §4 mutation and the tree JSON codec.
 
     Attributes:
         shape: Tree language and builder parameters.

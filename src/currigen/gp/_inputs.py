@@ -1,4 +1,4 @@
-"""What the 21 controller inputs of a formula mean (SPEC §3, ``docs/inputs.md``).
+"""What the 21 controller inputs of a formula mean (design §3, ``docs/inputs.md``).
 
 A policy reads 7 sensor values, each normalized to [-1, 1], plus the trend and the mean of each
 over the last steps. This module is the one place that explains them; ``currigen policy show``,
@@ -69,7 +69,7 @@ def _build() -> tuple[InputInfo, ...]:
     return tuple(out)
 
 
-#: How the 7 readings are scaled to [-1, 1] (SPEC §3).
+#: How the 7 readings are scaled to [-1, 1] (design §3).
 SCALES = (
     "Rays and target_dist: -1 at 0 m, 0 at 0.25 m, +1 at 0.5 m or more (capped).",
     "target_angle: angle / 180°, 0 ahead, +0.5 to the left, -0.5 to the right, -1 behind.",

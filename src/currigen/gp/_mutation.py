@@ -1,4 +1,4 @@
-"""Mutation operators: subtree mutation and Gaussian constant mutation (SPEC §4)."""
+"""Mutation operators: subtree mutation and Gaussian constant mutation (design §4)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Opcodes of the GP tree language (SPEC §4).
+"""Opcodes of the GP tree language (design §4).
 
 A tree is a flat prefix array of these opcodes plus a parallel array of float values: the
 constant of a ``CONST`` leaf, the input index of a ``VAR`` leaf, and 0 for operators.
@@ -21,7 +21,7 @@ NAMES = ("add", "sub", "mul", "div", "log", "max", "min", "tanh", "gt", "lt", "i
 
 NAME_TO_OP = {name: op for op, name in enumerate(NAMES)}
 
-#: Number of controller inputs: 7 readings, their 7 trends and their 7 means (SPEC §3).
+#: Number of controller inputs: 7 readings, their 7 trends and their 7 means (design §3).
 N_INPUTS = 21
 
 _READINGS = ("ray_m90", "ray_m45", "ray_0", "ray_p45", "ray_p90", "target_dist", "target_angle")

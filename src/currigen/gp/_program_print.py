@@ -32,7 +32,7 @@ from currigen.gp._opcodes import (
     VAR,
 )
 
-#: Helper functions the Python printer calls, with the interpreter's semantics (SPEC §4).
+#: Helper functions the Python printer calls, with the interpreter's semantics (design §4).
 PYTHON_HELPERS = """\
 def _pdiv(x, y):
     return 1.0 if y == 0 else x / y

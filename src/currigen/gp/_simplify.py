@@ -1,4 +1,4 @@
-"""Exact simplification of a tree: before simulation (SPEC §5b, "Cost") and for printing.
+"""Exact simplification of a tree: before simulation (design §5b, "Cost") and for printing.
 
 :func:`simplify_program` is what the simulator runs. Two rewrites keep behaviour bit-for-bit:
 folding subtrees that read no input into one constant, and dropping the dead branch of a

@@ -11,7 +11,7 @@ function the tree computes on real inputs, protected cases included:
 - ``ProtectedDiv(x, y)`` is ``x/y``, or 1 where ``y = 0``. It becomes a plain ``x/y`` only when
   ``y`` is provably nonzero, so every division left in a formula is protected;
 - ``ProtectedLog(x)`` is ``log x``, or 0 where ``x <= 0``;
-- ``Sign(u)`` is the sign of ``u`` (``>`` and ``<`` of SPEC §4 are ``Sign(x - y)``); it is our
+- ``Sign(u)`` is the sign of ``u`` (``>`` and ``<`` of design §4 are ``Sign(x - y)``); it is our
   own class because ``simplify`` rewrites ``sympy.sign`` into ``Piecewise``;
 - ``IfPositive(c, a, b)`` is ``a`` where ``c > 0``, else ``b`` (the ternary ``c ? a : b``).
 
@@ -37,7 +37,7 @@ def _all_real(*args: sp.Expr) -> bool | None:
 
 
 class ProtectedDiv(sp.Function):
-    """``x / y`` where ``y != 0``, else 1 (SPEC §4)."""
+    """``x / y`` where ``y != 0``, else 1 (design §4)."""
 
     nargs = 2
     precedence = PRECEDENCE["Mul"]
@@ -60,7 +60,7 @@ class ProtectedDiv(sp.Function):
 
 
 class ProtectedLog(sp.Function):
-    """``log x`` where ``x > 0``, else 0 (SPEC §4)."""
+    """``log x`` where ``x > 0``, else 0 (design §4)."""
 
     nargs = 1
     precedence = PRECEDENCE["Func"]
@@ -124,7 +124,7 @@ class Sign(sp.Function):
 
 
 class IfPositive(sp.Function):
-    """``a`` where ``c > 0``, else ``b`` (the ternary ``c ? a : b`` of SPEC §4)."""
+    """``a`` where ``c > 0``, else ``b`` (the ternary ``c ? a : b`` of design §4)."""
 
     nargs = 3
     precedence = PRECEDENCE["Lambda"]

@@ -1,4 +1,4 @@
-"""MAP-Elites on a bag of cases (SPEC §5), for any domain and any genotype.
+"""MAP-Elites on a bag of cases (design §5), for any domain and any genotype.
 
 Evaluation belongs to the caller, as in pyribs: :class:`MapElitesStage` hands out solutions
 with ``ask()`` and takes their :class:`BagEvaluation` (per-case fitness, quality, "solved" and

@@ -1,10 +1,10 @@
-"""The MAP-Elites archive: a grid of elites with the replacement rule of SPEC §5.
+"""The MAP-Elites archive: a grid of elites with the replacement rule of design §5.
 
 The grid is pyribs' ``GridArchive`` (its ``index_of`` decides the cell of a descriptor), and
 the archive can be read as one (:attr:`BagArchive.ribs_archive`). pyribs replaces an elite
 only on strict improvement of its (maximized) objective, while the method replaces on
 ``f(new) <= f(old)`` and inserts a batch in order. Every insertion is therefore decided on the
-exact fitness, and the elites are kept in the archive's own per-cell arrays (SPEC §5 keeps
+exact fitness, and the elites are kept in the archive's own per-cell arrays (design §5 keeps
 pyribs "unless measurement shows that it costs real time": its ``retrieve`` and ``add`` were
 most of the time the archive took in a full run). The pyribs view holds the per-cell
 winners with objective ``-f``, nudged by one ulp on ties as pyribs would need to accept them.

@@ -1,4 +1,4 @@
-"""Generalization metrics on held-out cases (SPEC §6), for any :class:`BagProblem`.
+"""Generalization metrics on held-out cases (design §6), for any :class:`BagProblem`.
 
 Only this object holds the held-out cases. The loop stores what it returns in ``metrics.json``
 and ``test.png`` and never passes any of it to the teacher or the optimizer.

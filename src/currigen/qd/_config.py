@@ -1,4 +1,4 @@
-"""Settings of MAP-Elites on a bag of cases (SPEC §5)."""
+"""Settings of MAP-Elites on a bag of cases (design §5)."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ MAP-Elites never evaluates anything itself (as in pyribs' ask/tell): the caller 
 solutions of :meth:`MapElitesStage.ask` into a :class:`BagEvaluation` with its own domain's
 simulator or formula, and the stage only aggregates it. The fitness of a solution on the bag
 is the mean of its per-case fitness, and its descriptors are the means of its per-case
-descriptors (SPEC §5).
+descriptors (design §5).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""One MAP-Elites stage on a bag of cases, optionally warm-started (SPEC §5), in ask/tell form.
+"""One MAP-Elites stage on a bag of cases, optionally warm-started (design §5), in ask/tell form.
 
 The stage never evaluates: :meth:`MapElitesStage.ask` hands out solutions, the caller evaluates
 them on its bag (any domain, any simulator) and passes the :class:`BagEvaluation` to

@@ -30,7 +30,7 @@ class SolvedRule:
 def solved_rule(domain: str) -> SolvedRule:
     """The domain's definition of a solved case, read from the code that decides it."""
     if domain == "navigation":
-        from currigen.sim import FINAL_WEIGHT, REACH_THRESHOLD, SimConfig
+        from currigen.domains.navigation.sim import FINAL_WEIGHT, REACH_THRESHOLD, SimConfig
 
         steps = SimConfig().steps
         return SolvedRule(
@@ -38,7 +38,7 @@ def solved_rule(domain: str) -> SolvedRule:
             sentence=(
                 f"An arena counts as reached when the robot ends within {REACH_THRESHOLD:g} m "
                 f"of the target: d(T) < {REACH_THRESHOLD:g} m after T = {steps} steps "
-                "(currigen.sim.REACH_THRESHOLD). f = "
+                "(currigen.domains.navigation.sim.REACH_THRESHOLD). f = "
                 f"{FINAL_WEIGHT:g} d(T) + {1 - FINAL_WEIGHT:g} mean_t d(t), in metres; lower is "
                 "better, 0 is on the target from the first step."
             ),

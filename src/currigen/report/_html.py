@@ -100,11 +100,12 @@ def mapping_table(data: Mapping[str, object]) -> str:
 def grid_html(grid: str) -> str:
     """A grid string drawn as a table of cells, marked like the arena plots, with a legend.
 
-    Start and target get the symbols and colours of the plots (``currigen.arena`` SYMBOLS:
+    Start and target get the symbols and colours of the plots
+    (``currigen.domains.navigation.arena`` SYMBOLS:
     green disc, red star); walls are dark cells. Falls back to the escaped text when the
     string is not a rectangular grid of s/t/w/e.
     """
-    from currigen.arena._render import SYMBOLS
+    from currigen.domains.navigation.arena._render import SYMBOLS
 
     rows = grid.split("|")
     if not rows or any(len(r) != len(rows[0]) or set(r) - set("stwe") for r in rows):

@@ -1,6 +1,6 @@
 """The conversation shared by every teacher that talks to a language model.
 
-``llm``, ``llm-static``, ``manual`` and ``replay`` hold the same conversation (SPEC §1: one per
+``llm``, ``llm-static``, ``manual`` and ``replay`` hold the same conversation (design §1: one per
 run, history kept) and differ only in who answers: an API provider, a person with a chat window,
 or a recording. :class:`ChatTeacher` owns the conversation, the prompts, the transcript and the
 parsing; an :class:`Answerer` only turns the conversation into the next assistant text.

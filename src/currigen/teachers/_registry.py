@@ -187,7 +187,8 @@ _BUILTINS: tuple[tuple[str, TeacherPlugin], ...] = (
         summary="offline adaptive teacher: screens candidate cases on the live archive "
         "(procedural:v1 = the first version)")),
     ("expert", TeacherPlugin(
-        "currigen.teachers.expert:make", summary="fixed hand-designed curriculum (navigation)")),
+        "currigen.teachers.expert:make",
+        summary="fixed hand-designed curriculum (navigation)")),
     ("random", TeacherPlugin(
         "currigen.teachers.random_teacher:make",
         summary="random valid cases from the domain's generator")),

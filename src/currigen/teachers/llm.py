@@ -1,7 +1,7 @@
 """The interactive LLM teacher (``llm``): one conversation with a chat model per run.
 
 The model gets the contextualization first, then after every stage the feedback of the run's
-modality (SPEC §1): numbers (``n``), plus the progression plot (``np``), plus the behaviour image
+modality (design §1): numbers (``n``), plus the progression plot (``np``), plus the behaviour image
 (``npb``), sent as real image parts. A rejected case goes back as a repair turn that names every
 problem. Every message is recorded in the run's transcript, so ``restore`` continues the same
 conversation after a crash without asking anything twice.
@@ -74,7 +74,7 @@ class ProviderAnswerer:
 
 
 class LLMTeacher(ChatTeacher):
-    """The interactive teacher of SPEC §1 over any :class:`~currigen.llm.ChatProvider`."""
+    """The interactive teacher of design §1 over any :class:`~currigen.llm.ChatProvider`."""
 
     name = "llm"
     needs_feedback = True

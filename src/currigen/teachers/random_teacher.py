@@ -1,6 +1,7 @@
 """The random teacher: fresh valid cases from the domain's generator, blind to feedback.
 
-For navigation the generator is :func:`currigen.arena.random_arena` (wall runs of random number,
+For navigation the generator is :func:`currigen.domains.navigation.arena.random_arena` (wall runs
+of random number,
 length and orientation, random start and target, always solvable). Each case comes from a
 generator derived from the seed and the stage alone, so a curriculum is reproducible.
 """

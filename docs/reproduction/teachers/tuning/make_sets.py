@@ -1,7 +1,7 @@
 """Tuning sets for the procedural teacher (never builtin:test)."""
 import numpy as np
-from currigen.arena._motifs import generate_arena, ARENA_KINDS
-from currigen.arena import save_arenas, parse_grid
+from currigen.domains.navigation.arena._motifs import generate_arena, ARENA_KINDS
+from currigen.domains.navigation.arena import save_arenas, parse_grid
 
 rng = np.random.default_rng(90210)
 arenas = []

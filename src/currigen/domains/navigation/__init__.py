@@ -4,47 +4,38 @@
 :class:`NavigationProblem` is navigation's evaluation (trees through the simulator) in the form
 the generic :class:`currigen.qd.MapElitesOptimizer` and :class:`currigen.qd.MapElitesAssessor`
 take. The assessor alone holds the held-out test arenas, with its own evaluator (and cache).
+
+The plug-in is one package. Its subpackages are the domain's parts: ``arena`` (arenas, their
+text and file formats, built-in sets, generators, pictures), ``sim`` (the robot, its sensors and
+the numba episode kernel), ``bench`` (``currigen bench``) and ``teachers`` (the offline
+teachers). The core reaches it only through :func:`make_plugin` and the objects it returns.
+
+Names load lazily, so that importing one subpackage (``arena`` for ``currigen arena``) does not
+pull in the optimizer and pyribs.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import importlib
 from typing import Any
 
-from currigen.curriculum import DomainPlugin
-from currigen.domains.navigation._domain import QUALITY_SCALE, NavigationDomain
-from currigen.domains.navigation._optimizer import (
-    EXTRAS,
-    NavigationOptions,
-    NavigationProblem,
-    bag_evaluation,
-    train_stage,
-)
-from currigen.qd import MapElitesAssessor, MapElitesOptimizer
+_LAZY = {
+    "EXTRAS": "_optimizer",
+    "QUALITY_SCALE": "_domain",
+    "NavigationDomain": "_domain",
+    "NavigationOptions": "_optimizer",
+    "NavigationProblem": "_optimizer",
+    "bag_evaluation": "_optimizer",
+    "make_plugin": "_plugin",
+    "train_stage": "_optimizer",
+}
 
 
-def make_plugin(test_cases: str = "builtin:test", options: Mapping[str, Any] | None = None):
-    """The navigation plug-in with its test arenas loaded from ``test_cases``.
-
-    Args:
-        test_cases: ``"builtin:test"`` or the path of an arena file.
-        options: :meth:`NavigationOptions.from_mapping` fields, e.g. ``{"n_pop": 50}``.
-    """
-    domain = NavigationDomain()
-    settings = NavigationOptions.from_mapping(options or {})
-    optimizer = MapElitesOptimizer(NavigationProblem(settings), settings.map_elites)
-    # A problem of its own, so that no test-arena episode ever sits in the optimizer's cache.
-    assessor = MapElitesAssessor(NavigationProblem(settings), domain.load_cases(test_cases))
-    return DomainPlugin(domain=domain, optimizer=optimizer, assessor=assessor)
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"{__name__}.{module}"), name)
 
 
-__all__ = [
-    "EXTRAS",
-    "QUALITY_SCALE",
-    "NavigationDomain",
-    "NavigationOptions",
-    "NavigationProblem",
-    "bag_evaluation",
-    "make_plugin",
-    "train_stage",
-]
+__all__ = sorted(_LAZY)

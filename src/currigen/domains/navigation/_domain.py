@@ -6,7 +6,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from currigen.arena import (
+from currigen.curriculum import CaseError, CaseProblem, DomainDescription, QualityScale
+from currigen.domains.navigation._prompt_texts import PROMPT_TEXTS
+from currigen.domains.navigation.arena import (
     ARENA_KINDS,
     Arena,
     ArenaError,
@@ -18,10 +20,8 @@ from currigen.arena import (
     render_arenas,
     resolve_arenas,
 )
-from currigen.curriculum import CaseError, CaseProblem, DomainDescription, QualityScale
-from currigen.domains.navigation._prompt_texts import PROMPT_TEXTS
 
-# The thresholds SPEC §1 gives the teacher: below 0.1 m is optimal, below 0.3 m is solid.
+# The thresholds design §1 gives the teacher: below 0.1 m is optimal, below 0.3 m is solid.
 QUALITY_SCALE = QualityScale(unit="metres", optimal_below=0.1, solid_below=0.3)
 
 _EXAMPLE = (
@@ -80,7 +80,8 @@ def _problem(p) -> CaseProblem:
 
 
 class NavigationDomain:
-    """The navigation case format for the loop (cases are :class:`currigen.arena.Arena`)."""
+    """The navigation case format for the loop (cases are
+    :class:`currigen.domains.navigation.arena.Arena`)."""
 
     name = "navigation"
     case_key = "grid"

@@ -1,8 +1,10 @@
 """Navigation as a :class:`currigen.qd.BagProblem`: GP trees driven through the simulator.
 
 This is where navigation's evaluation lives. :class:`NavigationProblem` runs P trees on the C
-arenas of a bag with the batch :class:`~currigen.sim.Evaluator` and reports, per tree and arena,
-the fitness ``f_single`` (:func:`currigen.sim.episode_fitness`), the quality (the final
+arenas of a bag with the batch :class:`~currigen.domains.navigation.sim.Evaluator` and reports, per
+tree and arena,
+the fitness ``f_single`` (:func:`currigen.domains.navigation.sim.episode_fitness`), the quality
+(the final
 distance ``d(600)``, metres), whether the target was reached, the descriptors (the final
 ``x - x_target`` and ``y - y_target``; MAP-Elites averages them over the bag) and the rest of the
 episode record as extras. The generic :class:`~currigen.qd.MapElitesOptimizer` and
@@ -19,8 +21,9 @@ from typing import Any
 
 import numpy as np
 
-from currigen.arena import Arena
 from currigen.curriculum import Progression
+from currigen.domains.navigation.arena import Arena
+from currigen.domains.navigation.sim import EpisodeBatch, Evaluator, SimConfig
 from currigen.gp import MutationConfig, Tree, TreeGenotype, TreeShape, save_policy
 from currigen.qd import (
     ArchiveSnapshot,
@@ -31,7 +34,6 @@ from currigen.qd import (
     StageResult,
     run_stage,
 )
-from currigen.sim import EpisodeBatch, Evaluator, SimConfig
 
 #: Per-episode numbers kept in the per-case scores besides fitness, quality and "solved".
 EXTRAS = ("final_distance", "mean_distance", "min_distance", "collisions")

@@ -16,10 +16,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from currigen.arena import Arena, render_arenas
+from currigen.domains.navigation.arena import Arena, render_arenas
 
 if TYPE_CHECKING:  # the prompt texts import this module; keep it free of the simulator
-    from currigen.sim import EpisodeBatch
+    from currigen.domains.navigation.sim import EpisodeBatch
 
 #: What the lines of :func:`progression_png` are, in the words the prompts use.
 PROGRESSION_KEY = (

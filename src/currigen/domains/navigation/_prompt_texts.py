@@ -1,6 +1,6 @@
 """The navigation domain's words for prompt templates (``DomainDescription.texts``).
 
-They describe the feedback pictures exactly as :mod:`currigen.arena._render` and
+They describe the feedback pictures exactly as :mod:`currigen.domains.navigation.arena._render` and
 :mod:`currigen.domains.navigation._plots` draw them, from the same tables, so a prompt can never
 name a colour or a line the picture does not have.
 """
@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
-from currigen.arena._render import picture_key
 from currigen.domains.navigation._plots import PROGRESSION_KEY
+from currigen.domains.navigation.arena._render import picture_key
 
 PROMPT_TEXTS = MappingProxyType(
     {

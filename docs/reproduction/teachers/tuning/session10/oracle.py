@@ -47,10 +47,10 @@ def _one(args):
     os.environ["NUMBA_NUM_THREADS"] = "1"
     import numpy as np
 
-    from currigen.arena import dump_arenas
+    from currigen.domains.navigation.arena import dump_arenas
     from currigen.curriculum._seeding import stage_seed, teacher_seed
     from currigen.domains.navigation import make_plugin
-    from currigen.sim import Evaluator
+    from currigen.domains.navigation.sim import Evaluator
 
     plugin = make_plugin(test_cases=str(HERE / "lab_one.txt"))
     opt, domain = plugin.optimizer, plugin.domain

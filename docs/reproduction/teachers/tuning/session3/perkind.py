@@ -2,8 +2,8 @@
 import sys, numpy as np, collections
 from pathlib import Path
 from currigen.qd import ArchiveSnapshot
-from currigen.sim import Evaluator
-from currigen.arena import resolve_arenas
+from currigen.domains.navigation.sim import Evaluator
+from currigen.domains.navigation.arena import resolve_arenas
 from currigen.gp import TreeGenotype
 arenas = resolve_arenas(str(Path(__file__).resolve().parent.parent / "lab_all.txt"))
 names=[a.name for a in arenas]

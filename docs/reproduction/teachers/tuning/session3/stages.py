@@ -2,8 +2,8 @@
 import sys, json, numpy as np
 from pathlib import Path
 from currigen.qd import ArchiveSnapshot
-from currigen.sim import Evaluator
-from currigen.arena import resolve_arenas
+from currigen.domains.navigation.sim import Evaluator
+from currigen.domains.navigation.arena import resolve_arenas
 from currigen.gp import TreeGenotype
 from currigen.domains.navigation import NavigationDomain
 from currigen.curriculum._seeding import teacher_seed

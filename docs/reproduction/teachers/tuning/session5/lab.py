@@ -42,8 +42,8 @@ def one(args):
     summ = json.loads((out / "summary.json").read_text())
     last = summ["stages"][-1]["metrics"]
     from currigen.qd import ArchiveSnapshot
-    from currigen.sim import Evaluator
-    from currigen.arena import resolve_arenas
+    from currigen.domains.navigation.sim import Evaluator
+    from currigen.domains.navigation.arena import resolve_arenas
     arenas = resolve_arenas(SETS)
     names = [a.name for a in arenas]
     from currigen.gp import TreeGenotype

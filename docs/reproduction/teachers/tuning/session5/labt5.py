@@ -1,6 +1,6 @@
 """Session-5 lab variants: v2 with target placement changed by patching Canvas.place_pair."""
 import numpy as np
-from currigen.arena import _canvas
+from currigen.domains.navigation.arena import _canvas
 
 _orig = _canvas.Canvas.place_pair
 def _ring(c): return min(c[0], c[1], 14 - c[0], 14 - c[1])
@@ -31,8 +31,8 @@ def interior(seed, min_ring=2, share=1.0, start_too=False, **kw):
 def sym(seed, n_worst=2, **kw):
     """v2 plus the 7 turned/mirrored copies of the n_worst bag cases in every pool."""
     import numpy as np
-    from currigen.arena import parse_grid
-    from currigen.arena._canvas import transform
+    from currigen.domains.navigation.arena import parse_grid
+    from currigen.domains.navigation.arena._canvas import transform
     from currigen.teachers.procedural import ProceduralTeacher, ScreenWeights, _Pool
     from currigen.teachers._screen import Candidate
 

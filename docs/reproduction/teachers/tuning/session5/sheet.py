@@ -1,8 +1,8 @@
 import sys
 from pathlib import Path
 from currigen.qd import ArchiveSnapshot
-from currigen.sim import Evaluator
-from currigen.arena import resolve_arenas
+from currigen.domains.navigation.sim import Evaluator
+from currigen.domains.navigation.arena import resolve_arenas
 from currigen.gp import TreeGenotype
 from currigen.domains.navigation._plots import behaviour_png
 run, out = Path(sys.argv[1]), sys.argv[2]

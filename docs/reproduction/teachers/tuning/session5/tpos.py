@@ -1,5 +1,5 @@
 import sys, glob, json
-from currigen.arena import resolve_arenas
+from currigen.domains.navigation.arena import resolve_arenas
 from pathlib import Path
 LABDIR = Path(__file__).resolve().parent.parent
 def ring(c): return min(c[0], c[1], 14-c[0], 14-c[1])

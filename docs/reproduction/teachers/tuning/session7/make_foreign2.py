@@ -12,7 +12,7 @@ import sys
 import numpy as np
 from scipy import ndimage
 
-from currigen.arena import parse_grid
+from currigen.domains.navigation.arena import parse_grid
 
 N = 15
 

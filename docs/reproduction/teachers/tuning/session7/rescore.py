@@ -5,10 +5,10 @@ scored (table.py makes the table from it).
 """
 import json, sys
 from pathlib import Path
-from currigen.arena import resolve_arenas
+from currigen.domains.navigation.arena import resolve_arenas
 from currigen.gp import TreeGenotype
 from currigen.qd import ArchiveSnapshot
-from currigen.sim import Evaluator
+from currigen.domains.navigation.sim import Evaluator
 
 HERE = Path(__file__).resolve().parent
 spec = sys.argv[1]

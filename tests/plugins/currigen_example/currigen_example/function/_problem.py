@@ -30,7 +30,7 @@ from currigen_example.function._domain import Curve, X, draw_curves
 
 SOLVED_BELOW = 0.05  # largest gap, y units
 
-# The protected semantics of currigen.gp (SPEC §4), on numpy arrays: f(x, y, z).
+# The protected semantics of currigen.gp (design §4), on numpy arrays: f(x, y, z).
 _OPS = {
     ADD: lambda x, y, z: x + y, SUB: lambda x, y, z: x - y, MUL: lambda x, y, z: x * y,
     DIV: lambda x, y, z: np.where(y == 0, 1.0, x / np.where(y == 0, 1.0, y)),

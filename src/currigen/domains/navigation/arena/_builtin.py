@@ -1,0 +1,113 @@
+"""Built-in arena sets shipped as package data, and resolving an arena spec to arenas.
+
+The sets live in ``currigen/domains/navigation/arena/data/<name>.txt`` (the arena file format);
+``docs/arenas.md``
+explains how each was designed. ``test`` is reserved for measuring generalization.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+from currigen.domains.navigation.arena._arena import Arena
+from currigen.domains.navigation.arena._files import load_arenas, parse_arena_text
+from currigen.domains.navigation.arena._runs import is_run_spec, load_run_arenas
+
+BUILTIN_PREFIX = "builtin:"
+
+_DESCRIPTIONS: dict[str, str] = {
+    "expert": "8 arenas from easy to hard, the expert curriculum",
+    "classic": "deceptive arenas from the literature: barrier, U-trap, maze, snake, ...",
+    "test": "held-out arenas for measuring generalization only",
+}
+
+
+class UnknownArenaSetError(KeyError, ValueError):
+    """An unknown built-in arena set name (both a ``KeyError`` and a ``ValueError``)."""
+
+    def __str__(self) -> str:
+        # KeyError quotes its argument; show the message as written.
+        return str(self.args[0])
+
+
+def builtin_names() -> list[str]:
+    """Names of the built-in arena sets, in a fixed order."""
+    return list(_DESCRIPTIONS)
+
+
+def builtin_description(name: str) -> str:
+    """One-line description of a built-in set."""
+    _check(name)
+    return _DESCRIPTIONS[name]
+
+
+def builtin_path(name: str) -> Path:
+    """Path of a built-in set's arena file.
+
+    Args:
+        name: One of :func:`builtin_names`.
+
+    Raises:
+        UnknownArenaSetError: For an unknown name; the message lists the valid ones.
+    """
+    _check(name)
+    resource = resources.files("currigen.domains.navigation.arena") / "data" / f"{name}.txt"
+    # The package is installed as plain files (not zipped), so the resource has a real path.
+    return Path(str(resource))
+
+
+def load_builtin(name: str) -> list[Arena]:
+    """Load a built-in arena set by name (``"expert"``, ``"classic"`` or ``"test"``).
+
+    Raises:
+        UnknownArenaSetError: For an unknown name; the message lists the valid ones.
+    """
+    _check(name)
+    resource = resources.files("currigen.domains.navigation.arena") / "data" / f"{name}.txt"
+    return parse_arena_text(resource.read_text(encoding="utf-8"), source=f"builtin:{name}",
+                            stem=name)  # fmt: skip
+
+
+def resolve_arenas(spec: str) -> list[Arena]:
+    """Arenas from a spec: ``builtin:NAME``, ``run:DIR`` or the path of an arena file.
+
+    Args:
+        spec: ``"builtin:expert"``, ``"run:runs/demo"`` (the curriculum of a complete run, in
+            order, named ``s0``, ``s1``, ...; a run folder without the prefix is read the
+            same way) or a file path.
+
+    Returns:
+        The arenas of the set or file.
+
+    Raises:
+        UnknownArenaSetError: For an unknown built-in name.
+        FileNotFoundError: If the file does not exist; the message gives the absolute path tried
+            and suggests ``builtin:NAME`` when ``spec`` is a built-in set's name.
+        ArenaFileError: If the file has bad lines.
+        currigen.curriculum.RunCasesError: For ``run:DIR`` when DIR holds no complete run.
+    """
+    if spec.startswith(BUILTIN_PREFIX):
+        return load_builtin(spec[len(BUILTIN_PREFIX) :])
+    if is_run_spec(spec):
+        return load_run_arenas(spec)
+    path = Path(spec)
+    if not path.is_file():
+        if (path / "config.json").is_file():  # a run directory: nothing else is meant
+            return load_run_arenas(spec)
+        what = "is a folder, not an arena file" if path.is_dir() else "does not exist"
+        hint = (
+            f"; did you mean {BUILTIN_PREFIX}{spec}?"
+            if spec in _DESCRIPTIONS
+            else f"; for a built-in set write {BUILTIN_PREFIX}NAME with NAME one of "
+            f"{', '.join(builtin_names())}"
+        )
+        raise FileNotFoundError(f"arena file {spec!r} {what} (tried {path.resolve()}){hint}")
+    return load_arenas(path)
+
+
+def _check(name: str) -> None:
+    if name not in _DESCRIPTIONS:
+        raise UnknownArenaSetError(
+            f"unknown built-in arena set {name!r}; choose one of {', '.join(builtin_names())}"
+        )
