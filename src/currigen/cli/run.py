@@ -8,7 +8,6 @@ every finished stage; ``currigen resume DIR`` continues it.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
 from pathlib import Path
 
 import click
@@ -17,7 +16,9 @@ from pydantic import ValidationError
 from currigen.cli import _columns as col
 from currigen.cli._common import console
 from currigen.cli._errors import RUNTIME, USAGE, CommandError
+from currigen.cli._groups import option_groups
 from currigen.cli._progress import RunProgress
+from currigen.cli._run_flags import OutputFlags, ProviderFlags, ScheduleFlags, TeacherFlags
 from currigen.cli._run_summary import complete_message, summary_table, totals_line
 from currigen.curriculum import (
     CurriculumStopped,
@@ -27,7 +28,6 @@ from currigen.curriculum import (
     resume_run,
     run_curriculum,
 )
-from currigen.curriculum._protocols import FEEDBACK_HELP, FEEDBACK_MODALITIES
 from currigen.curriculum._rundir import RunDirectory
 
 
@@ -75,20 +75,6 @@ def _llm_settings(raw: dict | None, spec: str) -> dict | None:
     fixed = {k: raw.pop(k, None) for k in ("provider", "model", "base_url", "api_key_env")}
     settings = {k: v for k, v in fixed.items() if v is not None}
     return {**settings, **option_fields(**raw)}
-
-
-def _prices(value: str | None) -> dict | None:
-    """``--prices IN,OUT`` as ``ProviderSettings.prices``."""
-    if value is None:
-        return None
-    try:
-        price_in, price_out = (float(x) for x in value.split(","))
-    except ValueError:
-        raise click.BadParameter(
-            f"{value!r} is not IN,OUT (USD per million input and output tokens, e.g. 3,15)",
-            param_hint="'--prices'",
-        ) from None
-    return {"input": price_in, "output": price_out}
 
 
 def _validated(provider: dict):
@@ -177,50 +163,6 @@ def _absolute(spec: str) -> str:
     return prefix + str(Path(run_dir_of(spec)).expanduser().resolve())
 
 
-class _Registered(click.ParamType):
-    """A name from one of the registries: checked when parsed, listed lazily in ``--help``."""
-
-    def __init__(self, kind: str, names: Callable[[], list[str]]) -> None:
-        self.kind, self._names = kind, names
-        self.name = kind
-
-    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
-        return "[" + "|".join(self._names()) + "]"
-
-    def convert(self, value, param, ctx):
-        names = self._names()
-        if value not in names:
-            self.fail(
-                f"unknown {self.kind} {value!r}; choose one of: {', '.join(names)}", param, ctx
-            )
-        return value
-
-
-def _providers() -> list[str]:
-    from currigen.llm import available_providers
-
-    return available_providers()
-
-
-def _domains() -> list[str]:
-    from currigen.domains import available_domains
-
-    return available_domains()
-
-
-def _teacher_help() -> str:
-    from currigen.teachers._registry import _names, teacher_plugin
-
-    names = []
-    for name in _names():
-        plugin = teacher_plugin(name)
-        names.append(f"{name}:ARG" if plugin and plugin.argument == "required" else name)
-    return (
-        f"Teacher: {', '.join(names)}. Default: llm if a provider flag is given, else "
-        "procedural (offline)."
-    )
-
-
 def _check_before_start(config: RunConfig) -> None:
     """Teacher files, test cases and optimizer options are checked before the run directory
     is made, so a typo costs no run and gets one listing of every problem."""
@@ -273,202 +215,10 @@ def _write_report(out_dir: Path) -> None:
 
 
 @click.command(cls=_RunCommand, epilog=_COLUMNS_HELP)
-@click.option(
-    "--teacher",
-    "-t",
-    default=None,
-    metavar="SPEC",
-    is_eager=True,  # read before --help, so `--teacher manual --help` shows the manual guide
-    help=_teacher_help() + " `--teacher manual --help` explains the copy-and-paste loop.",
-)
-@click.option(
-    "--feedback",
-    type=click.Choice(FEEDBACK_MODALITIES),
-    default="npb",
-    show_default=True,
-    help=FEEDBACK_HELP,
-)
-@click.option(
-    "--prompt",
-    default=None,
-    metavar="paper|guided|DIR",
-    help="Prompt preset of the llm, llm-static and manual teachers: paper (default: the "
-    "paper's prompts, nothing added), guided (richer: curriculum length, robot details, "
-    "advice), or a folder of your own templates (see docs/prompts.md).",
-)
-@click.option(
-    "--provider",
-    type=_Registered("provider", _providers),
-    default=None,
-    help="LLM provider (openai covers any OpenAI-compatible endpoint).",
-)
-@click.option(
-    "--model",
-    default=None,
-    help="Model name (default for the anthropic provider: claude-sonnet-4-5, the paper's).",
-)
-@click.option(
-    "--base-url",
-    default=None,
-    metavar="URL",
-    help="Endpoint of the provider's API. Anthropic format: the server root WITHOUT /v1 "
-    "(e.g. http://127.0.0.1:8000; the SDK adds /v1/messages). OpenAI-compatible (--provider "
-    "openai): up to and including /v1 (Ollama: http://localhost:11434/v1; vLLM: "
-    "http://localhost:8000/v1); such a local server needs no key.",
-)
-@click.option(
-    "--api-key-env",
-    default=None,
-    metavar="VAR",
-    help="Environment variable that holds the API key (default ANTHROPIC_API_KEY or "
-    "OPENAI_API_KEY).",
-)
-@click.option(
-    "--thinking-budget",
-    default=None,
-    type=click.IntRange(1024),
-    metavar="TOKENS",
-    help="Anthropic extended thinking with this budget (>= 1024, < --max-tokens; the paper "
-    "used extended thinking). The thinking text is kept in the transcript and the report.",
-)
-@click.option(
-    "--temperature",
-    default=None,
-    type=click.FloatRange(0, 2),
-    help="Sampling temperature (default: the server's; extended thinking needs it unset or 1).",
-)
-@click.option(
-    "--max-tokens",
-    default=None,
-    type=click.IntRange(1),
-    metavar="TOKENS",
-    help="Output token limit per answer, thinking included (default 4096).",
-)
-@click.option(
-    "--token-limit-field",
-    default=None,
-    type=click.Choice(["max_tokens", "max_completion_tokens"]),
-    help="openai: the request field that carries --max-tokens; OpenAI's reasoning models "
-    "(o-series, gpt-5) need max_completion_tokens (default max_tokens, which every "
-    "OpenAI-compatible server takes).",
-)
-@click.option(
-    "--timeout",
-    default=None,
-    type=click.FloatRange(0, min_open=True),
-    metavar="SECONDS",
-    help="Per-request timeout of the LLM API (default 120).",
-)
-@click.option(
-    "--prices",
-    default=None,
-    metavar="IN,OUT",
-    callback=lambda ctx, param, value: _prices(value),
-    help="USD per million input and output tokens, for a model the price table does not know "
-    "or when prices changed (e.g. 3,15; the table: list prices as of 2025-10).",
-)
-@click.option(
-    "--manual-timeout",
-    default=None,
-    type=click.FloatRange(0, min_open=True),
-    metavar="SECONDS",
-    help="manual teacher: how long to wait for one pasted or saved reply (default 6 h).",
-)
-@click.option(
-    "--dry-run",
-    is_flag=True,
-    help="Print the estimated LLM requests, tokens, cost, optimizer episodes and wall time, "
-    "then stop: nothing is called, no run directory is written, no key is needed.",
-)
-@click.option(
-    "--image-size",
-    default=None,
-    type=click.IntRange(640, 8192),
-    metavar="PX",
-    help="Longest side of the feedback images in pixels, for providers that bill images by "
-    "their pixels (panels shrink, text keeps its size). Default: 1200 px wide sheets.",
-)
-@click.option(
-    "--pictures",
-    type=click.Choice(["all", "sent"]),
-    default="all",
-    show_default=True,
-    help="Stage pictures drawn during the run: all (progression, behaviour and test sheets "
-    "of every stage), or only those the teacher is sent; the report draws the rest from the "
-    "saved stages (with --no-report, `currigen report DIR` does it later). No number changes.",
-)
-@click.option(
-    "--candidates",
-    default=None,
-    type=click.IntRange(2, 16),
-    metavar="K",
-    help="hybrid teacher: candidates the LLM proposes per answer, screened on the live "
-    "archive (default 4).",
-)
-@click.option("--stages", default=8, show_default=True, type=int, help="Stages (= cases).")
-@click.option(
-    "--evals", default=10_000, show_default=True, type=int, help="Fitness evaluations per stage."
-)
-@click.option("--seed", default=0, show_default=True, type=int, help="Run seed.")
-@click.option(
-    "--domain",
-    type=_Registered("domain", _domains),
-    default="navigation",
-    show_default=True,
-    help="The problem the curriculum is for (installed packages may add domains).",
-)
-@click.option(
-    "--test-arenas",
-    "--test-cases",
-    "test_arenas",
-    default="builtin:test",
-    show_default=True,
-    metavar="FILE",
-    help="Held-out cases for the test metrics (never shown to the teacher): an arena file, "
-    "builtin:NAME or run:DIR (the curriculum of a finished run).",
-)
-@click.option(
-    "--administration",
-    type=click.Choice(["progressive", "batch"]),
-    default="progressive",
-    show_default=True,
-    help="batch: one stage on the whole (fixed) curriculum.",
-)
-@click.option(
-    "--batch-evals",
-    default=None,
-    type=int,
-    help="Budget of the batch stage (default: as many episodes as progressive).",
-)
-@click.option(
-    "--repair-tries",
-    default=2,
-    show_default=True,
-    type=int,
-    help="Times an invalid case goes back to the teacher.",
-)
-@click.option(
-    "--on-invalid",
-    type=click.Choice(["repair", "stop"]),
-    default="repair",
-    show_default=True,
-    help="After the tries: repair the case minimally, or stop.",
-)
-@click.option(
-    "--out",
-    "-o",
-    "out_dir",
-    default=None,
-    type=click.Path(path_type=Path),
-    help="Run directory (new or empty); needed unless --dry-run.",
-)
-@click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
-@click.option("--no-report", is_flag=True, help="Do not write DIR/report.html at the end.")
-def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, thinking_budget,
-        temperature, max_tokens, token_limit_field, timeout, prices, manual_timeout, dry_run,
-        image_size, pictures, candidates, stages, evals, seed, domain, test_arenas,
-        administration, batch_evals, repair_tries, on_invalid, out_dir, quiet,
-        no_report) -> None:  # fmt: skip
+@option_groups(teaching=TeacherFlags, llm=ProviderFlags, schedule=ScheduleFlags, output=OutputFlags)
+def run(
+    teaching: TeacherFlags, llm: ProviderFlags, schedule: ScheduleFlags, output: OutputFlags
+) -> None:
     """Run a curriculum: a teacher proposes cases, MAP-Elites trains on them stage by stage.
 
     The cases are arenas of the navigation domain unless --domain names another. With only
@@ -479,38 +229,10 @@ def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, think
     a model the tokens, cost and latency of every reply. The table of results and a totals
     line go to stdout.
     """
-    options = {"thinking_budget": thinking_budget, "temperature": temperature,
-               "max_tokens": max_tokens, "token_limit_field": token_limit_field,
-               "timeout": timeout, "prices": prices}  # fmt: skip
-    raw = _provider(provider, model, base_url, api_key_env, options)
+    out_dir = output.out_dir
     try:
-        spec = _teacher_spec(teacher, raw)
-        settings = _llm_settings(raw, spec)
-        preset = _prompt(prompt, spec)
-        if manual_timeout is not None and spec.split(":", 1)[0] != "manual":
-            raise click.UsageError("--manual-timeout applies to --teacher manual only")
-        config = RunConfig(
-            teacher=spec,
-            feedback=feedback,
-            provider=settings,
-            manual_timeout_s=manual_timeout,
-            **({"prompt": preset} if preset else {}),
-            image_size=image_size,
-            pictures=pictures,
-            candidates=candidates,
-            stages=stages,
-            evaluations=evals,
-            seed=seed,
-            domain=domain,
-            test_cases=_absolute(test_arenas) if test_arenas.startswith("run:") else test_arenas,
-            administration=administration,
-            batch_evaluations=batch_evals,
-            repair_tries=repair_tries,
-            repair_fallback=on_invalid,
-        )
-        if settings is not None:
-            _validated(settings)  # a bad combination fails here, not in the teacher
-        if dry_run:
+        config, settings = _run_config(teaching, llm, schedule)
+        if output.dry_run:
             from currigen.estimate import print_run_estimate
 
             _check_before_start(config)  # a dry run reports what a real one would stop on
@@ -521,20 +243,55 @@ def run(teacher, feedback, prompt, provider, model, base_url, api_key_env, think
             raise click.UsageError("Missing option '--out' / '-o' (the run directory).")
         RunDirectory(out_dir).check(config)
         if settings is not None:
-            _check_key(settings, spec)
+            _check_key(settings, config.teacher)
     except ValidationError as exc:
         raise _config_error(exc) from None
     except (TeacherError, RunDirectoryError) as exc:
         raise CommandError(str(exc), USAGE) from None
     _check_before_start(config)
-    progress = RunProgress(config, quiet=quiet)
+    progress = RunProgress(config, quiet=output.quiet)
     estimate = _recorded_estimate(config)
     _execute(
         lambda: run_curriculum(config, out_dir, progress=progress, estimate=estimate),
         out_dir,
         progress,
-        not no_report,
+        not output.no_report,
     )
+
+
+def _run_config(
+    teaching: TeacherFlags, llm: ProviderFlags, schedule: ScheduleFlags
+) -> tuple[RunConfig, dict | None]:
+    """The run's configuration from the flags, and the provider settings it holds (if any)."""
+    raw = _provider(llm.provider, llm.model, llm.base_url, llm.api_key_env, llm.options())
+    spec = _teacher_spec(teaching.teacher, raw)
+    settings = _llm_settings(raw, spec)
+    preset = _prompt(teaching.prompt, spec)
+    if teaching.manual_timeout is not None and spec.split(":", 1)[0] != "manual":
+        raise click.UsageError("--manual-timeout applies to --teacher manual only")
+    test_cases = schedule.test_arenas
+    config = RunConfig(
+        teacher=spec,
+        feedback=teaching.feedback,
+        provider=settings,
+        manual_timeout_s=teaching.manual_timeout,
+        **({"prompt": preset} if preset else {}),
+        image_size=schedule.image_size,
+        pictures=schedule.pictures,
+        candidates=teaching.candidates,
+        stages=schedule.stages,
+        evaluations=schedule.evals,
+        seed=schedule.seed,
+        domain=schedule.domain,
+        test_cases=_absolute(test_cases) if test_cases.startswith("run:") else test_cases,
+        administration=schedule.administration,
+        batch_evaluations=schedule.batch_evals,
+        repair_tries=schedule.repair_tries,
+        repair_fallback=schedule.on_invalid,
+    )
+    if settings is not None:
+        _validated(settings)  # a bad combination fails here, not in the teacher
+    return config, settings
 
 
 def _recorded_estimate(config: RunConfig) -> dict | None:
