@@ -26,10 +26,6 @@ class ScreenWeights:
     novelty: float = 0.5
     relevance: float = 0.5
     gap: float = 0.5
-    hardness: float = 0.0
-    alignment: float = 0.0
-    lookahead: float = 0.0
-    transfer: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -103,21 +99,10 @@ class Screen:
         self.val_star = np.asarray(reference.best, dtype=np.float64)[len(bag) :]
         self.val_elite_mean = val.mean(axis=1) if val.shape[1] else np.zeros(len(elites))
         self.n_validation = val.shape[1]
-        # How well the bag's ranking of the elites agrees with the validation bag's, today.
-        self.bag_mean = np.minimum(self.bag_sig, 1.0).mean(axis=1)
-        self.alignment_now = rank_corr(self.bag_mean, self.val_elite_mean)
-        self.star_val_now = float(self.val_elite_mean[int(np.argmin(self.bag_mean))])
-        # The elite that does best on the validation bag: the archive's best generalizer.
-        self.generalizer = int(np.argmin(self.val_elite_mean)) if self.n_validation else 0
         self._kind_gap: dict[str, float] = {}
         for kind in {k for k in validation_kinds if k is not None}:
             idx = [i for i, k in enumerate(validation_kinds) if k == kind]
             self._kind_gap[kind] = float(np.mean(np.minimum(self.val_star[idx], 1.0)))
-
-    @property
-    def kind_gaps(self) -> dict[str, float]:
-        """s*'s mean quality (clipped at 1) on the validation cases of each kind."""
-        return dict(self._kind_gap)
 
     @property
     def validation_star_mean(self) -> float | None:
@@ -146,21 +131,13 @@ class Screen:
                 novelty = 0.5 * nearest + 0.5 * novelty
             relevance = rank_corr(col, self.val_elite_mean) if self.n_validation else 0.0
             gap = self._kind_gap.get(cand.kind, 0.0) if cand.kind is not None else 0.0
-            n_bag = self.bag_sig.shape[1]
-            with_c = (self.bag_mean * n_bag + clipped) / (n_bag + 1)
-            aligned = (rank_corr(with_c, self.val_elite_mean) - self.alignment_now
-                       if self.n_validation else 0.0)  # fmt: skip
-            # If training stopped now: which elite would the bag with c make s*, and how
-            # much better does it do on the validation bag than today's s*?
-            ahead = (self.star_val_now - float(self.val_elite_mean[int(np.argmin(with_c))])
-                     if self.n_validation else 0.0)  # fmt: skip
-            # Transfer: how much better than s* the best generalizer does on c.
-            transfer = float(min(star[i], 1.0) - clipped[self.generalizer])
-            total = (w.regret * regret + w.learnability * learn + w.novelty * novelty
-                     + w.relevance * relevance + w.gap * gap
-                     + w.hardness * min(float(star[i]), 1.0)
-                     + w.alignment * aligned + w.lookahead * ahead
-                     + w.transfer * transfer)  # fmt: skip
+            total = (
+                w.regret * regret
+                + w.learnability * learn
+                + w.novelty * novelty
+                + w.relevance * relevance
+                + w.gap * gap
+            )
             out.append(Screened(cand, float(star[i]), float(col.min()), p, regret, learn,
                                 novelty, relevance, gap, float(total),
                                 bool(star[i] < self.scale.optimal_below), similar))  # fmt: skip
@@ -183,15 +160,9 @@ class Screen:
         ranked = sorted((s for s in scored if s is not pick), key=lambda s: -s.score)[:2]
         runners = "; ".join(f"{s.candidate.origin} ({s.score:.2f})" for s in ranked)
         parents = " and ".join(pool.parents)
-        across = (
-            f"of the {len(pool.kinds)} kinds s* does worst on in the validation bag "
-            f"({', '.join(pool.kinds)}) across difficulties"
-            if pool.kinds
-            else "across kinds and difficulties"
-        )
         text = (
             f"Screened {len(scored)} candidates after stage {stage} on s* and the top {k} "
-            f"elites: {pool.fresh} fresh cases {across}, {pool.edits} "
+            f"elites: {pool.fresh} fresh cases across kinds and difficulties, {pool.edits} "
             f"edits of {parents} (where s* does worst) and {replayed} re-edits of the two best. "
             f"s* already solves {n_solved} of them"
             + (f" and {n_similar} more are near-copies of a training case" if n_similar else "")

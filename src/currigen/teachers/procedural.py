@@ -43,15 +43,12 @@ candidate. Every random choice comes from a generator derived from the seed and 
 and the probe is deterministic, so a run and its resume make the same choices. The reasoning
 of every proposal is one paragraph listing the pool, the winner's numbers and the runners-up.
 
-**Lab options** (all off by default, so ``procedural`` makes v2's choices): ``focus=N`` draws
-the fresh candidates only from the N kinds s* does worst on in the validation bag;
-``min_distance`` sets the near-copy threshold; ``first_kind`` fixes the kind of the first case;
-``w_transfer`` adds how much better than s* the elite that does best on the validation bag does
-on the candidate; ``w_lookahead`` adds how much better on the validation bag the elite would be
-that the bag with the candidate makes s*; ``expert_prefix=N`` takes the first N cases from the
-domain's expert curriculum, in its order, and screens from stage N+1 on (the expert curriculum
-leaves archives with better generalists, v2's bags pick a better s*). None of them beat the
-defaults clearly on our lab sets (``docs/reproduction/teachers/tuning/``).
+**Options** (``procedural:KEY=VALUE,...``): the pool sizes ``n_fresh``, ``n_edits`` and
+``n_replay``, ``validation_size`` (0 switches relevance and gap off), ``first_difficulty``,
+``min_distance`` (the near-copy threshold) and the score weights ``w_regret``,
+``w_learnability``, ``w_novelty``, ``w_relevance`` and ``w_gap``. The lab options that an
+earlier version tried (focus kinds, an expert prefix, transfer and look-ahead scores, ...) beat
+none of these defaults on our lab sets (``docs/reproduction/teachers/tuning/``) and are gone.
 """
 
 from __future__ import annotations
@@ -71,7 +68,6 @@ from currigen.curriculum import (
 )
 from currigen.teachers._base import TeacherBase
 from currigen.teachers._screen import Candidate, Screen, ScreenWeights
-from currigen.teachers.expert import expert_cases, expert_reason
 
 __all__ = ["ProceduralTeacher", "ScreenWeights"]
 
@@ -84,7 +80,6 @@ class _Pool:
     fresh: int = 0
     edits: int = 0
     parents: tuple[str, ...] = field(default_factory=tuple)
-    kinds: tuple[str, ...] = field(default_factory=tuple)  # the focus kinds, if any
 
 
 class ProceduralTeacher(TeacherBase):
@@ -113,9 +108,6 @@ class ProceduralTeacher(TeacherBase):
         n_replay: int = 8,
         validation_size: int = 24,
         first_difficulty: float = 0.3,
-        first_kind: str | None = None,
-        focus: int = 0,
-        expert_prefix: int = 0,
         min_distance: float = 0.2,
         weights: ScreenWeights | None = None,
     ):
@@ -123,9 +115,6 @@ class ProceduralTeacher(TeacherBase):
         self.n_fresh, self.n_edits, self.n_replay = n_fresh, n_edits, n_replay
         self.validation_size = validation_size
         self.first_difficulty = first_difficulty
-        self.first_kind = first_kind
-        self.focus = focus
-        self.expert_prefix = expert_prefix
         self.min_distance = min_distance
         self.weights = weights or ScreenWeights()
         self.scoring_time_s = 0.0
@@ -135,12 +124,8 @@ class ProceduralTeacher(TeacherBase):
     def _propose(self, stage: int) -> CaseProposal:
         assert self.context is not None
         rng, name = self.rng(stage), case_name(stage - 1)
-        if stage <= self.expert_prefix:
-            return self._expert_case(stage)
         if stage == 1 or self.feedback is None:
-            cand = self._fresh(
-                rng, name, 1, level=self.first_difficulty, kinds=self._first_kinds()
-            )[0]
+            cand = self._fresh(rng, name, 1, level=self.first_difficulty)[0]
             return self._proposal(
                 cand.case,
                 _NO_FEEDBACK,
@@ -156,26 +141,6 @@ class ProceduralTeacher(TeacherBase):
         pick, reasoning = self._screen(fb, rng, name)
         self.scoring_time_s += time.perf_counter() - started
         return self._proposal(pick.candidate.case, self._understood(fb), reasoning)
-
-    def _expert_case(self, stage: int) -> CaseProposal:
-        """Case ``stage`` of the domain's expert curriculum (lab option ``expert_prefix``)."""
-        cases = expert_cases(self.context.domain)
-        if self.expert_prefix > len(cases):
-            raise TeacherError(
-                f"procedural: expert_prefix={self.expert_prefix} but the expert curriculum has "
-                f"{len(cases)} cases; use expert_prefix={len(cases)} or fewer"
-            )
-        case = cases[stage - 1]
-        label, why = expert_reason(case, stage)
-        fb = self.feedback
-        understood = _NO_FEEDBACK if fb is None else self._understood(fb)
-        return self._proposal(
-            case,
-            understood,
-            f"The first {self.expert_prefix} cases follow the expert curriculum; this is its "
-            f"case {stage} ({label}). {why} Screening takes over at stage "
-            f"{self.expert_prefix + 1}.",
-        )
 
     def _screen(self, fb: StageFeedback, rng: np.random.Generator, name: str):
         domain = self.context.domain
@@ -194,7 +159,7 @@ class ProceduralTeacher(TeacherBase):
             distance=domain.case_distance if isinstance(domain, CaseGenerator) else None,
             min_distance=self.min_distance,
         )
-        pool = self._pool(fb, bag, rng, name, taken, kinds=self._focus_kinds(screen))
+        pool = self._pool(fb, bag, rng, name, taken)
         scored = screen.score(pool.candidates)
         # Edit-and-replay: edit the best few again and screen the edits too.
         best = sorted(range(len(scored)), key=lambda i: (-scored[i].score, i))[:2]
@@ -221,30 +186,8 @@ class ProceduralTeacher(TeacherBase):
         label = getattr(case, "name", "")
         return label.split("_", 1)[1] if label.startswith("v") and "_" in label else None
 
-    def _first_kinds(self) -> tuple[str, ...] | None:
-        """The kind of the first case (None: a kind drawn at random)."""
-        if self.first_kind is None or not self._kinds():
-            return None
-        if self.first_kind not in self._kinds():
-            raise TeacherError(
-                f"procedural: first_kind={self.first_kind!r} is not a kind of this domain; "
-                f"use one of {', '.join(self._kinds())}"
-            )
-        return (self.first_kind,)
-
-    def _focus_kinds(self, screen: Screen) -> tuple[str, ...] | None:
-        """The ``focus`` kinds on which s* does worst on the validation bag (None: all kinds)."""
-        gaps = screen.kind_gaps
-        if self.focus <= 0 or not gaps:
-            return None
-        order = [k for k in self._kinds() if k in gaps]
-        ranked = sorted(range(len(order)), key=lambda i: (-gaps[order[i]], i))
-        return tuple(order[i] for i in ranked[: self.focus])
-
-    def _fresh(
-        self, rng, name: str, n: int, *, level: float | None = None, kinds=None
-    ) -> list[Candidate]:
-        domain, kinds = self.context.domain, kinds or self._kinds()
+    def _fresh(self, rng, name: str, n: int, *, level: float | None = None) -> list[Candidate]:
+        domain, kinds = self.context.domain, self._kinds()
         if not kinds:
             return [Candidate(domain.random_case(rng, name=name), "fresh random case", None)
                     for _ in range(n)]  # fmt: skip
@@ -257,11 +200,9 @@ class ProceduralTeacher(TeacherBase):
             out.append(Candidate(case, f"fresh {kind} (difficulty {d:.2f})", kind))
         return out
 
-    def _pool(
-        self, fb: StageFeedback, bag: list, rng, name: str, taken: set[str], kinds=None
-    ) -> _Pool:
+    def _pool(self, fb: StageFeedback, bag: list, rng, name: str, taken: set[str]) -> _Pool:
         domain = self.context.domain
-        raw = self._fresh(rng, name, self.n_fresh, kinds=kinds)
+        raw = self._fresh(rng, name, self.n_fresh)
         worst = sorted(range(len(bag)), key=lambda i: (-fb.quality[i], i))[:2]
         for j in range(self.n_edits):
             i = worst[j % len(worst)]
@@ -278,8 +219,7 @@ class ProceduralTeacher(TeacherBase):
                 taken.add(text)
                 unique.append(cand)
         parents = tuple(fb.case_names[i] for i in worst)
-        return _Pool(unique or raw[:1], fresh=self.n_fresh, edits=self.n_edits, parents=parents,
-                     kinds=tuple(kinds or ()))  # fmt: skip
+        return _Pool(unique or raw[:1], fresh=self.n_fresh, edits=self.n_edits, parents=parents)
 
     def _validation_bag(self) -> list:
         if self._validation is None:
@@ -312,9 +252,8 @@ class ProceduralTeacher(TeacherBase):
         )
 
 
-_INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size", "focus", "expert_prefix")
+_INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size")
 _FLOAT_OPTIONS = ("first_difficulty", "min_distance")
-_TEXT_OPTIONS = ("first_kind",)
 _WEIGHTS = tuple(f"w_{name}" for name in ScreenWeights.__dataclass_fields__)
 
 
@@ -325,15 +264,12 @@ def _options(argument: str) -> dict:
     for item in filter(None, (part.strip() for part in argument.split(","))):
         key, sep, value = item.partition("=")
         key = key.strip().replace("-", "_")
-        if not sep or key not in (*_INT_OPTIONS, *_FLOAT_OPTIONS, *_TEXT_OPTIONS, *_WEIGHTS):
-            known = ", ".join((*_INT_OPTIONS, *_FLOAT_OPTIONS, *_TEXT_OPTIONS, *_WEIGHTS))
+        if not sep or key not in (*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS):
+            known = ", ".join((*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS))
             raise TeacherError(
                 f"procedural: cannot read option {item!r}; write KEY=VALUE with KEY one of {known}"
                 " (or use 'procedural:v1' for the first version)"
             )
-        if key in _TEXT_OPTIONS:
-            kwargs[key] = value.strip()
-            continue
         try:
             number = int(value) if key in _INT_OPTIONS else float(value)
         except ValueError:
