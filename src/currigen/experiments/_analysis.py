@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
 
+from currigen._atomic import atomic_write_text
+from currigen.experiments._comparisons import comparisons_table, verdict_table
+from currigen.experiments._effects import DEFAULT_MARGIN
 from currigen.experiments._stats import (
     ALPHA,
     batch_vs_progressive,
@@ -20,7 +24,13 @@ from currigen.experiments._tidy import METRICS, final_rows, method_order, write_
 _NOTES = (
     f"Final stage of complete runs. Two-sided Mann-Whitney U; p_holm: Holm-corrected over the "
     f"comparisons of one metric; * / significant: p_holm < {ALPHA}. A12(a, b) = P(a > b) + "
-    "P(a = b)/2; every metric is a cost, so A12 < 0.5 means a is better. NaN: no test (see note)."
+    "P(a = b)/2; every metric is a cost, so A12 < 0.5 means a is better. NaN: no test (see note). "
+    "diff = median(a) - median(b) with its 95 % BCa bootstrap interval [ci_low, ci_high] "
+    "(paired by seed when both hold the same seeds) and 90 % interval [ci90_low, ci90_high]. "
+    "verdict of a against b: better / worse (p_holm < 0.05 and the 95 % interval excludes 0), "
+    "equivalent (the 90 % interval inside +-margin: two one-sided tests), else inconclusive. "
+    "detectable: the smallest median difference this design detects with 80 % power, "
+    "estimated by resampling the campaign's own runs."
 )
 
 
@@ -41,16 +51,24 @@ class CampaignStats:
     batch: pd.DataFrame = field(default_factory=pd.DataFrame)
 
 
-def _groups(final: pd.DataFrame, metric: str, methods: list[str]) -> dict[str, list[float]]:
-    return {m: final.loc[final["method"] == m, metric].dropna().tolist() for m in methods}
+def _groups(final: pd.DataFrame, metric: str, methods: list[str]) -> dict[str, pd.Series]:
+    """Each method's final values of ``metric``, indexed by the runs' seeds (for pairing)."""
+    groups = {}
+    for m in methods:
+        rows = final.loc[final["method"] == m, ["seed", metric]].dropna()
+        groups[m] = pd.Series(rows[metric].to_numpy(dtype=float), index=rows["seed"].to_numpy())
+    return groups
 
 
-def campaign_statistics(results: pd.DataFrame, methods: list[str] | None = None) -> CampaignStats:
+def campaign_statistics(
+    results: pd.DataFrame, methods: list[str] | None = None, *, margin: float = DEFAULT_MARGIN
+) -> CampaignStats:
     """Compute every table from the tidy results.
 
     Args:
         results: The tidy table (``tidy_results``).
         methods: Method order; defaults to the order of appearance.
+        margin: The campaign's ``equivalence_margin``.
     """
     methods = methods or list(dict.fromkeys(results["method"]))
     methods = [m for m in methods if m in set(results["method"])]
@@ -72,10 +90,10 @@ def campaign_statistics(results: pd.DataFrame, methods: list[str] | None = None)
     batch_tables = []
     for metric in METRICS:
         groups = _groups(prog, metric, methods) if len(prog) else {m: [] for m in methods}
-        stats.pairwise[metric] = pairwise(groups)
+        stats.pairwise[metric] = pairwise(groups, margin=margin)
         stats.matrix[metric] = significance_matrix(stats.pairwise[metric], methods)
         if len(bat):
-            table = batch_vs_progressive(groups, _groups(bat, metric, methods))
+            table = batch_vs_progressive(groups, _groups(bat, metric, methods), margin=margin)
             batch_tables.append(table.assign(metric=metric))
     if batch_tables:
         frame = pd.concat(batch_tables, ignore_index=True)
@@ -84,9 +102,20 @@ def campaign_statistics(results: pd.DataFrame, methods: list[str] | None = None)
 
 
 def write_statistics(campaign_dir: str | Path, stats: CampaignStats) -> list[Path]:
-    """Write ``stats/*.csv|md|tex`` and return the paths."""
+    """Write ``comparisons.csv`` and ``stats/*.csv|md|tex``; return the paths."""
     out = Path(campaign_dir) / "stats"
-    paths = write_table(
+    comparisons = comparisons_table(stats.pairwise, stats.batch)
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(Path(campaign_dir) / "comparisons.csv", comparisons.to_csv(index=False))
+    paths = [Path(campaign_dir) / "comparisons.csv"]
+    if not comparisons.empty:
+        paths += write_table(
+            verdict_table(comparisons),
+            out / "verdicts",
+            title="Verdicts: every pair of methods on every metric",
+            notes=_NOTES,
+        )
+    paths += write_table(
         stats.summary,
         out / "summary",
         title="Final-stage summary",
@@ -120,12 +149,21 @@ def write_statistics(campaign_dir: str | Path, stats: CampaignStats) -> list[Pat
     return paths
 
 
+def campaign_margin(campaign_dir: str | Path) -> float:
+    """The ``equivalence_margin`` recorded in ``campaign.json`` (the default when absent)."""
+    path = Path(campaign_dir) / "campaign.json"
+    if not path.exists():
+        return DEFAULT_MARGIN
+    settings = json.loads(path.read_text(encoding="utf-8")).get("campaign", {})
+    return float(settings.get("equivalence_margin", DEFAULT_MARGIN))
+
+
 def analyse_campaign(campaign_dir: str | Path, *, figures: bool = True) -> CampaignStats:
     """Write ``results.csv|parquet``, ``stats/`` and (optionally) ``figures/`` of a campaign."""
     root = Path(campaign_dir)
     results = write_results(root)
     order = method_order(root) or list(dict.fromkeys(results["method"]))
-    stats = campaign_statistics(results, order)
+    stats = campaign_statistics(results, order, margin=campaign_margin(root))
     write_statistics(root, stats)
     if figures and not results.empty:
         from currigen.experiments._figures import campaign_figures

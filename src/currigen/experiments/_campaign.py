@@ -32,6 +32,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from currigen.curriculum._protocols import Feedback
+from currigen.experiments._effects import DEFAULT_MARGIN
 
 #: Evaluations of the paper's batch runs (its §4 says 40,000).
 PAPER_BATCH_EVALUATIONS = 40_000
@@ -201,6 +202,9 @@ class CampaignSettings(_Strict):
         evaluations: Fitness evaluations per stage (paper: 10,000).
         test_arenas: Test-arena spec passed to every run as ``RunConfig.test_cases``
             (``"builtin:test"`` or an arena file path); None keeps the run default.
+        equivalence_margin: The ``m`` of the verdict "equivalent within +-m": two methods are
+            equivalent on a metric when the 90 % interval of their median difference lies
+            inside ``(-m, m)`` (in the metric's unit; see ``currigen.experiments._effects``).
     """
 
     name: str
@@ -211,6 +215,7 @@ class CampaignSettings(_Strict):
     stages: int = Field(8, ge=1, le=100)
     evaluations: int = Field(10_000, ge=1, le=MAX_EVALUATIONS)
     test_arenas: str | None = None
+    equivalence_margin: float = Field(DEFAULT_MARGIN, gt=0, le=1e6)
 
     @model_validator(mode="after")
     def _one_seed_source(self) -> CampaignSettings:

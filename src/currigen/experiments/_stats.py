@@ -1,9 +1,13 @@
-"""Statistics of the final stage: Mann-Whitney U, Vargha-Delaney A12 and Holm's correction.
+"""Statistics of the final stage: Mann-Whitney U, Vargha-Delaney A12, Holm's correction, and
+the median difference with its intervals, verdict and detectable difference (``_effects``).
 
 Every metric is a cost (lower is better). ``A12(a, b)`` is the probability that a value of ``a``
 is *larger* than one of ``b`` (ties count half), so ``A12 < 0.5`` means ``a`` tends to be better.
 Degenerate comparisons (fewer than two values in a group, or every value tied) give NaN with a
 note instead of an exception, so a half-finished campaign still gets its tables.
+
+A group may be a ``pandas.Series`` indexed by the runs' seeds: two groups that hold the same
+seeds are then compared *paired* (their runs matched by seed) in the bootstrap intervals.
 """
 
 from __future__ import annotations
@@ -15,6 +19,13 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 from scipy.stats import mannwhitneyu
+
+from currigen.experiments._effects import (
+    DEFAULT_MARGIN,
+    detectable_difference,
+    shift_intervals,
+    verdict,
+)
 
 ALPHA = 0.05
 # Vargha & Delaney (2000) thresholds on |A12 - 0.5|, as 0.56 / 0.64 / 0.71 on A12.
@@ -94,31 +105,81 @@ def compare(a: Sequence[float], b: Sequence[float]) -> dict:
     return row
 
 
-def _finish(rows: list[dict], alpha: float) -> pd.DataFrame:
+def _paired(a: Sequence[float], b: Sequence[float]) -> tuple[np.ndarray, np.ndarray, bool]:
+    """The two groups as arrays, aligned by seed when both are Series of the same seeds."""
+    if isinstance(a, pd.Series) and isinstance(b, pd.Series):
+        same = a.index.is_unique and b.index.is_unique and set(a.index) == set(b.index)
+        if same and len(a) >= 2:
+            b = b.loc[a.index]
+            return a.to_numpy(dtype=float), b.to_numpy(dtype=float), True
+    return np.asarray(a, dtype=float), np.asarray(b, dtype=float), False
+
+
+def _effect(a: Sequence[float], b: Sequence[float], p_holm: float, margin: float, alpha: float):
+    """The effect-size columns of one comparison (see ``_effects``)."""
+    x, y, paired = _paired(a, b)
+    ci95, ci90, note = shift_intervals(x, y, paired=paired)
+    word, why = verdict(p_holm=p_holm, ci95=ci95, ci90=ci90, margin=margin, alpha=alpha)
+    diff = float(np.median(x) - np.median(y)) if len(x) and len(y) else math.nan
+    return {
+        "paired": paired,
+        "diff": diff,
+        "ci_low": ci95[0],
+        "ci_high": ci95[1],
+        "ci90_low": ci90[0],
+        "ci90_high": ci90[1],
+        "margin": margin,
+        "verdict": word,
+        "verdict_note": "; ".join(t for t in (note, why) if t),
+    }
+
+
+def _finish(
+    rows: list[dict],
+    pairs: list[tuple[Sequence[float], Sequence[float]]],
+    *,
+    alpha: float,
+    margin: float,
+    detectable: float,
+) -> pd.DataFrame:
     frame = pd.DataFrame(rows)
     if frame.empty:
         return frame
     frame["p_holm"] = holm(frame["p"].to_numpy())
     frame["significant"] = frame["p_holm"] < alpha  # NaN compares False: not significant
+    effects = [
+        _effect(a, b, p, margin, alpha) for (a, b), p in zip(pairs, frame["p_holm"], strict=True)
+    ]
+    for column, values in pd.DataFrame(effects).items():
+        frame[column] = values.to_numpy()
+    frame["detectable"] = detectable
     return frame
 
 
-def pairwise(groups: Mapping[str, Sequence[float]], *, alpha: float = ALPHA) -> pd.DataFrame:
+def pairwise(
+    groups: Mapping[str, Sequence[float]],
+    *,
+    alpha: float = ALPHA,
+    margin: float = DEFAULT_MARGIN,
+) -> pd.DataFrame:
     """Every pair of methods, in the given order, Holm-corrected over all pairs.
 
     Args:
-        groups: Final values of one metric for each method.
+        groups: Final values of one metric for each method (Series indexed by seed, for
+            paired intervals, or plain sequences).
         alpha: Significance level of the corrected p-values.
+        margin: Equivalence margin of the verdicts.
 
     Returns:
         One row per pair: ``method_a, method_b, n_a, n_b, median_a, median_b, U, p, A12,
-        magnitude, note, p_holm, significant``.
+        magnitude, note, p_holm, significant, paired, diff, ci_low, ci_high, ci90_low,
+        ci90_high, margin, verdict, verdict_note, detectable``.
     """
-    rows = [
-        {"method_a": a, "method_b": b, **compare(groups[a], groups[b])}
-        for a, b in itertools.combinations(groups, 2)
-    ]
-    return _finish(rows, alpha)
+    combos = list(itertools.combinations(groups, 2))
+    rows = [{"method_a": a, "method_b": b, **compare(groups[a], groups[b])} for a, b in combos]
+    detectable = detectable_difference(groups, n_tests=len(combos), alpha=alpha)
+    pairs = [(groups[a], groups[b]) for a, b in combos]
+    return _finish(rows, pairs, alpha=alpha, margin=margin, detectable=detectable)
 
 
 def significance_matrix(pairs: pd.DataFrame, methods: Sequence[str]) -> pd.DataFrame:
@@ -143,10 +204,18 @@ def batch_vs_progressive(
     batch: Mapping[str, Sequence[float]],
     *,
     alpha: float = ALPHA,
+    margin: float = DEFAULT_MARGIN,
 ) -> pd.DataFrame:
-    """Per method, progressive against batch; Holm over the methods. ``A12(progressive, batch)``."""
-    rows = [{"method": m, **compare(progressive[m], batch.get(m, []))} for m in progressive]
-    frame = _finish(rows, alpha)
+    """Per method, progressive against batch; Holm over the methods. ``A12(progressive, batch)``
+    and ``diff = median(progressive) - median(batch)`` (a batch run has its progressive run's
+    seed, so the two are paired)."""
+    methods = list(progressive)
+    rows = [{"method": m, **compare(progressive[m], batch.get(m, []))} for m in methods]
+    both = {f"{m}/progressive": progressive[m] for m in methods}
+    both |= {f"{m}/batch": batch[m] for m in methods if m in batch}
+    detectable = detectable_difference(both, n_tests=len(methods), alpha=alpha)
+    pairs = [(progressive[m], batch.get(m, [])) for m in methods]
+    frame = _finish(rows, pairs, alpha=alpha, margin=margin, detectable=detectable)
     return frame.rename(
         columns={
             "n_a": "n_progressive",
