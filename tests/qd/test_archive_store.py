@@ -102,6 +102,10 @@ def test_non_finite_descriptors_are_refused_as_before():
 class _ReferenceStageArchive(ReferenceBagArchive):
     """The old archive with what the stage asks of it (``best`` was ``min`` over elites)."""
 
+    def __init__(self, n_cases, *, replace_on_tie=True, binning="pyribs", **kwargs):
+        assert replace_on_tie and binning == "pyribs"  # the old archive had only these rules
+        super().__init__(n_cases, **kwargs)
+
     def best(self):
         return min(self.elites(), key=_rank_key)
 

@@ -39,6 +39,7 @@ from currigen.gp._inputs import (
     input_glossary,
 )
 from currigen.gp._intervals import INPUT_DOMAINS
+from currigen.gp._jgea_variation import JgeaTreeGenotype
 from currigen.gp._mutation import (
     MutationConfig,
     constant_mutation,
@@ -78,7 +79,7 @@ __all__ = [
     "N_INPUTS", "NAMES", "SUB", "TANH", "VAR",
     "CONVENTIONS", "DEFAULT_TIME_LIMIT", "INPUTS", "INPUT_DOMAINS", "SCALES",
     "Formula", "FormulaError", "InputInfo", "MutationConfig", "POLICY_FORMAT", "PolicyFile",
-    "Tree", "TreeFormatError", "TreeGenotype", "TreeShape",
+    "JgeaTreeGenotype", "Tree", "TreeFormatError", "TreeGenotype", "TreeShape",
     "apply_op", "constant_mutation", "full_tree", "glossary_lines", "glossary_markdown",
     "grow_tree", "input_glossary", "load_policy", "mutate", "mutate_all",
     "node_depths", "save_policy",

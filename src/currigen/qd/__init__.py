@@ -4,9 +4,10 @@ Evaluation belongs to the caller, as in pyribs: :class:`MapElitesStage` hands ou
 with ``ask()`` and takes their :class:`BagEvaluation` (per-case fitness, quality, "solved" and
 descriptors) with ``tell()``; :func:`run_stage` is that loop around an evaluation callback. The
 archive is a pyribs :class:`~ribs.archives.GridArchive` with the method's ``f(new) <= f(old)``
-replacement rule. A stage starts from fresh solutions or warm-starts from the previous stage's
-:class:`ArchiveSnapshot`, then evaluates batches of mutants of uniformly drawn elites until the
-budget is spent, recording the best-so-far solution on every case after each iteration.
+replacement rule (or JGEA's strict one). A stage starts from fresh solutions or warm-starts
+from the previous stage's :class:`ArchiveSnapshot`, then evaluates batches of mutants of
+uniformly drawn elites until the budget is spent, recording the best-so-far solution on every
+case after each iteration.
 
 For the curriculum loop, a domain describes its side as a :class:`BagProblem` (evaluation,
 genotype, descriptor ranges, pictures, policy format) and plugs in
@@ -26,6 +27,7 @@ from currigen.qd._stage import (
     MapElitesStage,
     StageResult,
     run_stage,
+    seeded_population,
     warm_start_population,
 )
 
@@ -46,5 +48,6 @@ __all__ = [
     "MapElitesState",
     "StageResult",
     "run_stage",
+    "seeded_population",
     "warm_start_population",
 ]

@@ -8,6 +8,8 @@ exact fitness, and the elites are kept in the archive's own per-cell arrays (des
 pyribs "unless measurement shows that it costs real time": its ``retrieve`` and ``add`` were
 most of the time the archive took in a full run). The pyribs view holds the per-cell
 winners with objective ``-f``, nudged by one ulp on ties as pyribs would need to accept them.
+JGEA's rules (a strict improvement only, and its own bin formula) are options of the archive,
+for the ``jgea`` profile.
 
 Solutions are opaque objects (``solution_dtype=object``); the archive only stores them. A
 snapshot is written with the genotype's JSON codec.
@@ -74,6 +76,20 @@ class Elite:
         )
 
 
+def _jgea_bins(measures: np.ndarray, ranges, bins: tuple[int, ...]) -> np.ndarray:
+    """JGEA's bin of each descriptor (``MapElites.Descriptor.coordinate`` at JGEA 15a32de1):
+    ``min((int) (normalize(v) * n), n - 1)``, where ``normalize`` clips to the range first.
+
+    Java's ``(int)`` of NaN is 0, so a NaN descriptor lands in bin 0 as it does there.
+    """
+    out = np.empty(measures.shape, dtype=np.int64)
+    for d, ((lo, hi), n) in enumerate(zip(ranges, bins, strict=True)):
+        normalized = (np.minimum(np.maximum(measures[:, d], lo), hi) - lo) / (hi - lo)
+        scaled = np.nan_to_num(normalized * n, nan=0.0)
+        out[:, d] = np.minimum(scaled.astype(np.int64), n - 1)
+    return out
+
+
 def _rank_key(e: Elite) -> tuple[float, int]:
     return (e.fitness, e.cell)  # ties broken by cell index, so ranking is deterministic
 
@@ -89,6 +105,10 @@ class BagArchive:
         n_cases: Size of the bag the elites were evaluated on.
         bins: Bins per descriptor (one number for all, or one per descriptor).
         ranges: ``(low, high)`` of each descriptor; values outside fall in the edge bins.
+        replace_on_tie: Whether a newcomer of equal fitness replaces the elite (design §5);
+            False: only a strictly better one does (JGEA's archive).
+        binning: Whose rule puts a descriptor in a bin: ``"pyribs"`` (``index_of``) or
+            ``"jgea"`` (see :class:`~currigen.qd.MapElitesConfig`).
     """
 
     def __init__(
@@ -97,8 +117,14 @@ class BagArchive:
         *,
         bins: int | Sequence[int] = 10,
         ranges: Sequence[tuple[float, float]] = ((-0.5, 0.5), (-0.5, 0.5)),
+        replace_on_tie: bool = True,
+        binning: str = "pyribs",
     ) -> None:
         self.n_cases = n_cases
+        self.replace_on_tie = bool(replace_on_tie)
+        if binning not in ("pyribs", "jgea"):
+            raise ValueError(f"binning must be 'pyribs' or 'jgea', got {binning!r}")
+        self.binning = binning
         self.ranges = check_ranges(ranges)
         n_dims = len(self.ranges)
         self.bins = (int(bins),) * n_dims if np.ndim(bins) == 0 else tuple(int(b) for b in bins)
@@ -164,7 +190,10 @@ class BagArchive:
 
     def cell_of(self, descriptors: np.ndarray) -> np.ndarray:
         """Flat cell indices, ``(n,)``, of ``(n, D)`` descriptors (clipped to the edges)."""
-        return self._grid.index_of(self._measures_of(descriptors))
+        measures = self._measures_of(descriptors)
+        if self.binning == "pyribs":
+            return self._grid.index_of(measures)
+        return self._grid.grid_to_int_index(_jgea_bins(measures, self.ranges, self.bins))
 
     def insert(
         self,
@@ -177,7 +206,7 @@ class BagArchive:
         """Inserts a batch in order; returns how many entered (counting later overwrites).
 
         An empty cell accepts the newcomer; an occupied cell is replaced if
-        ``f(new) <= f(old)``.
+        ``f(new) <= f(old)`` (``f(new) < f(old)`` without ``replace_on_tie``).
 
         Args:
             solutions: P solutions.
@@ -188,13 +217,14 @@ class BagArchive:
         """
         fitness = np.asarray(fitness, dtype=np.float64)
         measures = self._measures_of(descriptors)
-        cells = self._grid.index_of(measures)
+        cells = self.cell_of(measures)
         stored = np.where(self._occupied[cells], self._fitness[cells], np.inf)
         best = dict(zip(cells.tolist(), stored.tolist(), strict=True))
         winners: dict[int, int] = {}
         entered = 0
+        ties = self.replace_on_tie
         for k, (cell, f) in enumerate(zip(cells.tolist(), fitness.tolist(), strict=True)):
-            if f <= best[cell]:
+            if f < best[cell] or (ties and f == best[cell]):
                 best[cell] = f
                 winners[cell] = k
                 entered += 1

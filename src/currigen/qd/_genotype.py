@@ -14,6 +14,11 @@ class Genotype(Protocol):
     The stage draws every random choice from the generator it passes in, so a stage is
     reproducible from its seed whatever the genotype. :class:`currigen.gp.TreeGenotype`
     implements this for GP trees.
+
+    A genotype with several operators, of which MAP-Elites uses one (as JGEA's MapElites uses
+    its representation's first), may also define ``mutate_any_all(rng, parents)``: a mutant
+    of each parent by an operator drawn uniformly among all of them. The ``"seeded"`` warm
+    start uses it (:func:`currigen.qd.seeded_population`); it is optional.
     """
 
     def random(self, rng: np.random.Generator, n: int) -> list[Any]:

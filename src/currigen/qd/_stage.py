@@ -67,14 +67,50 @@ def warm_start_population(
 ) -> list[Any]:
     """The initial population of a warm-started stage.
 
-    The best ``n_pop/4`` previous elites, one mutant of each, then fresh solutions up to
-    ``n_pop``.
+    ``"elites"`` (design §5): the best ``n_pop/4`` previous elites, one mutant of each, then
+    fresh solutions up to ``n_pop``. ``"seeded"``: :func:`seeded_population` with those
+    elites, best first, as the seeds.
     """
     k = int(config.n_pop * config.warm_elite_fraction)
     elites = [e.solution for e in previous.best_k(k)]
+    if config.warm_start == "seeded":
+        return seeded_population(elites, rng, config, genotype)
     mutants = genotype.mutate_all(rng, elites)
     fresh = genotype.random(rng, config.n_pop - len(elites) - len(mutants))
     return elites + mutants + fresh
+
+
+def _java_round(x: float) -> int:
+    return int(np.floor(x + 0.5))  # java.lang.Math.round(double)
+
+
+def seeded_population(
+    seeds: Sequence[Any],
+    rng: np.random.Generator,
+    config: MapElitesConfig,
+    genotype: Genotype,
+) -> list[Any]:
+    """JGEA's seeded factory (``Representation.seeded`` in jgea.experimenter at 15a32de1).
+
+    Of ``n = n_pop``: the seeds as they are, repeated until there are ``round(n *
+    seeded_rate)`` and cut to that many; then ``round(n * mutated_rate)`` mutants, each of a
+    seed drawn uniformly with replacement, by one of the genotype's operators drawn uniformly
+    (``mutate_any_all``; a genotype without it uses ``mutate_all``); then fresh solutions up
+    to ``n``. No seeds: all fresh.
+    """
+    n = config.n_pop
+    if not seeds:
+        return genotype.random(rng, n)
+    n_seeded = _java_round(n * config.seeded_rate)
+    n_mutated = _java_round(n * config.mutated_rate)
+    copies = list(seeds) * -(-n_seeded // len(seeds))
+    population = copies[:n_seeded]
+    parents = [seeds[i] for i in rng.integers(len(seeds), size=n_mutated).tolist()]
+    mutate_any = getattr(genotype, "mutate_any_all", genotype.mutate_all)
+    population += mutate_any(rng, parents)
+    if len(population) < n:
+        population += genotype.random(rng, n - len(population))
+    return population[:n]
 
 
 class MapElitesStage:
@@ -117,7 +153,11 @@ class MapElitesStage:
         self._rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
         self._warm_start = warm_start
         self._archive = BagArchive(
-            len(self.case_names), bins=self.config.bins, ranges=descriptor_ranges
+            len(self.case_names),
+            bins=self.config.bins,
+            ranges=descriptor_ranges,
+            replace_on_tie=self.config.replace_on_tie,
+            binning=self.config.binning,
         )
         self._asked: list[Any] | None = None
         self._best: Elite | None = None
