@@ -13,7 +13,7 @@ from currigen.experiments import campaign_statistics, tidy_results
 from currigen.experiments._tidy import read_results
 
 ROOT = Path(__file__).parents[2]
-REPRODUCTION = ROOT / "docs" / "reproduction"
+REPRODUCTION = ROOT / "docs" / "reproduction" / "paper-s1"
 V1 = ROOT / "tests" / "data" / "run_format_v1"
 
 

@@ -9,7 +9,7 @@ Invariant (run configurations): ``RunConfig.model_validate`` either returns a co
 the validator accepts or raises pydantic's ValidationError.
 
 The validator reads the TOML with the standard library and decides from the documented rules
-(the ``Campaign`` and ``RunConfig`` docstrings and docs/campaigns), sharing no code with the
+(the ``Campaign`` and ``RunConfig`` docstrings and campaigns/), sharing no code with the
 loader. Files named by teacher specs and test-arena sets are made by the fixture, which knows
 which of them are good.
 """

@@ -48,7 +48,7 @@ of every proposal is one paragraph listing the pool, the winner's numbers and th
 ``min_distance`` (the near-copy threshold) and the score weights ``w_regret``,
 ``w_learnability``, ``w_novelty``, ``w_relevance`` and ``w_gap``. The lab options that an
 earlier version tried (focus kinds, an expert prefix, transfer and look-ahead scores, ...) beat
-none of these defaults on our lab sets (``docs/reproduction/teachers/tuning/``) and are gone.
+none of these defaults on our lab sets (``docs/reproduction/teachers/tuning.md``) and are gone.
 """
 
 from __future__ import annotations

@@ -28,7 +28,7 @@ step-by-step simulation, which the reference tests check):
 **No zero-division checks.** The kernel modules (this one, ``_kernels``, ``_interpreter``) are
 compiled with numba's NumPy error model. Under the default Python model every ``/`` first tests
 its divisor so that it can raise ``ZeroDivisionError``; that test costs about 2% of a robot-step
-(``docs/reproduction/bench/error_model_ab.py``). Nothing here divides by zero: every divisor is
+(``docs/reproduction/bench/README.md``). Nothing here divides by zero: every divisor is
 a positive constant of the configuration (``SimConfig`` refuses others) or is guarded
 (``_cast`` skips rows parallel to the ray, ``_div`` replaces a zero divisor), so the results are
 exactly those of the Python model.
@@ -38,7 +38,7 @@ Functions inlined into a caller take the caller's model, so every kernel functio
 passed into an inlined function, and every count left is an atomic call pair a robot-step. The
 exact-repeat check is therefore written in the step loop, and ``_collides`` ends its loops on
 their condition, which the pruner handles: 1.04-1.06x, identical records
-(``docs/reproduction/bench/refcount_ab.py``).
+(``docs/reproduction/bench/README.md``).
 """
 
 from __future__ import annotations

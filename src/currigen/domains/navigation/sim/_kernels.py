@@ -35,7 +35,7 @@ def _cast(px, py, dx, dy, hseg, h0, h1, vseg, v0, v1, cap):
     Branch-free: every segment's hit distance is computed and kept by a select, because
     whether a wall is ahead of the ray is a coin flip the branch predictor keeps losing.
     The row index is unsigned, so numba leaves out its negative-index wraparound on every
-    access (1.02x per robot-step, ``docs/reproduction/bench/unsigned_index_ab.py``).
+    access (1.02x per robot-step, ``docs/reproduction/bench/README.md``).
     """
     best = cap
     if dy != 0.0:
@@ -99,7 +99,7 @@ def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
 
     The loops end on their condition, not by returning from inside: inlined into the batch
     kernel, a version that returned early made numba keep a reference count on ``vseg``, an
-    atomic call pair every robot-step (``docs/reproduction/bench/kernel_profile.md``).
+    atomic call pair every robot-step (``docs/reproduction/bench/README.md``).
     """
     hit = False
     s = h0

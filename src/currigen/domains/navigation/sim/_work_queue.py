@@ -2,7 +2,7 @@
 
 Why: numba's ``prange`` hands each thread one contiguous block of iterations, and
 ``numba.parallel_chunksize`` did not change that here (numba 0.68, OpenMP and workqueue
-layers alike; ``docs/reproduction/bench/work_queue_ab.py`` shows it). Programs differ in cost
+layers alike; ``docs/reproduction/bench/README.md`` records it). Programs differ in cost
 by 10x, and the evaluator orders them costliest first, so one thread got all the expensive
 ones: two threads ran a full run only 1.65x faster than one. Instead, the kernel starts one
 worker per thread and each worker claims the next program from this counter until none is
