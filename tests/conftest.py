@@ -42,9 +42,16 @@ def pytest_unconfigure(config):
 
 
 def pytest_terminal_summary(terminalreporter):
-    """After a run that played reliability suites, one line of counters per suite."""
+    """After a run that played reliability suites, one line of counters per suite; after the
+    JGEA oracle tests, their match counts (``oracle_report``)."""
+    import oracle_report
     import reliability
 
+    oracle_lines = oracle_report.lines()
+    if oracle_lines:
+        terminalreporter.section("JGEA oracle: the jgea kernel against the authors' simulator")
+        for line in oracle_lines:
+            terminalreporter.write_line(line)
     counts = reliability.snapshot()
     if not counts:
         return
