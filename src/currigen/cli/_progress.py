@@ -78,6 +78,7 @@ class RunProgress(NullProgress):
         now: Callable[[], float] = time.monotonic,
     ):
         self.config = config
+        self._quality_label: str | None = None  # the domain's, asked for when first shown
         self.console = console or Console(stderr=True, highlight=False)
         self.quiet = quiet
         self.live = (self.console.is_terminal if live is None else live) and not quiet
@@ -238,4 +239,9 @@ class RunProgress(NullProgress):
         self._hide()
 
     def _quality_name(self) -> str:
-        return "d(600)" if self.config.domain == "navigation" else "quality"
+        if self._quality_label is None:
+            from currigen.domains import domain_view
+
+            view = domain_view(self.config.domain, self.config.optimizer)
+            self._quality_label = view.quality_label
+        return self._quality_label

@@ -10,26 +10,31 @@ from rich.table import Table
 from currigen._clock import clock
 from currigen.cli import _columns as col
 from currigen.cli._progress import usage_text
-from currigen.curriculum import RunSummary
+from currigen.curriculum import DomainView, RunConfig, RunSummary
 
 
 def _fmt(value: float | None) -> str:
     return "-" if value is None else f"{value:.3f}"
 
 
-def _navigation(summary: RunSummary) -> bool:
-    return summary.config.get("domain", "navigation") == "navigation"
+def _view(summary: RunSummary) -> DomainView:
+    from currigen.domains import domain_view
+
+    config = summary.config
+    name = config.get("domain") or RunConfig.model_fields["domain"].default
+    return domain_view(str(name), config.get("optimizer") or {})
 
 
 def summary_table(summary: RunSummary) -> Table:
     """One row per stage: the case added (and how, when the teacher's case was not used as
     is) and the metrics; 80 columns wide, with a two-line legend."""
-    quality = col.MEAN_FINAL_DISTANCE if _navigation(summary) else "mean quality"
+    view = _view(summary)
+    quality = view.quality_heading
     columns = ("stage", "case", quality, col.F_TRAIN, col.F_TEST, col.ARCHIVE_BEST_TEST)
     table = Table(
         title=f"run {summary.status}",
         title_justify="left",
-        caption=legend(summary),
+        caption=legend(summary, view),
         caption_justify="left",
         box=box.SIMPLE_HEAD,
         show_edge=False,
@@ -45,16 +50,13 @@ def summary_table(summary: RunSummary) -> Table:
     return table
 
 
-def legend(summary: RunSummary) -> str:
+def legend(summary: RunSummary, view: DomainView | None = None) -> str:
     """The symbols of the table in short lines (``run --help`` explains every column)."""
-    what = (
-        "f = 0.9 d(600) + 0.1 mean distance; d(600): final distance to the target (m)"
-        if _navigation(summary)
-        else "f: the domain's fitness; quality: the number the teacher is shown"
-    )
+    view = view or _view(summary)
     return (
-        f"{what}\ns*: the run's best policy; C_train: the cases so far; C_test: the test "
-        "arenas\nmin_s: the best policy of the archive. Lower is better everywhere."
+        f"{view.fitness_legend}\ns*: the run's best policy; C_train: the cases so far; C_test: "
+        f"the test {view.case_noun}s\nmin_s: the best policy of the archive. Lower is better "
+        "everywhere."
     )
 
 
@@ -81,11 +83,11 @@ def totals_line(summary: RunSummary, *, elapsed_s: float | None = None) -> str:
         parts.append(f"teacher {usage_text(usage)}")
     if summary.stages and summary.stages[-1].metrics.f_test is not None:
         m = summary.stages[-1].metrics
-        word = "reached" if _navigation(summary) else "solved"
+        view = _view(summary)
         solved = sum(c.solved for c in m.test)
         parts.append(
-            f"s* on the {len(m.test)} test arenas: {col.F_TEST} {m.f_test:.3f}, "
-            f"{solved} of {len(m.test)} {word}"
+            f"s* on the {len(m.test)} test {view.case_noun}s: {col.F_TEST} {m.f_test:.3f}, "
+            f"{solved} of {len(m.test)} {view.solved_rule().word}"
         )
     return "total: " + " · ".join(parts)
 

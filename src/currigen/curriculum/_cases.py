@@ -7,9 +7,12 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from currigen.curriculum._protocols import StageFeedback
 
 
 @dataclass(frozen=True)
@@ -146,6 +149,43 @@ class CaseGenerator(Protocol):
         """``n`` cases spread over kinds and difficulties, drawn from ``seed`` alone."""
         ...
 
+    def case_kind(self, case: Any) -> str | None:
+        """The kind ``case`` was drawn as (one of :meth:`case_kinds`), or None if it has none
+        (a case a teacher wrote, or one the domain cannot tell)."""
+        ...
+
     def case_distance(self, a: Any, b: Any) -> float:
         """How different two cases are, from 0 (the same) to 1 (nothing in common)."""
+        ...
+
+
+@dataclass(frozen=True)
+class ExpertCase:
+    """One case of a domain's hand-designed curriculum.
+
+    Attributes:
+        case: The case.
+        label: Its short name (``open_field``).
+        reason: Why it comes where it does, in one or two sentences.
+    """
+
+    case: Any
+    label: str
+    reason: str
+
+
+@runtime_checkable
+class ExpertCurriculum(Protocol):
+    """Optional domain capability: a hand-designed curriculum, served by the ``expert`` teacher.
+
+    The teacher is generic; the cases, why each comes where it does, and the sentence that reads
+    the feedback are the domain's.
+    """
+
+    def expert_curriculum(self) -> Sequence[ExpertCase]:
+        """The curriculum's cases, in order."""
+        ...
+
+    def expert_understood(self, feedback: StageFeedback | None) -> str:
+        """The expert teacher's reading of ``feedback`` (None before the first stage)."""
         ...

@@ -47,14 +47,14 @@ from currigen.curriculum._rundir import (
     read_record,
     read_records,
 )
-from currigen.curriculum._seeding import stage_seed, validation_seed
+from currigen.curriculum._seeding import stage_seed
 from currigen.curriculum._transcript import Transcript
 from currigen.curriculum._validation import (
     VALIDATION_JSON,
     VALIDATION_PNG,
     ValidationRecord,
     measure_validation,
-    validation_cases,
+    run_validation_bag,
     wants_validation,
 )
 
@@ -89,12 +89,7 @@ class CurriculumLoop:
         # Drawn before any optimizer work, so a domain that cannot draw cases fails at once.
         self._validation: tuple[list[Any], list[str]] | None = None
         if wants_validation(config.feedback):
-            seed = config.validation_seed
-            seed = validation_seed(config.seed) if seed is None else seed
-            cases = validation_cases(self.domain, seed=seed, n=config.validation_size)
-            # Cases are opaque to the loop; a domain may name them (navigation: v0_open, ...).
-            names = [str(getattr(c, "name", "") or f"v{i}") for i, c in enumerate(cases)]
-            self._validation = (cases, names)
+            self._validation = run_validation_bag(self.domain, config)
 
     # public ---------------------------------------------------------------------------------
     def run(self) -> RunSummary:

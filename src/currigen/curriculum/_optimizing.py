@@ -12,6 +12,7 @@ import numpy as np
 from currigen._legacy import upgrade_progression
 from currigen.curriculum._cases import Domain
 from currigen.curriculum._metrics import StageMetrics
+from currigen.curriculum._view import DomainView, GenericView
 
 
 @dataclass(frozen=True)
@@ -174,12 +175,28 @@ class Assessor(Protocol):
 
 @dataclass(frozen=True)
 class DomainPlugin:
-    """The parts a domain contributes to a run."""
+    """The parts a domain contributes to a run.
+
+    Attributes:
+        domain: Reads, writes, checks and draws cases.
+        optimizer: Runs the stages.
+        assessor: Holds the held-out cases and scores policies on them.
+        view: What people are told about its numbers and policies (the report, the CLI, the
+            estimate); :class:`GenericView` when the plug-in gives none.
+    """
 
     domain: Domain
     optimizer: Optimizer
     assessor: Assessor
+    view: DomainView = None  # type: ignore[assignment]  # filled in below when not given
+
+    def __post_init__(self) -> None:
+        if self.view is None:
+            object.__setattr__(self, "view", GenericView(self.domain.name, self.domain))
 
 
-PluginFactory = Callable[[str, Mapping[str, Any]], DomainPlugin]
-"""``factory(test_cases_spec, optimizer_options) -> DomainPlugin``."""
+PluginFactory = Callable[[str | None, Mapping[str, Any]], DomainPlugin]
+"""``factory(test_cases_spec, optimizer_options) -> DomainPlugin``.
+
+``test_cases_spec`` None asks for a plug-in without held-out cases (its assessor scores none):
+one built to describe, estimate or report, which must not load the test set."""

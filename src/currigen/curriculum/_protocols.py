@@ -34,6 +34,8 @@ from currigen.curriculum._cases import (
     CaseProblem,
     Domain,
     DomainDescription,
+    ExpertCase,
+    ExpertCurriculum,
     QualityScale,
 )
 from currigen.curriculum._optimizing import (
@@ -49,6 +51,14 @@ from currigen.curriculum._optimizing import (
     StageOutcome,
 )
 from currigen.curriculum._validation import ValidationRecord
+from currigen.curriculum._view import (
+    DomainView,
+    GenericView,
+    GlossaryEntry,
+    Picture,
+    SolutionView,
+    SolvedRule,
+)
 
 __all__ = [
     "Assessment",
@@ -63,16 +73,24 @@ __all__ = [
     "Domain",
     "DomainDescription",
     "DomainPlugin",
+    "DomainView",
+    "ExpertCase",
+    "ExpertCurriculum",
     "Feedback",
+    "GenericView",
+    "GlossaryEntry",
     "MessageKind",
     "OnProgress",
     "Optimizer",
+    "Picture",
     "PluginFactory",
     "ProbeResult",
     "Progression",
     "QualityScale",
     "ReplyListener",
     "Role",
+    "SolutionView",
+    "SolvedRule",
     "StageFeedback",
     "StageOutcome",
     "Teacher",

@@ -63,6 +63,21 @@ def wants_validation(feedback: str | None) -> bool:
     return feedback is not None and "v" in feedback
 
 
+def run_validation_bag(domain: Any, config: Any) -> tuple[list[Any], list[str]]:
+    """The validation bag of a run of ``config`` (a ``RunConfig``) and its case names.
+
+    The seed is ``config.validation_seed``, else one derived from the run's seed. Cases are
+    opaque; a case's name is its ``name`` attribute when it has one (``v<i>`` otherwise).
+    """
+    from currigen.curriculum._seeding import validation_seed
+
+    seed = config.validation_seed
+    seed = validation_seed(config.seed) if seed is None else seed
+    cases = validation_cases(domain, seed=seed, n=config.validation_size)
+    names = [str(getattr(c, "name", "") or f"v{i}") for i, c in enumerate(cases)]
+    return cases, names
+
+
 def validation_cases(domain: Any, *, seed: int, n: int) -> list[Any]:
     """The run's validation bag, drawn by the domain (``CaseGenerator.validation_cases``).
 

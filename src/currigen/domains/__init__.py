@@ -13,8 +13,8 @@ import importlib
 from collections.abc import Mapping
 from typing import Any
 
-from currigen._plugins import DOMAINS, installed, load
-from currigen.curriculum import DomainPlugin, PluginFactory
+from currigen._plugins import DOMAINS, PluginError, installed, load
+from currigen.curriculum import DomainPlugin, DomainView, GenericView, PluginFactory
 
 _REGISTRY: dict[str, str | PluginFactory] = {
     "navigation": "currigen.domains.navigation._plugin:make_plugin",
@@ -49,9 +49,12 @@ def _factory(name: str) -> PluginFactory:
 
 
 def make_plugin(
-    name: str, test_cases: str = "builtin:test", options: Mapping[str, Any] | None = None
+    name: str, test_cases: str | None = "builtin:test", options: Mapping[str, Any] | None = None
 ) -> DomainPlugin:
     """Build the plug-in ``name`` with held-out cases ``test_cases`` and optimizer ``options``.
+
+    ``test_cases`` None builds it without held-out cases: to describe, estimate or report,
+    never to assess (nothing is read from the test set).
 
     Raises:
         ValueError: unknown domain name (the message lists the known ones).
@@ -59,4 +62,17 @@ def make_plugin(
     return _factory(name)(test_cases, dict(options or {}))
 
 
-__all__ = ["available_domains", "make_plugin", "register_domain"]
+def domain_view(name: str, options: Mapping[str, Any] | None = None) -> DomainView:
+    """The view of the domain ``name`` as a run with optimizer ``options`` builds it.
+
+    A run recorded with a domain this installation cannot build (a plug-in not installed
+    here, or options it no longer takes) gets :class:`~currigen.curriculum.GenericView`, so
+    that its records can still be read.
+    """
+    try:
+        return make_plugin(name, None, options).view
+    except (ValueError, TypeError, PluginError):
+        return GenericView(name)
+
+
+__all__ = ["available_domains", "domain_view", "make_plugin", "register_domain"]

@@ -1,7 +1,8 @@
 """Seconds per optimizer episode on this machine, from a short real stage.
 
-The stage is the optimizer's own (MAP-Elites over GP trees on the first expert arenas), so the
-figure includes the tree interpreter, the simulator, the cache and the archive. Trees grow
+The stage is the domain's own optimizer on the first of the domain's typical cases (for
+navigation: MAP-Elites over GP trees on the first expert arenas), so the figure includes the
+tree interpreter, the simulator, the cache and the archive. Trees grow
 during a long stage, so a 10,000-evaluation stage is slower per episode than this short one:
 the wall-time estimate is a lower bound of the optimizer's share. The first, untimed stage
 compiles the kernels (numba), which a real run pays once too.
@@ -16,7 +17,7 @@ from functools import cache
 __all__ = ["Calibration", "calibrate"]
 
 CALIBRATION_EVALUATIONS = 400
-CALIBRATION_ARENAS = 2
+CALIBRATION_CASES = 2
 
 
 @dataclass(frozen=True)
@@ -35,19 +36,27 @@ class Calibration:
 
 
 @cache
-def calibrate(domain: str = "navigation") -> Calibration | None:
-    """A quick measurement (a few seconds), or None for a domain the estimate cannot time."""
-    if domain != "navigation":
-        return None
-    from currigen.domains.navigation import train_stage
-    from currigen.domains.navigation.arena import load_builtin
-    from currigen.domains.navigation.sim import Evaluator
+def calibrate(domain: str) -> Calibration | None:
+    """A quick measurement (a few seconds) of the domain's own optimizer, or None for a domain
+    whose view offers no typical cases to time it on."""
+    from currigen.curriculum import case_name
+    from currigen.domains import make_plugin
 
-    arenas = load_builtin("expert")[:CALIBRATION_ARENAS]
-    train_stage(arenas, evaluations=50, seed=1)  # compiles the kernels; not timed
-    evaluator = Evaluator()
+    cases = make_plugin(domain, None, {}).view.typical_cases(CALIBRATION_CASES)
+    if not cases:
+        return None
+    names = [case_name(i) for i in range(len(cases))]
+
+    def stage(evaluations: int, seed: int) -> None:
+        # A plug-in of its own per stage, so that no episode of the first sits in a cache.
+        optimizer = make_plugin(domain, None, {}).optimizer
+        optimizer.run_stage(
+            cases, case_names=names, evaluations=evaluations, seed=seed, warm_start=None
+        )
+
+    stage(50, 1)  # compiles the kernels; not timed
     t0 = time.perf_counter()
-    train_stage(arenas, evaluations=CALIBRATION_EVALUATIONS, seed=2, evaluator=evaluator)
+    stage(CALIBRATION_EVALUATIONS, 2)
     seconds = time.perf_counter() - t0
-    episodes = CALIBRATION_EVALUATIONS * len(arenas)
+    episodes = CALIBRATION_EVALUATIONS * len(cases)
     return Calibration(seconds / episodes, episodes, seconds)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from functools import cache
 
 from currigen.curriculum import RunConfig, StageFeedback, case_name
-from currigen.curriculum._validation import ValidationRecord
+from currigen.curriculum._validation import ValidationRecord, run_validation_bag
 from currigen.estimate._images import feedback_image_sizes
 from currigen.estimate._tokens import image_tokens, text_tokens
 
@@ -53,13 +53,11 @@ class Request:
 
 
 @cache
-def _domain(name: str, test_cases: str):
+def _plugin(name: str, options: str):
     from currigen.domains import make_plugin
 
-    # Navigation's expert cases stand in for the held-out ones (an estimate never needs the
-    # test set); another domain is built as the run will build it.
-    held_out = "builtin:expert" if name == "navigation" else test_cases
-    return make_plugin(name, held_out, {}).domain
+    # Without held-out cases: an estimate never needs the test set.
+    return make_plugin(name, None, json.loads(options))
 
 
 def _reply(description, cases: list[str]) -> str:
@@ -73,19 +71,12 @@ def _reply(description, cases: list[str]) -> str:
     return json.dumps({"cases": [one(t) for t in cases]}, indent=2)
 
 
-def _stand_in_cases(domain, n: int) -> list[str]:
-    """Cases of the real size: navigation's expert arenas, else the domain's random cases."""
-    try:
-        known = [domain.case_text(c) for c in domain.load_cases("builtin:expert")]
-    except (OSError, ValueError, KeyError):
-        import numpy as np
-
-        rng = np.random.default_rng(0)
-        known = [domain.case_text(domain.random_case(rng, name=case_name(i))) for i in range(n)]
-    return [known[i % len(known)] for i in range(n)]
+def _stand_in_cases(plugin, n: int) -> list[str]:
+    """Cases of the real size: the domain's typical cases (navigation: its expert arenas)."""
+    return [plugin.domain.case_text(c) for c in plugin.view.typical_cases(n)]
 
 
-def _feedback(config: RunConfig, stage: int, png: bytes) -> StageFeedback:
+def _feedback(config: RunConfig, stage: int, png: bytes, validation_names) -> StageFeedback:
     names = tuple(case_name(i) for i in range(stage))
     values = (QUALITY_PLACEHOLDER,) * stage
     return StageFeedback(
@@ -101,16 +92,16 @@ def _feedback(config: RunConfig, stage: int, png: bytes) -> StageFeedback:
         newest_quality=QUALITY_PLACEHOLDER,
         progression_png=png,
         behaviour_png=png,
-        validation=_validation(config) if "v" in config.feedback else None,
+        validation=_validation(validation_names) if "v" in config.feedback else None,
         validation_png=png if "v" in config.feedback else None,
     )
 
 
-def _validation(config: RunConfig) -> ValidationRecord:
-    """Validation numbers of typical length for modality ``v`` (names as navigation's)."""
-    n = config.validation_size
+def _validation(names: list[str]) -> ValidationRecord:
+    """Validation numbers of typical length for modality ``v``, under the run's case names."""
+    n = len(names)
     return ValidationRecord(
-        case_names=[f"v{i}_corridor" for i in range(n)],
+        case_names=names,
         quality=[QUALITY_PLACEHOLDER] * n,
         solved=[False] * n,
         quality_mean=QUALITY_PLACEHOLDER,
@@ -150,15 +141,16 @@ def predict_requests(config: RunConfig, provider: str, thinking_budget: int | No
     """
     from currigen.teachers._prompts import PromptBook
 
-    domain = _domain(config.domain, config.test_cases)
-    d = domain.describe()
+    plugin = _plugin(config.domain, json.dumps(config.optimizer, sort_keys=True))
+    d = plugin.domain.describe()
     kind = config.teacher.split(":", 1)[0]
     k = (config.candidates or 4) if kind == "hybrid" else 1
     book = PromptBook(
         d, n_stages=config.stages, feedback=config.feedback, preset=config.prompt, candidates=k
     )
     thinking = thinking_budget or 0
-    cases = _stand_in_cases(domain, config.stages * k)
+    cases = _stand_in_cases(plugin, config.stages * k)
+    names = run_validation_bag(plugin.domain, config)[1] if "v" in config.feedback else []
     history = [book.system()]
 
     def ask(text: str, images: list[tuple[int, int]], answer: str, sent: list) -> Request:
@@ -182,8 +174,8 @@ def predict_requests(config: RunConfig, provider: str, thinking_budget: int | No
         1, config.stage_count if config.administration == "batch" else config.stages
     ):
         screen = _screen(stage, k) if kind == "hybrid" else None
-        text, _ = book.feedback(_feedback(config, stage, png), screen=screen)
-        sizes = feedback_image_sizes(config, stage)
+        text, _ = book.feedback(_feedback(config, stage, png, names), screen=screen)
+        sizes = feedback_image_sizes(config, stage, plugin.view)
         answer = _reply(d, cases[stage * k : (stage + 1) * k])
         requests.append(ask(text, sizes, answer, sent))
     return requests

@@ -178,6 +178,13 @@ def campaign_estimates(
     return rows
 
 
+def _campaign_domain(campaign) -> str:
+    """The domain the campaign's runs use (the first method's; a campaign has one domain)."""
+    seed = campaign.campaign.rep_seeds()[0]
+    first = campaign.methods[0]
+    return RunConfig.model_validate(campaign.run_config(first, seed)).domain
+
+
 def print_campaign_estimate(
     campaign, *, methods=None, workers: int = 1, calibration=None, console=None
 ) -> list[Estimate]:
@@ -185,7 +192,7 @@ def print_campaign_estimate(
     from rich.console import Console
 
     console = console or Console()
-    calibration = calibration or calibrate("navigation")
+    calibration = calibration or calibrate(_campaign_domain(campaign))
     rows = campaign_estimates(campaign, methods, calibration=calibration)
     title = f"Estimated cost of campaign {campaign.campaign.name!r}"
     console.print(estimate_table(rows, title=title, workers=workers))

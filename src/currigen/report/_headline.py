@@ -3,52 +3,19 @@
 The numbers come straight from ``summary.json`` (the last stage's test scores): mean f (the
 recorded ``f_test``), median f, and how many test cases were solved, with the definition of
 "solved" the code uses. Then a sheet of s*'s test trajectories, the training curve of
-f(s*; C_test) over the stages, and s*'s formula with its glossary.
+f(s*; C_test) over the stages, and s* as the domain shows a policy (navigation: its formula
+with its glossary).
 """
 
 from __future__ import annotations
 
 import statistics
-from dataclasses import dataclass
 from pathlib import Path
 
+from currigen.curriculum import DomainView
 from currigen.report._config_table import duration
 from currigen.report._formula import formula_block
 from currigen.report._html import esc, img, img_file
-
-
-@dataclass(frozen=True)
-class SolvedRule:
-    """What "solved" means in a domain, for people and for the overview figure."""
-
-    word: str  # "reached"
-    sentence: str
-    threshold: float | None = None  # on the quality scale, when solved is a threshold on it
-    short: str = ""  # legend text of the threshold line
-
-
-def solved_rule(domain: str) -> SolvedRule:
-    """The domain's definition of a solved case, read from the code that decides it."""
-    if domain == "navigation":
-        from currigen.domains.navigation.sim import FINAL_WEIGHT, REACH_THRESHOLD, SimConfig
-
-        steps = SimConfig().steps
-        return SolvedRule(
-            word="reached",
-            sentence=(
-                f"An arena counts as reached when the robot ends within {REACH_THRESHOLD:g} m "
-                f"of the target: d(T) < {REACH_THRESHOLD:g} m after T = {steps} steps "
-                "(currigen.domains.navigation.sim.REACH_THRESHOLD). f = "
-                f"{FINAL_WEIGHT:g} d(T) + {1 - FINAL_WEIGHT:g} mean_t d(t), in metres; lower is "
-                "better, 0 is on the target from the first step."
-            ),
-            threshold=REACH_THRESHOLD,
-            short=f"reached: d(T) < {REACH_THRESHOLD:g} m",
-        )
-    return SolvedRule(
-        word="solved",
-        sentence=f"Solved as the {domain} domain defines it; f is its fitness (lower is better).",
-    )
 
 
 def _kpi(key: str, value: float | int, shown: str, label: str) -> str:
@@ -60,14 +27,20 @@ def _kpi(key: str, value: float | int, shown: str, label: str) -> str:
 
 
 def run_headline(
-    run_dir: Path, summary: dict, config: dict, *, test_picture: Path | None = None
+    run_dir: Path,
+    summary: dict,
+    config: dict,
+    view: DomainView,
+    *,
+    test_picture: Path | None = None,
 ) -> str:
     """The headline panel (``<section id="headline">``) of a run report.
 
+    ``view`` is the run's domain view (its "solved" rule and how its policy reads);
     ``test_picture`` is the last stage's test sheet, if it has one.
     """
     stages = summary.get("stages", [])
-    rule = solved_rule(str(config.get("domain", "navigation")))
+    rule = view.solved_rule()
     parts = ['<section class="headline" id="headline">']
     if not stages:
         parts.append('<p class="note">No stage has finished yet, so there is no policy.</p>')
@@ -115,13 +88,13 @@ def run_headline(
         figures.append(
             img_file(
                 test_picture,
-                "s* on the test arenas",
+                f"s* on the test {view.case_noun}s",
                 caption=f"s* on every test case (stage {last['stage']})",
             )
         )
     figures.append(_curve(run_dir))
     parts.append('<div class="headline-figures">' + "".join(figures) + "</div>")
-    parts.append("<h3>The policy s* as a formula</h3>" + formula_block(run_dir / "best.json"))
+    parts.append("<h3>The policy s*</h3>" + formula_block(run_dir / "best.json", view))
     return "".join(parts) + "</section>"
 
 

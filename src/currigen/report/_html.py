@@ -97,35 +97,10 @@ def mapping_table(data: Mapping[str, object]) -> str:
     )
 
 
-def grid_html(grid: str) -> str:
-    """A grid string drawn as a table of cells, marked like the arena plots, with a legend.
-
-    Start and target get the symbols and colours of the plots
-    (``currigen.domains.navigation.arena`` SYMBOLS:
-    green disc, red star); walls are dark cells. Falls back to the escaped text when the
-    string is not a rectangular grid of s/t/w/e.
-    """
-    from currigen.domains.navigation.arena._render import SYMBOLS
-
-    rows = grid.split("|")
-    if not rows or any(len(r) != len(rows[0]) or set(r) - set("stwe") for r in rows):
-        return f"<pre>{esc(grid)}</pre>"
-    start, target = SYMBOLS["start"], SYMBOLS["target"]
-    marks = {
-        "s": f'<td class="s" style="color:{start.color}">&#9679;</td>',
-        "t": f'<td class="t" style="color:{target.color}">&#9733;</td>',
-        "w": '<td class="w"></td>',
-        "e": '<td class="e"></td>',
-    }
-    body = "".join("<tr>" + "".join(marks[c] for c in r) + "</tr>" for r in rows)
-    legend = (
-        '<div class="grid-legend">'
-        f'<span style="color:{start.color}">&#9679;</span> {esc(start.label)} '
-        f'<span style="color:{target.color}">&#9733;</span> {esc(target.label)} '
-        '<span class="wall-cell"></span> wall cell</div>'
-    )
-    table = f'<table class="grid" title="{esc(grid)}">{body}</table>'
-    return f'<div class="grid-box">{table}{legend}</div>'
+def case_html(text: str, view) -> str:
+    """A case as its domain draws it for the report (``view.case_html``), else its text."""
+    drawn = view.case_html(text)
+    return drawn if drawn is not None else f"<pre>{esc(text)}</pre>"
 
 
 def toc(entries: Sequence[tuple[str, str, int]]) -> str:

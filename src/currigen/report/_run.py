@@ -10,7 +10,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from currigen.curriculum import RunDirectory, RunSummary, draw_missing_pictures, stage_pictures
+from currigen.curriculum import (
+    DomainView,
+    RunConfig,
+    RunDirectory,
+    RunSummary,
+    draw_missing_pictures,
+    stage_pictures,
+)
 from currigen.curriculum._rundir import split_config_document
 from currigen.report._config_table import config_table, totals_table
 from currigen.report._conversation import (
@@ -21,8 +28,8 @@ from currigen.report._conversation import (
     read_transcript,
     text_html,
 )
-from currigen.report._headline import run_headline, solved_rule
-from currigen.report._html import esc, grid_html, img, img_file, status, table, toc
+from currigen.report._headline import run_headline
+from currigen.report._html import case_html, esc, img, img_file, status, table, toc
 from currigen.teachers._presets import PROMPTED_TEACHERS
 
 
@@ -40,7 +47,22 @@ def _scores(rows: list[dict], caption: str) -> str:
     )
 
 
-def _stage(run_dir: Path, record: dict, transcript: list[dict], pictures: dict[str, Path]) -> str:
+def run_view(config: dict) -> DomainView:
+    """The view of the run's domain, built with the run's optimizer options (a record without
+    a domain is from before there were others: the default domain's)."""
+    from currigen.domains import domain_view
+
+    name = config.get("domain") or RunConfig.model_fields["domain"].default
+    return domain_view(str(name), config.get("optimizer") or {})
+
+
+def _stage(
+    run_dir: Path,
+    record: dict,
+    transcript: list[dict],
+    pictures: dict[str, Path],
+    view: DomainView,
+) -> str:
     k = record["stage"]
     m = record.get("metrics", {})
     parts = [f'<section class="stage" id="stage-{k}"><h2>Stage {k}</h2>']
@@ -52,7 +74,7 @@ def _stage(run_dir: Path, record: dict, transcript: list[dict], pictures: dict[s
     parts.append("<h3>Case" + ("s" if len(cases) > 1 else "") + " trained on</h3>")
     for c in cases:
         parts.append(
-            f'<div class="case">{grid_html(str(c.get("case", "")))}<dl class="fields">'
+            f'<div class="case">{case_html(str(c.get("case", "")), view)}<dl class="fields">'
             f"<dt>name</dt><dd>{esc(c.get('case_name'))} (source: {esc(c.get('source'))})</dd>"
             f"<dt>understood</dt><dd>{text_html(c.get('understood'))}</dd>"
             f"<dt>reasoning</dt><dd>{text_html(c.get('reasoning'))}</dd></dl></div>"
@@ -77,7 +99,7 @@ def _stage(run_dir: Path, record: dict, transcript: list[dict], pictures: dict[s
                 "f train",
                 "f test",
                 "archive best test",
-                "mean quality (m)",
+                view.quality_heading,
                 "evaluations",
                 "wall time (s)",
                 "cost (USD)",
@@ -87,7 +109,7 @@ def _stage(run_dir: Path, record: dict, transcript: list[dict], pictures: dict[s
     parts.append(
         '<div class="figures">'
         + _scores(m.get("train", []), "training cases")
-        + _scores(m.get("test", []), "test arenas")
+        + _scores(m.get("test", []), f"test {view.case_noun}s")
         + "</div>"
     )
     figs = [
@@ -95,7 +117,7 @@ def _stage(run_dir: Path, record: dict, transcript: list[dict], pictures: dict[s
         for key, caption in (
             ("progression", "progression of s* during the stage"),
             ("behaviour", "s* on the training cases"),
-            ("test", "s* on the test arenas"),
+            ("test", f"s* on the test {view.case_noun}s"),
         )
         if key in pictures
     ]
@@ -106,10 +128,10 @@ def _stage(run_dir: Path, record: dict, transcript: list[dict], pictures: dict[s
     return "".join(parts) + "</section>"
 
 
-def _overview_figures(run_dir: Path, stages: list[dict], domain: str) -> str:
+def _overview_figures(run_dir: Path, stages: list[dict], view: DomainView) -> str:
     from currigen.experiments.figures import archive_heatmap, png_bytes, run_progression_figure
 
-    rule = solved_rule(domain)
+    rule = view.solved_rule()
     overview = run_progression_figure(run_dir, solved_below=rule.threshold, solved_label=rule.short)
     figs = [
         img(
@@ -167,13 +189,15 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
     stages = summary.get("stages", [])
     transcript = read_transcript(run_dir)
     run_status = str(summary.get("status", "running"))
-    domain = str(config.get("domain", "navigation"))
+    view = run_view(config)
     body = [f"<p>Status: {status(run_status)}; {len(stages)} stage(s) recorded.</p>"]
     if summary.get("error"):
         body.append(f'<pre class="error">{esc(summary["error"])}</pre>')
     pictures = _stage_pictures(run_dir, record, body)
     last_pictures = pictures.get(stages[-1]["stage"], {}) if stages else {}
-    body.append(run_headline(run_dir, summary, config, test_picture=last_pictures.get("test")))
+    body.append(
+        run_headline(run_dir, summary, config, view, test_picture=last_pictures.get("test"))
+    )
     sections = [("configuration", "Configuration", 1), ("totals", "Totals", 1)]
     rest = [
         '<h2 id="configuration">Configuration</h2>' + config_table(config, provenance),
@@ -183,11 +207,11 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
     ]
     if stages:
         sections.append(("overview", "Overview", 1))
-        rest.append('<h2 id="overview">Overview</h2>' + _overview_figures(run_dir, stages, domain))
+        rest.append('<h2 id="overview">Overview</h2>' + _overview_figures(run_dir, stages, view))
     for stage in stages:
         k = stage["stage"]
         sections.append((f"stage-{k}", f"Stage {k}: {stage.get('case_name', '')}", 2))
-        rest.append(_stage(run_dir, stage, transcript, pictures.get(k, {})))
+        rest.append(_stage(run_dir, stage, transcript, pictures.get(k, {}), view))
     last = stages[-1]["stage"] if stages else 0
     later = later_messages(transcript, last) if last else []
     if later:  # an unfinished next turn of an interrupted run
@@ -197,7 +221,7 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
         sections.append(("final", "Test results of the final s*", 1))
         rest.append(
             '<h2 id="final">Test results of the final s*</h2>'
-            + _scores(stages[-1]["metrics"].get("test", []), "test arenas")
+            + _scores(stages[-1]["metrics"].get("test", []), f"test {view.case_noun}s")
             + _stored_formula(run_dir)
         )
     toc_entries = [("headline", "Final policy s* on the test cases", 1), *sections]

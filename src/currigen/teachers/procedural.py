@@ -182,9 +182,8 @@ class ProceduralTeacher(TeacherBase):
         return tuple(domain.case_kinds()) if isinstance(domain, CaseGenerator) else ()
 
     def _kind_of(self, case) -> str | None:
-        # Validation cases are named "v<i>_<kind>" by the domain; others carry no kind.
-        label = getattr(case, "name", "")
-        return label.split("_", 1)[1] if label.startswith("v") and "_" in label else None
+        domain = self.context.domain if self.context is not None else None
+        return domain.case_kind(case) if isinstance(domain, CaseGenerator) else None
 
     def _fresh(self, rng, name: str, n: int, *, level: float | None = None) -> list[Candidate]:
         domain, kinds = self.context.domain, self._kinds()

@@ -6,7 +6,15 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from currigen.curriculum import CaseError, CaseProblem, DomainDescription, QualityScale
+from currigen.curriculum import (
+    CaseError,
+    CaseProblem,
+    DomainDescription,
+    ExpertCase,
+    QualityScale,
+    StageFeedback,
+)
+from currigen.domains.navigation import _expert
 from currigen.domains.navigation._prompt_texts import PROMPT_TEXTS
 from currigen.domains.navigation.arena import (
     ARENA_KINDS,
@@ -132,6 +140,12 @@ class NavigationDomain:
             cases.append(generate_arena(rng, kind=kind, difficulty=level, name=f"v{i}_{kind}"))
         return cases
 
+    def case_kind(self, case: Arena) -> str | None:
+        """The kind in a validation arena's name (``v<i>_<kind>``, as
+        :meth:`validation_cases` names them); None for any other arena."""
+        head, _, kind = (case.name or "").partition("_")
+        return kind if head[:1] == "v" and head[1:].isdigit() and kind in ARENA_KINDS else None
+
     def case_distance(self, a: Arena, b: Arena) -> float:
         """Half where start and target are (cells apart, 0 when both coincide, 1 from 14 cells
         of combined offset), half how the walls differ (1 - Jaccard index of the wall cells)."""
@@ -141,6 +155,13 @@ class NavigationDomain:
         shared = np.logical_and(a.wall_mask, b.wall_mask).sum()
         walls = 1.0 - shared / union if union else 0.0
         return 0.5 * min(1.0, moved / 14) + 0.5 * float(walls)
+
+    # ExpertCurriculum: the hand-designed curriculum of the expert teacher ---------------------
+    def expert_curriculum(self) -> list[ExpertCase]:
+        return _expert.expert_curriculum()
+
+    def expert_understood(self, feedback: StageFeedback | None) -> str:
+        return _expert.expert_understood(feedback)
 
     def load_cases(self, spec: str) -> list[Arena]:
         return resolve_arenas(spec)

@@ -1,0 +1,143 @@
+"""What people are told about a navigation run: d(T), "reached", f, and the policy's formula.
+
+Every sentence is built from the run's own settings (:class:`NavigationOptions`), so a run with
+another ``final_weight``, ``reach_threshold`` or ``steps`` reads its own numbers.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from currigen.curriculum import GlossaryEntry, Picture, SolutionView, SolvedRule
+
+#: SymPy time for the formula of a report, seconds (the exact tier is shown if it runs out).
+FORMULA_SECONDS = 5.0
+
+
+class NavigationView:
+    """The navigation plug-in's :class:`currigen.curriculum.DomainView`.
+
+    Args:
+        options: The run's navigation settings (``NavigationOptions``).
+    """
+
+    case_noun = "arena"
+
+    def __init__(self, options: Any) -> None:
+        self.sim = options.sim
+        steps, weight = self.sim.steps, self.sim.final_weight
+        self.quality_label = f"d({steps})"
+        self.quality_heading = f"mean d({steps})"
+        self.fitness_legend = (
+            f"f = {weight:g} d({steps}) + {1 - weight:g} mean distance; d({steps}): final "
+            "distance to the target (m)"
+        )
+
+    def solved_rule(self) -> SolvedRule:
+        reach, weight, steps = self.sim.reach_threshold, self.sim.final_weight, self.sim.steps
+        return SolvedRule(
+            word="reached",
+            sentence=(
+                f"An arena counts as reached when the robot ends within {reach:g} m "
+                f"of the target: d(T) < {reach:g} m after T = {steps} steps "
+                "(currigen.domains.navigation.sim.REACH_THRESHOLD). f = "
+                f"{weight:g} d(T) + {1 - weight:g} mean_t d(t), in metres; lower is "
+                "better, 0 is on the target from the first step."
+            ),
+            threshold=reach,
+            short=f"reached: d(T) < {reach:g} m",
+        )
+
+    def solution_view(self, policy: Path, *, width: int) -> SolutionView:
+        """s* as the simplest exact formula on the inputs the robot can sense, with the
+        conventions of its operators and the glossary of the inputs it reads."""
+        from currigen.gp import (
+            CONVENTIONS,
+            SCALES,
+            input_glossary,
+            load_policy,
+            readable_formula,
+            wrap_formula,
+        )
+        from currigen.gp._formula import DOMAIN_TEXT
+
+        tree = load_policy(policy).tree  # TreeFormatError is a ValueError
+        formula = readable_formula(
+            tree, time_limit=FORMULA_SECONDS, inputs="in-range", inline_ternary=True
+        )
+        by = "SymPy" if formula.method == "sympy" else "exact rewriting"
+        about = (
+            f"{formula.nodes} nodes (the tree has {formula.tree_nodes}), by {by}; it equals the "
+            f"tree {DOMAIN_TEXT[formula.inputs]}, which is every input the robot can sense."
+        )
+        if formula.note:
+            about += f" ({formula.note}.)"
+        used = formula.inputs_used
+        glossary = tuple(
+            GlossaryEntry(i.name, i.range_text, i.meaning) for i in input_glossary(used)
+        )
+        title = (
+            f"The {len(used)} of 21 inputs this formula reads:"
+            if used
+            else "The formula reads no input: the policy always does the same."
+        )
+        return SolutionView(
+            lines=tuple(wrap_formula(f"a' = {formula.text}", width=width, indent=6)),
+            latex=formula.latex,
+            lhs="a'",
+            about=about,
+            conventions=tuple(CONVENTIONS),
+            glossary_title=title,
+            glossary=glossary if used else (),
+            notes=tuple(SCALES) if used else (),
+        )
+
+    def case_html(self, text: str) -> str | None:
+        """The grid as a table of cells, marked like the arena plots (start and target with the
+        symbols and colours of :data:`~currigen.domains.navigation.arena._render.SYMBOLS`,
+        walls as dark cells), with a legend; None when the text is not a grid of s/t/w/e."""
+        from html import escape
+
+        from currigen.domains.navigation.arena._render import SYMBOLS
+
+        rows = text.split("|")
+        if not rows or any(len(r) != len(rows[0]) or set(r) - set("stwe") for r in rows):
+            return None
+        start, target = SYMBOLS["start"], SYMBOLS["target"]
+        marks = {
+            "s": f'<td class="s" style="color:{start.color}">&#9679;</td>',
+            "t": f'<td class="t" style="color:{target.color}">&#9733;</td>',
+            "w": '<td class="w"></td>',
+            "e": '<td class="e"></td>',
+        }
+        body = "".join("<tr>" + "".join(marks[c] for c in r) + "</tr>" for r in rows)
+        legend = (
+            '<div class="grid-legend">'
+            f'<span style="color:{start.color}">&#9679;</span> {escape(start.label)} '
+            f'<span style="color:{target.color}">&#9733;</span> {escape(target.label)} '
+            '<span class="wall-cell"></span> wall cell</div>'
+        )
+        table = f'<table class="grid" title="{escape(text)}">{body}</table>'
+        return f'<div class="grid-box">{table}{legend}</div>'
+
+    def picture_size(
+        self, picture: Picture, n_cases: int, *, max_side_px: int | None
+    ) -> tuple[int, int] | None:
+        if picture == "progression":
+            from currigen.domains.navigation import _plots
+
+            width = _plots._WIDTH_IN
+            if max_side_px is not None:
+                width = min(width, max_side_px / 100)
+            return int(width * 100), int(width * _plots._HEIGHT_IN / _plots._WIDTH_IN * 100)
+        from currigen.domains.navigation.arena import sheet_size_px
+
+        return sheet_size_px(n_cases, max_side_px=max_side_px)
+
+    def typical_cases(self, n: int) -> list[Any]:
+        """The expert arenas, again from the first when ``n`` is larger (never test arenas)."""
+        from currigen.domains.navigation.arena import load_builtin
+
+        expert = load_builtin("expert")
+        return [expert[i % len(expert)] for i in range(n)]
