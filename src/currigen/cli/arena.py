@@ -1,8 +1,9 @@
 """``currigen arena``: check, draw, list and repair arenas.
 
 FILE arguments take an arena file path, ``builtin:NAME`` (``builtin:expert``, ``builtin:classic``,
-``builtin:test``) or ``run:DIR`` (the curriculum of a finished run, in order). Bad input is
-reported as messages with line numbers, never as a traceback.
+``builtin:test``, ``builtin:jgea-train`` ...) or ``run:DIR`` (the curriculum of a finished run, in
+order). A file may hold grids and arenas of segments. Bad input is reported as messages with line
+numbers, never as a traceback.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import click
 
 from currigen.domains.navigation.arena import (
     ARENA_KINDS,
+    AnyArena,
     Arena,
     ArenaFileError,
     builtin_description,
@@ -29,7 +31,7 @@ from currigen.domains.navigation.arena import (
 _SPEC_HELP = "an arena file, builtin:NAME or run:DIR"
 
 
-def _load(spec: str) -> list[Arena]:
+def _load(spec: str) -> list[AnyArena]:
     """Resolve a spec, turning every expected failure into a one-line click error."""
     try:
         return resolve_arenas(spec)
@@ -39,15 +41,26 @@ def _load(spec: str) -> list[Arena]:
         raise click.ClickException(str(exc)) from None
 
 
-def _describe(arena: Arena) -> str:
-    (sr, sc), (tr, tc) = arena.start_cell, arena.target_cell
+def _describe(arena: AnyArena) -> str:
     n = len(arena.walls)
-    return f"s (row {sr}, col {sc}) -> t (row {tr}, col {tc}), {n} wall segment{'s' * (n != 1)}"
+    walls = f"{n} wall segment{'s' * (n != 1)}"
+    if isinstance(arena, Arena):
+        (sr, sc), (tr, tc) = arena.start_cell, arena.target_cell
+        return f"s (row {sr}, col {sc}) -> t (row {tr}, col {tc}), {walls}"
+    # An arena of segments: the pose simulated, in the text's frame (metres, y downward).
+    geometry = arena.jgea_geometry()
+    (sx, sy), (tx, ty) = geometry.start, geometry.target
+    width, height = arena.extent
+    drawn = ", pose drawn from ranges" if arena.has_ranges else ""
+    return (
+        f"{width:g} x {height:g} m, start ({sx:.4g}, {sy:.4g}) -> target ({tx:.4g}, {ty:.4g})"
+        f"{drawn}, {walls}"
+    )
 
 
 @click.group()
 def arena() -> None:
-    """Check, draw, list, repair, generate and export arena files (one 'name grid' per line).
+    """Check, draw, list, repair, generate and export arena files (one arena per line).
 
     Wherever arenas are read, FILE may also be builtin:NAME (see `currigen arena list`) or
     run:DIR, the curriculum of the finished run in DIR.

@@ -159,6 +159,8 @@ def _absolute(spec: str) -> str:
     """A path, or the folder of a ``run:DIR`` spec, made absolute."""
     from currigen.curriculum import RUN_PREFIX, run_dir_of
 
+    if spec.startswith("builtin:"):  # a set the domain ships, not a path
+        return spec
     prefix = RUN_PREFIX if spec.startswith(RUN_PREFIX) else ""
     return prefix + str(Path(run_dir_of(spec)).expanduser().resolve())
 

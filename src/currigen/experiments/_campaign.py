@@ -331,6 +331,8 @@ def _teacher_spec(spec: str) -> str:
     if not plugin.path_argument or not argument:
         return spec
     scheme, sep, rest = argument.partition(":")
+    if scheme == "builtin":  # a set the domain ships, not a path
+        return spec
     if sep and "/" not in scheme:  # a case spec such as run:DIR keeps its scheme
         return f"{name}:{scheme}:{Path(rest).resolve()}"
     return f"{name}:{Path(argument).resolve()}"

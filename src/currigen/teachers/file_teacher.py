@@ -2,6 +2,9 @@
 
 The file is read by the domain (for navigation, an arena file: one ``name grid`` per line), so
 the teacher works for any domain. It must hold at least as many cases as the run has stages.
+``file:builtin:NAME`` serves a set the domain ships (for navigation ``builtin:expert`` or the
+authors' ``builtin:jgea-train``). A domain may name specs that no teacher may serve (its test
+sets) with an optional ``held_out_reason(spec)`` method; the teacher refuses them.
 """
 
 from __future__ import annotations
@@ -18,6 +21,9 @@ from currigen.curriculum import (
 )
 from currigen.teachers._base import TeacherBase
 
+BUILTIN_PREFIX = "builtin:"
+"""A case spec the domain resolves to a set it ships, not a path."""
+
 
 class FileTeacher(TeacherBase):
     """Serves the cases of ``path`` one per stage."""
@@ -31,6 +37,10 @@ class FileTeacher(TeacherBase):
 
     def _load(self, context: TeacherContext) -> list:
         if self._cases is None:
+            held_out = getattr(context.domain, "held_out_reason", None)
+            reason = held_out(str(self.path)) if held_out is not None else None
+            if reason:
+                raise TeacherError(f"file teacher: cannot serve {self.path}: {reason}")
             try:
                 cases = context.domain.load_cases(str(self.path))
             except (OSError, ValueError) as exc:
@@ -57,9 +67,12 @@ class FileTeacher(TeacherBase):
 
 
 def make(argument: str | None, options: TeacherOptions) -> FileTeacher:
-    """Registry factory for ``file:PATH``, or ``file:run:DIR`` for the curriculum of a run;
-    the file (or folder) must exist."""
+    """Registry factory for ``file:PATH``, ``file:builtin:NAME`` for a set the domain ships
+    (checked when the domain reads it), or ``file:run:DIR`` for the curriculum of a run; the
+    file (or folder) must exist."""
     spec = argument or ""
+    if spec.startswith(BUILTIN_PREFIX):
+        return FileTeacher(Path(spec), seed=options.seed)
     if spec.startswith(RUN_PREFIX):
         folder = Path(run_dir_of(spec))
         if not folder.is_dir():
@@ -71,6 +84,7 @@ def make(argument: str | None, options: TeacherOptions) -> FileTeacher:
     path = Path(spec)
     if not path.is_file():
         raise TeacherError(
-            f"file teacher: no case file at {str(path)!r}; give file:PATH (or file:run:DIR)"
+            f"file teacher: no case file at {str(path)!r}; give file:PATH (or "
+            "file:builtin:NAME, file:run:DIR)"
         )
     return FileTeacher(path, seed=options.seed)

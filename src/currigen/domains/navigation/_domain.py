@@ -18,16 +18,19 @@ from currigen.domains.navigation import _expert
 from currigen.domains.navigation._prompt_texts import PROMPT_TEXTS
 from currigen.domains.navigation.arena import (
     ARENA_KINDS,
+    AnyArena,
     Arena,
     ArenaError,
     generate_arena,
+    held_out_reason,
     minimal_repair,
     mutate_arena,
-    parse_grid,
+    parse_arena,
     random_arena,
     render_arenas,
     resolve_arenas,
 )
+from currigen.domains.navigation.arena._coarse import coarse_cells
 
 # The thresholds design §1 gives the teacher: below 0.1 m is optimal, below 0.3 m is solid.
 QUALITY_SCALE = QualityScale(unit="metres", optimal_below=0.1, solid_below=0.3)
@@ -88,8 +91,9 @@ def _problem(p) -> CaseProblem:
 
 
 class NavigationDomain:
-    """The navigation case format for the loop (cases are
-    :class:`currigen.domains.navigation.arena.Arena`)."""
+    """The navigation case format for the loop (cases are grid
+    :class:`currigen.domains.navigation.arena.Arena` values or, read from files such as
+    ``builtin:jgea-train``, :class:`~currigen.domains.navigation.arena.SegmentArena` ones)."""
 
     name = "navigation"
     case_key = "grid"
@@ -97,14 +101,16 @@ class NavigationDomain:
     def describe(self) -> DomainDescription:
         return _DESCRIPTION
 
-    def parse_case(self, text: str, *, name: str) -> Arena:
+    def parse_case(self, text: str, *, name: str) -> AnyArena:
+        # A teacher is asked for grids, but run records also hold arenas of segments served
+        # from files, and they must read back.
         try:
-            return parse_grid(text, name=name)
+            return parse_arena(text, name=name)
         except ArenaError as exc:
             raise CaseError([_problem(p) for p in exc.problems]) from exc
 
-    def case_text(self, case: Arena) -> str:
-        return case.grid
+    def case_text(self, case: AnyArena) -> str:
+        return case.text
 
     def repair_case(self, text: str, *, name: str) -> tuple[Arena, tuple[str, ...]]:
         arena, changes = minimal_repair(text, name=name)
@@ -113,7 +119,17 @@ class NavigationDomain:
     def random_case(self, rng: np.random.Generator, *, name: str) -> Arena:
         return random_arena(rng, name=name)
 
-    def mutate_case(self, case: Arena, rng: np.random.Generator, *, name: str) -> Arena:
+    def mutate_case(self, case: AnyArena, rng: np.random.Generator, *, name: str) -> Arena:
+        if not isinstance(case, Arena):
+            raise CaseError(
+                [
+                    CaseProblem(
+                        code="not_a_grid",
+                        message=f"arena {case.name!r} is an arena of segments; only grids "
+                        "can be mutated",
+                    )
+                ]
+            )
         return mutate_arena(case, rng, name=name)
 
     # CaseGenerator: structured motifs for adaptive teachers -------------------------------
@@ -146,13 +162,14 @@ class NavigationDomain:
         head, _, kind = (case.name or "").partition("_")
         return kind if head[:1] == "v" and head[1:].isdigit() and kind in ARENA_KINDS else None
 
-    def case_distance(self, a: Arena, b: Arena) -> float:
+    def case_distance(self, a: AnyArena, b: AnyArena) -> float:
         """Half where start and target are (cells apart, 0 when both coincide, 1 from 14 cells
-        of combined offset), half how the walls differ (1 - Jaccard index of the wall cells)."""
-        (sa, sb), (ta, tb) = (a.start_cell, b.start_cell), (a.target_cell, b.target_cell)
+        of combined offset), half how the walls differ (1 - Jaccard index of the wall cells).
+        An arena of segments is seen as 15 x 15 cells over its extent (``arena/_coarse.py``)."""
+        (sa, ta, wa), (sb, tb, wb) = coarse_cells(a), coarse_cells(b)
         moved = abs(sa[0] - sb[0]) + abs(sa[1] - sb[1]) + abs(ta[0] - tb[0]) + abs(ta[1] - tb[1])
-        union = np.logical_or(a.wall_mask, b.wall_mask).sum()
-        shared = np.logical_and(a.wall_mask, b.wall_mask).sum()
+        union = np.logical_or(wa, wb).sum()
+        shared = np.logical_and(wa, wb).sum()
         walls = 1.0 - shared / union if union else 0.0
         return 0.5 * min(1.0, moved / 14) + 0.5 * float(walls)
 
@@ -163,8 +180,14 @@ class NavigationDomain:
     def expert_understood(self, feedback: StageFeedback | None) -> str:
         return _expert.expert_understood(feedback)
 
-    def load_cases(self, spec: str) -> list[Arena]:
+    def load_cases(self, spec: str) -> list[AnyArena]:
         return resolve_arenas(spec)
 
-    def render_cases(self, cases: Sequence[Arena], *, titles: Sequence[str] | None = None) -> bytes:
+    def held_out_reason(self, spec: str) -> str | None:
+        """Why a teacher must not serve the cases of ``spec`` (a test set), or None."""
+        return held_out_reason(spec)
+
+    def render_cases(
+        self, cases: Sequence[AnyArena], *, titles: Sequence[str] | None = None
+    ) -> bytes:
         return render_arenas(list(cases), titles=list(titles) if titles else None)

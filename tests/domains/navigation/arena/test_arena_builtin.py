@@ -15,10 +15,11 @@ from currigen.domains.navigation.arena import (
 
 
 @pytest.mark.parametrize("name", builtin_names())
-def test_every_builtin_set_loads_uniquely_named_valid_arenas(name):
+def test_every_builtin_set_loads_valid_arenas_whose_repeated_names_are_the_same_arena(name):
     arenas = load_builtin(name)
     assert arenas, name
-    assert len({a.name for a in arenas}) == len(arenas)
+    # Only the authors' curriculum repeats an arena (mazeS2N at stages 3 and 6).
+    assert len({a.name for a in arenas}) == len(set(arenas))
     # Every built-in arena is named in its file, none gets an automatic "<set>_<k>" name.
     assert not [a.name for a in arenas if re.fullmatch(rf"{name}_\d\d", a.name)]
 
@@ -33,12 +34,19 @@ def test_builtin_path_is_the_packaged_file_with_the_same_arenas(name):
 @pytest.mark.parametrize("name", builtin_names())
 def test_builtin_sets_vary_start_and_target(name):
     arenas = load_builtin(name)
-    assert len({a.start_cell for a in arenas}) > 1
-    assert len({a.target_cell for a in arenas}) > 1
+    assert len({tuple(a.start) for a in arenas}) > 1
+    assert len({tuple(a.target) for a in arenas}) > 1
 
 
-def test_builtin_names_are_expert_classic_and_test():
-    assert builtin_names() == ["expert", "classic", "test"]
+def test_builtin_names_are_ours_then_the_authors():
+    assert builtin_names() == [
+        "expert",
+        "classic",
+        "test",
+        "jgea-train",
+        "jgea-test",
+        "jgea-test-alt",
+    ]
 
 
 def test_expert_set_is_eight_arenas_from_open_field_to_maze():
@@ -65,7 +73,8 @@ def test_unknown_builtin_name_lists_the_valid_ones():
     with pytest.raises(UnknownArenaSetError) as info:
         load_builtin("hard")
     assert (
-        str(info.value) == "unknown built-in arena set 'hard'; choose one of expert, classic, test"
+        str(info.value) == "unknown built-in arena set 'hard'; choose one of expert, classic, "
+        "test, jgea-train, jgea-test, jgea-test-alt"
     )
     assert isinstance(info.value, KeyError) and isinstance(info.value, ValueError)
 

@@ -45,7 +45,7 @@ def test_every_bad_line_is_reported_with_its_line_number_and_grid_problems():
 def test_a_name_without_a_grid_is_reported():
     with pytest.raises(ArenaFileError) as info:
         parse_arena_text("lonely   # nothing else\n")
-    assert "has no grid" in info.value.errors[0].message
+    assert "has no arena" in info.value.errors[0].message
 
 
 def test_duplicate_names_are_rejected_with_the_first_line():

@@ -19,6 +19,11 @@ from currigen.domains.navigation.arena._grid import (
     find_problems,
     split_rows,
 )
+from currigen.domains.navigation.arena._kernel_geometry import (
+    JGEA_CELL_SIZE,
+    ArenaGeometry,
+    jgea_grid_geometry,
+)
 
 
 def _frozen(array: np.ndarray) -> np.ndarray:
@@ -74,6 +79,42 @@ class Arena:
     def walls(self) -> np.ndarray:
         """``(n - 4, 4)`` wall segments without the frame (a read-only view)."""
         return self.segments[4:]
+
+    @property
+    def text(self) -> str:
+        """The arena as one line of text (its grid): what arena files and run records hold."""
+        return self.grid
+
+    @property
+    def extent(self) -> tuple[float, float]:
+        """``(width, height)`` in metres in the paper frame: the unit square."""
+        return (1.0, 1.0)
+
+    def paper_geometry(self) -> ArenaGeometry:
+        """The geometry today's (paper) kernel simulates: y upward, cell side 1/15 m.
+
+        Its arrays are :attr:`segments`, :attr:`start` and :attr:`target` themselves; the
+        heading is 0.
+        """
+        return ArenaGeometry(
+            segments=self.segments,
+            start=self.start,
+            heading=0.0,
+            target=self.target,
+            extent=self.extent,
+            y_down=False,
+        )
+
+    def jgea_geometry(self, cell_size: float = JGEA_CELL_SIZE) -> ArenaGeometry:
+        """The geometry JGEA's ``fromString`` builds from this grid: metres, y downward.
+
+        Args:
+            cell_size: Cell side in metres (JGEA's default 0.1, so the arena is 1.5 m a side).
+
+        Raises:
+            ValueError: ``cell_size`` is not a positive number.
+        """
+        return jgea_grid_geometry(tuple(self.rows), cell_size)
 
     def with_name(self, name: str) -> Arena:
         """The same arena under another name."""

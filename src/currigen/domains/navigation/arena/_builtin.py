@@ -1,8 +1,9 @@
 """Built-in arena sets shipped as package data, and resolving an arena spec to arenas.
 
 The sets live in ``currigen/domains/navigation/arena/data/<name>.txt`` (the arena file format);
-``docs/arenas.md``
-explains how each was designed. ``test`` is reserved for measuring generalization.
+``docs/arenas.md`` explains how each was designed or where it comes from. The sets of
+:data:`TEST_SETS` are reserved for measuring generalization: no teacher may serve them
+(:func:`held_out_reason`).
 """
 
 from __future__ import annotations
@@ -10,8 +11,8 @@ from __future__ import annotations
 from importlib import resources
 from pathlib import Path
 
-from currigen.domains.navigation.arena._arena import Arena
 from currigen.domains.navigation.arena._files import load_arenas, parse_arena_text
+from currigen.domains.navigation.arena._parse import AnyArena
 from currigen.domains.navigation.arena._runs import is_run_spec, load_run_arenas
 
 BUILTIN_PREFIX = "builtin:"
@@ -20,7 +21,13 @@ _DESCRIPTIONS: dict[str, str] = {
     "expert": "8 arenas from easy to hard, the expert curriculum",
     "classic": "deceptive arenas from the literature: barrier, U-trap, maze, snake, ...",
     "test": "held-out arenas for measuring generalization only",
+    "jgea-train": "the authors' trainProgressive curriculum (8 arenas, mazeS2N twice)",
+    "jgea-test": "the authors' testProgressive test arenas (6); measuring only",
+    "jgea-test-alt": "the authors' testArenas test arenas (6); measuring only",
 }
+
+TEST_SETS = frozenset({"test", "jgea-test", "jgea-test-alt"})
+"""Built-in sets for measuring generalization only: never served by a teacher, never tuned on."""
 
 
 class UnknownArenaSetError(KeyError, ValueError):
@@ -57,8 +64,8 @@ def builtin_path(name: str) -> Path:
     return Path(str(resource))
 
 
-def load_builtin(name: str) -> list[Arena]:
-    """Load a built-in arena set by name (``"expert"``, ``"classic"`` or ``"test"``).
+def load_builtin(name: str) -> list[AnyArena]:
+    """Load a built-in arena set by name (one of :func:`builtin_names`).
 
     Raises:
         UnknownArenaSetError: For an unknown name; the message lists the valid ones.
@@ -69,7 +76,7 @@ def load_builtin(name: str) -> list[Arena]:
                             stem=name)  # fmt: skip
 
 
-def resolve_arenas(spec: str) -> list[Arena]:
+def resolve_arenas(spec: str) -> list[AnyArena]:
     """Arenas from a spec: ``builtin:NAME``, ``run:DIR`` or the path of an arena file.
 
     Args:
@@ -104,6 +111,28 @@ def resolve_arenas(spec: str) -> list[Arena]:
         )
         raise FileNotFoundError(f"arena file {spec!r} {what} (tried {path.resolve()}){hint}")
     return load_arenas(path)
+
+
+def held_out_reason(spec: str) -> str | None:
+    """Why a teacher must not serve the arenas of ``spec``, or None when it may.
+
+    ``spec`` is refused when it names a set of :data:`TEST_SETS` (``builtin:test`` ...) or is
+    the path of one of their files.
+    """
+    if spec.startswith(BUILTIN_PREFIX):
+        name = spec[len(BUILTIN_PREFIX) :]
+    else:
+        try:
+            path = Path(spec).resolve()
+        except (OSError, RuntimeError, ValueError):
+            return None
+        name = next((n for n in sorted(TEST_SETS) if path == builtin_path(n).resolve()), "")
+    if name not in TEST_SETS:
+        return None
+    return (
+        f"{BUILTIN_PREFIX}{name} is a test set: it measures generalization and must never be "
+        "a curriculum; train on builtin:expert, builtin:jgea-train or your own arena file"
+    )
 
 
 def _check(name: str) -> None:

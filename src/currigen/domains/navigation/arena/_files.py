@@ -1,16 +1,20 @@
-"""Arena files: one arena per line, ``name grid`` or just ``grid``.
+"""Arena files: one arena per line, ``name text`` or just ``text``, the text a grid or segments.
 
 Format::
 
     # whole-line comment
     barrier  eeeeeeeeeeeeeee|...|eeeeeeesseeeeee   # trailing comment
     eeeeeeeeeeeeeee|...                              # unnamed: gets an automatic name
+    mazeS2N  extent 1 1; start 0.4:0.6 0.9:0.95; target 0.5 0.1; wall 0 0.35 0.7 0.35
+    extent 1 1; start 0.2 0.8; target 0.8 0.2         # an unnamed arena of segments
 
-A line whose first word contains ``|`` is a grid without a name. Otherwise the first word is the
-name and the rest of the line is the grid. ``#`` starts a comment anywhere on a line (it is never
-a grid character). Unnamed arenas are called ``<stem>_<k>``, where ``<stem>`` is the file's stem
-(``arena`` for text without a file) and ``k`` the 1-based position of the arena in the file, two
-digits wide (``expert_03``).
+A line whose first word contains ``|`` is a grid without a name, and one whose first word is
+``extent`` an arena of segments without a name (``_segment_text.py``). Otherwise the first word
+is the name and the rest of the line is the arena. ``#`` starts a comment anywhere on a line (it
+is never part of an arena). Unnamed arenas are called ``<stem>_<k>``, where ``<stem>`` is the
+file's stem (``arena`` for text without a file) and ``k`` the 1-based position of the arena in
+the file, two digits wide (``expert_03``). A name may appear twice only for the same arena (a
+curriculum may repeat one, as the authors' ``trainProgressive`` repeats ``mazeS2N``).
 
 Only ``\n``, ``\r\n`` and ``\r`` end a line. ``str.splitlines`` also splits on form feeds,
 U+0085, U+2028 and other separators, which would turn the end of a comment into a live arena
@@ -28,8 +32,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from currigen._atomic import atomic_write_text
-from currigen.domains.navigation.arena._arena import Arena, parse_grid
 from currigen.domains.navigation.arena._grid import SEPARATOR, ArenaError, GridProblem
+from currigen.domains.navigation.arena._parse import AnyArena, parse_arena
+from currigen.domains.navigation.arena._segment_text import KEYWORD
 
 MAX_LISTED_LINES = 20
 """Bad lines shown in an error message; the rest are counted (``errors`` keeps them all)."""
@@ -75,7 +80,9 @@ class ArenaFileError(ValueError):
         super().__init__("\n".join(lines))
 
 
-def parse_arena_text(text: str, *, source: str = "<text>", stem: str | None = None) -> list[Arena]:
+def parse_arena_text(
+    text: str, *, source: str = "<text>", stem: str | None = None
+) -> list[AnyArena]:
     """Parse the text of an arena file.
 
     Args:
@@ -92,39 +99,47 @@ def parse_arena_text(text: str, *, source: str = "<text>", stem: str | None = No
     """
     if stem is None:
         stem = "arena" if source.startswith("<") else Path(source).stem
-    arenas: list[Arena] = []
+    arenas: list[AnyArena] = []
     errors: list[LineError] = []
-    seen: dict[str, int] = {}
+    seen: dict[str, tuple[int, str]] = {}  # name -> (line, text of its arena)
     for number, raw in enumerate(_LINE_BREAK.split(text.removeprefix(_BOM)), start=1):
         content = raw.split("#", 1)[0].strip()
         if not content:
             continue
         first, *rest = content.split(None, 1)
-        if SEPARATOR in first:
+        if SEPARATOR in first or first == KEYWORD:
             name, grid = "", content
         else:
             name, grid = first, "".join(rest)
         if not grid:
             errors.append(
-                LineError(number, f"{_short(first)!r} has no grid; write 'name grid' or 'grid'")
+                LineError(
+                    number,
+                    f"{_short(first)!r} has no arena; write 'name ARENA' or 'ARENA', the arena "
+                    "a grid or 'extent W H; ...'",
+                )
             )
             continue
         if (bad := _invisible(name)) is not None:
             errors.append(LineError(number, bad))
             continue
         name = name or f"{stem}_{len(arenas) + len(errors) + 1:02d}"
-        if name in seen:
+        try:
+            arena = parse_arena(grid, name=name)
+        except ArenaError as exc:
+            errors.append(LineError(number, f"arena {_short(name)!r} is invalid", exc.problems))
+            continue
+        if name in seen and seen[name][1] != arena.text:
             errors.append(
                 LineError(
-                    number, f"name {_short(name)!r} is already used on line {seen[name]}; rename it"
+                    number,
+                    f"name {_short(name)!r} is already used on line {seen[name][0]} for another "
+                    "arena; rename it (a name may repeat only for the same arena)",
                 )
             )
             continue
-        seen[name] = number
-        try:
-            arenas.append(parse_grid(grid, name=name))
-        except ArenaError as exc:
-            errors.append(LineError(number, f"arena {_short(name)!r} is invalid", exc.problems))
+        seen.setdefault(name, (number, arena.text))
+        arenas.append(arena)
     if errors:
         raise ArenaFileError(source, errors)
     return arenas
@@ -145,7 +160,7 @@ def _invisible(name: str) -> str | None:
     return None
 
 
-def load_arenas(path: str | os.PathLike[str]) -> list[Arena]:
+def load_arenas(path: str | os.PathLike[str]) -> list[AnyArena]:
     """Read an arena file (UTF-8).
 
     Args:
@@ -167,14 +182,14 @@ def load_arenas(path: str | os.PathLike[str]) -> list[Arena]:
         line = len(_BYTE_LINE_BREAK.findall(data, 0, exc.start)) + 1
         message = (
             f"byte 0x{data[exc.start]:02x} is not UTF-8 text; save the file as UTF-8 "
-            "(arena files hold only letters, '|', names and # comments)"
+            "(arena files hold only names, grids, numbers and # comments)"
         )
         raise ArenaFileError(str(path), [LineError(line, message)]) from None
     return parse_arena_text(text, source=str(path))
 
 
-def dump_arenas(arenas: Iterable[Arena], *, header: str | None = None) -> str:
-    """Format arenas as arena-file text, one ``name grid`` line each.
+def dump_arenas(arenas: Iterable[AnyArena], *, header: str | None = None) -> str:
+    """Format arenas as arena-file text, one ``name text`` line each.
 
     Args:
         arenas: Arenas to write; an unnamed arena is written as a bare grid.
@@ -185,12 +200,12 @@ def dump_arenas(arenas: Iterable[Arena], *, header: str | None = None) -> str:
     """
     lines = [f"# {line}".rstrip() for line in header.splitlines()] if header else []
     for arena in arenas:
-        lines.append(f"{arena.name} {arena.grid}" if arena.name else arena.grid)
+        lines.append(f"{arena.name} {arena.text}" if arena.name else arena.text)
     return "\n".join(lines) + "\n"
 
 
 def save_arenas(
-    arenas: Iterable[Arena], path: str | os.PathLike[str], *, header: str | None = None
+    arenas: Iterable[AnyArena], path: str | os.PathLike[str], *, header: str | None = None
 ) -> None:
     """Write arenas to a file atomically (a temporary file in the same folder, then a rename).
 

@@ -20,21 +20,21 @@ import logging
 import math
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from currigen._atomic import atomic_write_bytes
-from currigen.domains.navigation.arena._arena import Arena
 from currigen.domains.navigation.arena._grid import SIZE
+from currigen.domains.navigation.arena._kernel_geometry import JGEA_CELL_SIZE
+from currigen.domains.navigation.arena._panel import COORDINATES, draw_panel, has_ranges
+from currigen.domains.navigation.arena._parse import AnyArena
+from currigen.domains.navigation.arena._symbols import RANGE_SYMBOLS, SYMBOLS, Symbol, edge
 
 logger = logging.getLogger("currigen.domains.navigation.arena")
 
 Trajectory = np.ndarray
 """``(T, 2)`` or ``(T, k >= 2)`` array of positions in metres; columns beyond x, y are ignored."""
-
-_GRID_COLOR = "#d9d9d9"
 
 #: Font sizes in pixels at 100 dpi (they scale with ``dpi``). 10 px keeps every tick label
 #: readable for a model after the provider's own resizing; 9 px is the floor tests hold.
@@ -47,44 +47,18 @@ _LEFT, _RIGHT, _TOP, _BOTTOM = 0.30, 0.06, 0.28, 0.22
 _MIN_PANEL_IN = 1.6  # below this the 15 labels of a side no longer fit even every other one
 
 
-@dataclass(frozen=True)
-class Symbol:
-    """One kind of mark on a sheet: how it is drawn and how the prompt names it.
-
-    Attributes:
-        label: Legend label.
-        words: The mark in words, as the prompts describe it (``"green disc"``).
-        color: Face or line colour.
-        marker: matplotlib marker, or ``""`` for a line.
-        size: Marker size in points (0 for a line).
-        linewidth: Line width in points (0 for a marker).
-        zorder: Drawing order; higher is drawn on top.
-    """
-
-    label: str
-    words: str
-    color: str
-    marker: str = ""
-    size: float = 0.0
-    linewidth: float = 0.0
-    zorder: float = 2.0
-
-
-#: The marks of a sheet, in legend order. Start and target sit above the trajectory (zorder 5,
-#: 6 > 3, 4) so a path that runs over them never hides them.
-SYMBOLS: dict[str, Symbol] = {
-    "start": Symbol("start", "green disc", "#1a9641", "o", 8.0, zorder=5),
-    "target": Symbol("target", "red star", "#d7191c", "*", 13.0, zorder=6),
-    "wall": Symbol("wall", "black line", "black", linewidth=2.0, zorder=2),
-    "trajectory": Symbol("trajectory", "blue line", "#2c7bb6", linewidth=1.2, zorder=3),
-    "end": Symbol("end of trajectory", "blue cross", "#2c7bb6", "X", 8.0, zorder=4),
-}
-
-
-def legend_labels(*, with_trajectories: bool) -> list[str]:
+def legend_labels(*, with_trajectories: bool, with_ranges: bool = False) -> list[str]:
     """The legend entries of a sheet, in order."""
-    keys = ["start", "target", "wall"] + (["trajectory", "end"] if with_trajectories else [])
-    return [SYMBOLS[k].label for k in keys]
+    return [_symbol(k).label for k in _legend_keys(with_trajectories, with_ranges)]
+
+
+def _legend_keys(with_paths: bool, with_ranges: bool) -> list[str]:
+    keys = ["start", "target", "wall"] + (["trajectory", "end"] if with_paths else [])
+    return keys + (["start_range", "target_range"] if with_ranges else [])
+
+
+def _symbol(key: str) -> Symbol:
+    return SYMBOLS[key] if key in SYMBOLS else RANGE_SYMBOLS[key]
 
 
 def picture_key(*, with_trajectories: bool = True) -> str:
@@ -110,7 +84,7 @@ def picture_key(*, with_trajectories: bool = True) -> str:
 
 
 def render_arenas(
-    arenas: Sequence[Arena],
+    arenas: Sequence[AnyArena],
     path: str | os.PathLike[str] | None = None,
     *,
     trajectories: Sequence[Trajectory | Sequence[Trajectory] | None] | None = None,
@@ -119,13 +93,17 @@ def render_arenas(
     dpi: int = 100,
     panel_size: float = 3.0,
     max_side_px: int | None = None,
+    coordinates: str = "paper",
+    cell_size: float = JGEA_CELL_SIZE,
 ) -> bytes:
     """Draw arenas side by side, optionally with robot trajectories.
 
     Each panel shows the frame and walls, the start, the target, a light grid of the 15 x 15
     cells with row and column numbers (row 0 on top, as in the text), and, when given, each
-    trajectory with its end marked; :data:`SYMBOLS` says how each is drawn. A legend below the
-    panels names every symbol on the sheet.
+    trajectory with its end marked; :data:`SYMBOLS` says how each is drawn. An arena of
+    segments gets thin lines every 0.05 or 0.1 m and labels in metres as its text writes them
+    (y measured down from the top), and a light box over a start or target range. A legend
+    below the panels names every symbol on the sheet.
 
     Args:
         arenas: Arenas to draw, one panel each, left to right then top to bottom.
@@ -137,13 +115,18 @@ def render_arenas(
         dpi: Resolution, dots per inch (fonts scale with it).
         panel_size: Side of one panel in inches, before ``max_side_px``.
         max_side_px: Longest side of the image in pixels; panels shrink to fit, text does not.
+        coordinates: The frame the walls are drawn in and the trajectories are given in:
+            ``"paper"`` (y upward, as today's kernel simulates) or ``"jgea"`` (metres, y
+            downward, as the jgea kernel simulates; grids at ``cell_size``). The picture looks
+            the same in both.
+        cell_size: A grid's cell side in metres under ``"jgea"``.
 
     Returns:
         The PNG file contents.
 
     Raises:
-        ValueError: If ``arenas`` is empty or ``trajectories``/``titles`` have the wrong
-            length.
+        ValueError: If ``arenas`` is empty, ``trajectories``/``titles`` have the wrong
+            length, or ``coordinates`` or ``cell_size`` is not valid.
     """
     fig = sheet_figure(
         arenas,
@@ -153,6 +136,8 @@ def render_arenas(
         dpi=dpi,
         panel_size=panel_size,
         max_side_px=max_side_px,
+        coordinates=coordinates,
+        cell_size=cell_size,
     )
     buf = io.BytesIO()
     # No "Software" entry: PNG metadata must not vary between matplotlib versions or runs. The
@@ -167,7 +152,7 @@ def render_arenas(
 
 
 def sheet_figure(
-    arenas: Sequence[Arena],
+    arenas: Sequence[AnyArena],
     *,
     trajectories=None,
     titles: Sequence[str] | None = None,
@@ -175,6 +160,8 @@ def sheet_figure(
     dpi: int = 100,
     panel_size: float = 3.0,
     max_side_px: int | None = None,
+    coordinates: str = "paper",
+    cell_size: float = JGEA_CELL_SIZE,
 ):
     """The matplotlib ``Figure`` that :func:`render_arenas` saves (for tests and callers)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -184,18 +171,22 @@ def sheet_figure(
     n = len(arenas)
     if n == 0:
         raise ValueError("render_arenas needs at least one arena")
+    if coordinates not in COORDINATES:
+        raise ValueError(
+            f"coordinates must be one of {', '.join(COORDINATES)}, not {coordinates!r}"
+        )
     trajectories = [_as_list(t) for t in _per_arena(trajectories, n, "trajectories")]
     titles = _per_arena(titles, n, "titles")
     ncols = max(1, min(ncols or min(n, 4), n))
     nrows = math.ceil(n / ncols)
-    with_paths = any(trajectories)
+    keys = _legend_keys(any(trajectories), has_ranges(arenas))
     points = 72.0 / 100.0  # pixels at 100 dpi -> points
 
     # Fixed margins instead of a layout engine: constrained layout measured every tick label and
     # took most of the drawing time, and these sheets are drawn several times per stage.
     fig = Figure(dpi=dpi)
     FigureCanvasAgg(fig)
-    panel, legend_cols, legend_h = _fit(fig, panel_size, ncols, nrows, with_paths, max_side_px)
+    panel, legend_cols, legend_h = _fit(fig, panel_size, ncols, nrows, keys, max_side_px)
     fig_w, fig_h = panel * ncols, panel * nrows + legend_h
     fig.set_size_inches(fig_w, fig_h)
 
@@ -209,14 +200,21 @@ def sheet_figure(
         if k >= n:
             ax.set_axis_off()
             continue
-        _draw_arena(ax, arenas[k], TICK_PX * points, label_every)
+        draw_panel(
+            ax,
+            arenas[k],
+            tick_points=TICK_PX * points,
+            label_every=label_every,
+            coordinates=coordinates,
+            cell_size=cell_size,
+        )
         title = titles[k] if titles[k] is not None else arenas[k].name
         ax.set_title(title or f"arena {k}", fontsize=TITLE_PX * points, pad=3)
         for traj in trajectories[k]:
             _plot_trajectory(ax, traj)
 
     fig.legend(
-        handles=_legend_handles(with_paths),
+        handles=_legend_handles(keys),
         loc="lower center",
         bbox_to_anchor=(0.5, 0.0),
         ncol=legend_cols,
@@ -247,11 +245,12 @@ def sheet_size_px(
     nrows = math.ceil(n / ncols)
     fig = Figure(dpi=dpi)
     FigureCanvasAgg(fig)
-    panel, _, legend_h = _fit(fig, panel_size, ncols, nrows, with_trajectories, max_side_px)
+    keys = _legend_keys(with_trajectories, False)
+    panel, _, legend_h = _fit(fig, panel_size, ncols, nrows, keys, max_side_px)
     return int(panel * ncols * dpi), int((panel * nrows + legend_h) * dpi)
 
 
-def _fit(fig, panel_size, ncols, nrows, with_paths, max_side_px) -> tuple[float, int, float]:
+def _fit(fig, panel_size, ncols, nrows, keys, max_side_px) -> tuple[float, int, float]:
     """Panel side (inches) and legend columns and height (inches) within ``max_side_px``.
 
     Panels never shrink below the size at which their labels stay readable: a sheet with too
@@ -263,7 +262,7 @@ def _fit(fig, panel_size, ncols, nrows, with_paths, max_side_px) -> tuple[float,
     panel = max(panel, floor)
     for _ in range(4):  # a narrower sheet may wrap the legend onto one more row; then refit
         fig.set_size_inches(panel * ncols, panel * nrows)
-        cols, legend_h = _legend_layout(fig, with_paths, LEGEND_PX * 72.0 / 100.0)
+        cols, legend_h = _legend_layout(fig, keys, LEGEND_PX * 72.0 / 100.0)
         height = panel * nrows + legend_h
         if max_side_px is None or max(height, panel * ncols) * dpi <= max_side_px + 0.5:
             return panel, cols, legend_h
@@ -279,11 +278,11 @@ def _fit(fig, panel_size, ncols, nrows, with_paths, max_side_px) -> tuple[float,
     return panel, cols, legend_h
 
 
-def _legend_layout(fig, with_paths: bool, fontsize: float) -> tuple[int, float]:
+def _legend_layout(fig, keys: list[str], fontsize: float) -> tuple[int, float]:
     """Columns and height (inches) of the widest legend that fits the figure's width."""
     width_px = fig.get_size_inches()[0] * fig.dpi
     renderer = fig.canvas.get_renderer()
-    handles = _legend_handles(with_paths)
+    handles = _legend_handles(keys)
     for cols in range(len(handles), 0, -1):
         legend = fig.legend(
             handles=handles,
@@ -300,24 +299,20 @@ def _legend_layout(fig, with_paths: bool, fontsize: float) -> tuple[int, float]:
     raise AssertionError("unreachable")
 
 
-def _legend_handles(with_paths: bool) -> list:
+def _legend_handles(keys: list[str]) -> list:
     from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
 
-    def handle(key: str) -> Line2D:
-        s = SYMBOLS[key]
+    def handle(key: str):
+        s = _symbol(key)
+        if key in RANGE_SYMBOLS:
+            return Patch(facecolor=s.color, alpha=0.18, edgecolor=s.color, label=s.label)
         if s.marker:
             return Line2D([], [], color="none", marker=s.marker, markerfacecolor=s.color,
-                          markeredgecolor=_edge(key), markersize=s.size, label=s.label)  # fmt: skip
+                          markeredgecolor=edge(key), markersize=s.size, label=s.label)  # fmt: skip
         return Line2D([], [], color=s.color, linewidth=max(s.linewidth, 1.6), label=s.label)
 
-    keys = ["start", "target", "wall"] + (["trajectory", "end"] if with_paths else [])
     return [handle(k) for k in keys]
-
-
-def _edge(key: str) -> str:
-    # Start and target get a black outline so they stand out on the blue path; the end cross
-    # gets a dark blue one so it reads as a cross even where the line runs under it.
-    return "#08306b" if key == "end" else "black"
 
 
 def _plot_trajectory(ax, traj: np.ndarray) -> None:
@@ -325,43 +320,7 @@ def _plot_trajectory(ax, traj: np.ndarray) -> None:
     ax.plot(traj[:, 0], traj[:, 1], color=line.color, linewidth=line.linewidth,
             zorder=line.zorder)  # fmt: skip
     ax.plot(*traj[-1, :2], marker=end.marker, color=end.color, markersize=end.size,
-            markeredgecolor=_edge("end"), markeredgewidth=0.6, zorder=end.zorder)  # fmt: skip
-
-
-def _draw_arena(ax, arena: Arena, tick_points: float, label_every: int) -> None:
-    from matplotlib.collections import LineCollection
-
-    centres = (np.arange(SIZE) + 0.5) / SIZE
-    # One collection per kind of line: a Line2D each made the grid the costliest part to draw.
-    inner = np.arange(1, SIZE) / SIZE
-    cells = [((0, v), (1, v)) for v in inner] + [((v, 0), (v, 1)) for v in inner]
-    ax.add_collection(LineCollection(cells, colors=_GRID_COLOR, linewidths=0.5, zorder=0))
-    wall = SYMBOLS["wall"]
-    walls = [((x1, y1), (x2, y2)) for x1, y1, x2, y2 in arena.segments]
-    ax.add_collection(LineCollection(walls, colors=wall.color, linewidths=wall.linewidth,
-                                     capstyle="butt", zorder=wall.zorder))  # fmt: skip
-    for key, where in (("start", arena.start), ("target", arena.target)):
-        s = SYMBOLS[key]
-        ax.plot(*where, marker=s.marker, color=s.color, markeredgecolor=_edge(key),
-                markeredgewidth=1.0, markersize=s.size, zorder=s.zorder)  # fmt: skip
-    # Label cells by row and column so a reader can match the picture to the grid text. Plain
-    # texts, not ticks: matplotlib's Tick objects took most of the drawing time.
-    pad = 1.5 / 72.0  # inches between a label and the panel
-    for i in range(0, SIZE, label_every):
-        ax.annotate(str(i), (centres[i], 0.0), xycoords=("data", "axes fraction"),
-                    xytext=(0, -pad * 72), textcoords="offset points", ha="center", va="top",
-                    fontsize=tick_points, gid="cell-label")  # fmt: skip
-        ax.annotate(str(i), (0.0, 1.0 - centres[i]), xycoords=("axes fraction", "data"),
-                    xytext=(-pad * 72, 0), textcoords="offset points", ha="right",
-                    va="center_baseline", fontsize=tick_points, gid="cell-label")  # fmt: skip
-    ax.set_xticks([])
-    ax.set_yticks([])
-    margin = 0.01
-    ax.set_xlim(-margin, 1 + margin)
-    ax.set_ylim(-margin, 1 + margin)  # y upward: row 0 (largest y) is on top
-    ax.set_aspect("equal")
-    for spine in ax.spines.values():
-        spine.set_visible(False)
+            markeredgecolor=edge("end"), markeredgewidth=0.6, zorder=end.zorder)  # fmt: skip
 
 
 def _per_arena(values, n: int, what: str) -> list:

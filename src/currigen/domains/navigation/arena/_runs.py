@@ -1,6 +1,6 @@
 """Arenas of a finished curriculum run: ``run:DIR`` specs and ``currigen arena export``.
 
-The export is an ordinary arena file: one ``name grid`` line per arena, in curriculum order,
+The export is an ordinary arena file: one ``name text`` line per arena, in curriculum order,
 each followed by a comment with the stage that added it and where it came from, under a
 header naming the run. The arena-file reader ignores comments, so the file loads anywhere an
 arena file does and gives the same arenas as ``run:DIR``.
@@ -8,7 +8,7 @@ arena file does and gives the same arenas as ``run:DIR``.
 
 from __future__ import annotations
 
-from currigen.domains.navigation.arena._arena import Arena, parse_grid
+from currigen.domains.navigation.arena._parse import AnyArena, parse_arena
 
 _SOURCES = {
     "teacher": "",
@@ -29,7 +29,7 @@ def _run_cases(spec: str):
     return cases
 
 
-def load_run_arenas(spec: str) -> list[Arena]:
+def load_run_arenas(spec: str) -> list[AnyArena]:
     """The arenas a complete run trained on, in curriculum order, named ``s0``, ``s1``, ...
 
     Args:
@@ -39,7 +39,7 @@ def load_run_arenas(spec: str) -> list[Arena]:
         currigen.curriculum.RunCasesError: Not a run directory, or the run is not complete.
         ArenaError: A recorded case is not a valid arena (a damaged run directory).
     """
-    return [parse_grid(c.text, name=c.name) for c in _run_cases(spec).cases]
+    return [parse_arena(c.text, name=c.name) for c in _run_cases(spec).cases]
 
 
 def run_arena_file(spec: str) -> tuple[str, int]:
@@ -65,7 +65,7 @@ def run_arena_file(spec: str) -> tuple[str, int]:
         "# the stage that added it and the teacher that proposed it.",
     ]
     for position, case in enumerate(run.cases, start=1):
-        parse_grid(case.text, name=case.name)  # a damaged record fails here, not when read back
+        parse_arena(case.text, name=case.name)  # a damaged record fails here, not when read back
         where = (
             f"stage {case.stage}"
             if run.administration == "progressive"
