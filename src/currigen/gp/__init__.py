@@ -6,8 +6,9 @@ without Python
 objects. This package builds trees (full, grow, ramped half-and-half), mutates them (subtree
 and Gaussian constant mutation), simplifies them exactly before simulation, and prints them as
 readable, exact formulas (:func:`readable_formula`: text, LaTeX, SymPy; :func:`to_python`: a
-standalone function), with a glossary of the 21 inputs (:func:`input_glossary`). Generated
-text is never evaluated.
+standalone function), with a glossary of the 21 inputs (:func:`input_glossary`), and reads and
+writes JGEA's ``Tree.toString()`` syntax (:func:`parse_jgea_tree`, :func:`to_jgea_string`).
+Generated text is never evaluated.
 """
 
 from currigen.gp._builders import (
@@ -39,6 +40,7 @@ from currigen.gp._inputs import (
     input_glossary,
 )
 from currigen.gp._intervals import INPUT_DOMAINS
+from currigen.gp._jgea_syntax import parse_jgea_tree, to_jgea_string
 from currigen.gp._jgea_variation import JgeaTreeGenotype
 from currigen.gp._mutation import (
     MutationConfig,
@@ -82,7 +84,7 @@ __all__ = [
     "JgeaTreeGenotype", "Tree", "TreeFormatError", "TreeGenotype", "TreeShape",
     "apply_op", "constant_mutation", "full_tree", "glossary_lines", "glossary_markdown",
     "grow_tree", "input_glossary", "load_policy", "mutate", "mutate_all",
-    "node_depths", "save_policy",
+    "node_depths", "parse_jgea_tree", "save_policy", "to_jgea_string",
     "ramped_half_and_half", "readable_formula", "simplified_formula", "simplify_for_display",
     "simplify_program", "subtree", "subtree_end", "subtree_mutation", "to_infix", "to_latex",
     "to_python", "to_sympy", "tree_height", "wrap_formula",

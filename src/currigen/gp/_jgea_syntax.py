@@ -127,7 +127,9 @@ def _after_operand(text: str, pos: int, pending: list[int]) -> int:
             return m.end()
         m = _CLOSE.match(text, pos)
         if not m:
-            raise _error(text, pos, "expected ')': the operator has too many operands")
+            if not text[pos:].strip():
+                raise _error(text, pos, "expected ')': the text ends inside an operator")
+            raise _error(text, pos, "expected ')' after the operator's last operand")
         pos = m.end()
         pending.pop()
     return pos
