@@ -72,6 +72,21 @@ def test_the_remainder_takes_the_sign_of_the_dividend_like_javas_percent():
     assert math.copysign(1.0, java_rem(-0.0, 2.0)) == -1.0
 
 
+def test_the_remainder_is_cs_fmod_bit_for_bit_on_both_of_its_paths():
+    rng = np.random.default_rng(5)
+    b = 2.0 * math.pi
+    values = np.concatenate(
+        [
+            rng.uniform(-3 * b, 3 * b, 2000),
+            rng.normal(0, 300, 500),
+            [b, -b, 2 * b, -2 * b, np.nextafter(b, 0), np.nextafter(-b, 0), 0.0, -0.0],
+        ]
+    )
+    for a in values:
+        assert _same_bits(java_rem(a, b), math.fmod(a, b)), a
+        assert _same_bits(java_rem(a, 0.02), math.fmod(a, 0.02)), a
+
+
 def test_record_equality_tells_signed_zeros_apart_and_equates_nans():
     assert java_same(math.nan, math.nan)
     assert not java_same(0.0, -0.0)

@@ -29,8 +29,12 @@ One episode (``tests/data/oracle/README.md`` states the same semantics):
 The only intended difference from Java is in ``sin``, ``cos`` and ``log``, which are the
 platform's (see :mod:`currigen.domains.navigation.sim._jgea_math`).
 
-Skipped work, all of it exactly: a ray that no input of the program reads is not cast; the
-sines and cosines of the rays are kept while the heading does not change.
+Skipped work, all of it exactly (the oracle and property tests check the results are the
+same bits): an input that the program never reads is not computed, nor a ray that none of its
+inputs needs; the rays' sines and cosines are kept while the heading does not change, and the
+observation while the pose does not; segments too far to change a result are left out of the
+blocking test and the rays (see ``_move`` and ``_observe``); a hit clearly behind a ray is
+turned away without its ``atan2``.
 """
 
 from __future__ import annotations
@@ -41,6 +45,10 @@ import numba
 import numpy as np
 
 from currigen.domains.navigation.sim._jgea_geometry import (
+    LA,
+    LB,
+    POINT,
+    box_gap,
     line_from,
     magnitude,
     path_crosses,
@@ -111,16 +119,20 @@ _LO_ANGLE = -2.0 * math.pi
 _SPAN_ANGLE = _TWO_PI - _LO_ANGLE
 _SPAN_DIST = SENSOR_RANGE - RADIUS
 _RAY_ANGLES = SENSOR_ANGLES
+# Segments farther than these (box gaps, m) are left out where they cannot change a result:
+# beyond the sensor range for rays, beyond 5 * MAX_V * dT (0.05 m) for the blocking tests.
+_RAY_FAR = SENSOR_RANGE + 0.01
+_NEAR = 0.06
 
 
 @numba.njit(cache=True, error_model="numpy")
-def needed_readings(ops, vals, p0, p1):
-    """Which of the 7 readings program ``ops[p0:p1]`` reads, directly, as a trend or a mean."""
-    need = np.zeros(N_OBS, dtype=np.bool_)
+def needed_inputs(ops, vals, p0, p1):
+    """Which of the 21 inputs program ``ops[p0:p1]`` reads."""
+    used = np.zeros(N_INPUTS, dtype=np.bool_)
     for i in range(p0, p1):
         if ops[i] == VAR:
-            need[int(vals[i]) % N_OBS] = True
-    return need
+            used[int(vals[i])] = True
+    return used
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -136,26 +148,41 @@ def _dist_reading(d):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _observe(x, y, th, tx, ty, seg, s0, s1, need, ray_cs, obs):
+def _observe(x, y, th, tx, ty, seg, s0, s1, need, ray_cs, far, obs):
     """The 7 readings at pose ``(x, y, th)`` into ``obs`` (``NavigationEnvironment.step``'s
     observation); ``ray_cs`` ``(N_RAYS, 2)`` holds ``cos, sin`` of each ray's angle. A reading
-    the program does not need is left at 0."""
+    the program does not need (``need`` (N_OBS,)) is left at 0. ``far`` is scratch space of
+    ``s1 - s0`` booleans."""
+    for s in range(s0, s1):
+        far[s - s0] = box_gap(x, y, seg, s) > _RAY_FAR
     for r in range(N_RAYS):
         if not need[2 + r]:
             obs[2 + r] = 0.0
             continue
         angle = _RAY_ANGLES[r] + th
-        ra, rb, rc = line_from(x, y, x + ray_cs[r, 0], y + ray_cs[r, 1])
+        rcos = ray_cs[r, 0]
+        rsin = ray_cs[r, 1]
+        ra, rb, rc = line_from(x, y, x + rcos, y + rsin)
         best = math.inf
         for s in range(s0, s1):
-            found, d = ray_hit(x, y, angle, ra, rb, rc, seg, s)
+            # A segment whose box lies beyond the sensor range can only give a reading of 1,
+            # the same as no hit, unless its line is parallel to the ray's (then Java's
+            # intercept can come out NaN): skip the others.
+            if far[s - s0] and ra * seg[s, LB] - seg[s, LA] * rb != 0.0:
+                continue
+            found, d = ray_hit(x, y, angle, rcos, rsin, ra, rb, rc, seg, s)
             if found:
                 best = java_min(best, _dist_reading(d))
         obs[2 + r] = _to_unit(best)
-    d = magnitude(x - tx, y - ty)
-    a = java_rem(java_atan2(ty - y, tx - x) - th, _TWO_PI)
-    obs[0] = _to_unit(_dist_reading(d))
-    obs[1] = _to_unit((java_clip(a, _LO_ANGLE, _TWO_PI) - _LO_ANGLE) / _SPAN_ANGLE)
+    if need[0]:
+        obs[0] = _to_unit(_dist_reading(magnitude(x - tx, y - ty)))
+    else:
+        obs[0] = 0.0
+    if need[1]:
+        a = java_rem(java_atan2(ty - y, tx - x) - th, _TWO_PI)
+        obs[1] = _to_unit((java_clip(a, _LO_ANGLE, _TWO_PI) - _LO_ANGLE) / _SPAN_ANGLE)
+    else:
+        obs[1] = 0.0
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -175,6 +202,10 @@ def _move(x, y, th, left, right, dt, seg, s0, s1):
     turn = java_asin(java_rem((v2 - v1) / 2.0, RADIUS) / RADIUS)
     min_d = math.inf
     for s in range(s0, s1):
+        # Only the two tests below read min_d, and a segment this far cannot change them
+        # (its distance is never NaN unless it has no length).
+        if box_gap(nx, ny, seg, s) > _NEAR and seg[s, POINT] == 0.0:
+            continue
         min_d = java_min(min_d, point_segment_distance(nx, ny, seg, s))
     blocked = min_d <= RADIUS
     if not blocked and min_d < 5.0 * max_v:  # Java tests crossings only this close
@@ -208,29 +239,38 @@ def _compensated_mean(hist, first, last, i):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _enhanced_inputs(hist, times, first, k, inputs):
-    """``EnhancedInput.step``'s 21 inputs from the samples ``first..k`` (the window)."""
+def _enhanced_inputs(hist, times, first, k, used, inputs):
+    """``EnhancedInput.step``'s inputs from the samples ``first..k`` (the window): the 21 of
+    them where ``used`` (N_INPUTS,) says so, 0 elsewhere."""
     t = times[k]
     dt = t - times[first]
     for i in range(N_OBS):
         o = hist[k, i]
         inputs[i] = o
-        inputs[N_OBS + i] = 0.0 if dt == 0.0 else (o - hist[first, i]) / dt
-        inputs[2 * N_OBS + i] = _compensated_mean(hist, first, k, i)
+        trend = 0.0
+        if used[N_OBS + i] and dt != 0.0:
+            trend = (o - hist[first, i]) / dt
+        inputs[N_OBS + i] = trend
+        inputs[2 * N_OBS + i] = _compensated_mean(hist, first, k, i) if used[2 * N_OBS + i] else 0.0
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _episode(ops, vals, p0, p1, seg, s0, s1, arena, variant, need, res, pose_rec, trace_rec):
+def _episode(ops, vals, p0, p1, seg, s0, s1, arena, variant, used, res, pose_rec, trace_rec):
     """One episode of program ``ops[p0:p1]`` in the arena of segments ``seg[s0:s1]`` and row
     ``arena``; writes the result row ``res`` (N_RESULTS,) and, when they have ``STEPS`` rows,
     the per-step records ``pose_rec`` (STEPS, POSE_COLUMNS) and ``trace_rec``
-    (STEPS, TRACE_COLUMNS)."""
+    (STEPS, TRACE_COLUMNS). Only the inputs ``used`` (N_INPUTS,) marks are computed."""
+    need = np.zeros(N_OBS, dtype=np.bool_)  # the readings those inputs are made of
+    for u in range(N_INPUTS):
+        if used[u]:
+            need[u % N_OBS] = True
     hist = np.empty((STEPS, N_OBS))  # the observation the agent saw at each step
     times = np.empty(STEPS)
     inputs = np.empty(N_INPUTS)
     stack = np.empty(max(p1 - p0, 1))
     obs = np.zeros(N_OBS)  # the environment's initial observation
     ray_cs = np.empty((N_RAYS, 2))
+    far = np.empty(s1 - s0, dtype=np.bool_)
     record_poses = pose_rec.shape[0] == STEPS
     record_trace = trace_rec.shape[0] == STEPS
     x = arena[START_X]
@@ -254,11 +294,12 @@ def _episode(ops, vals, p0, p1, seg, s0, s1, arena, variant, need, res, pose_rec
         oldest = t - WINDOW
         while times[first] < oldest:
             first += 1
-        _enhanced_inputs(hist, times, first, k, inputs)
+        _enhanced_inputs(hist, times, first, k, used, inputs)
         out = eval_tree(ops, vals, p0, p1, inputs, stack, variant)
         squashed = java_tanh(out)
         left = 1.0 + 2.0 * java_min(0.0, squashed)
         right = 1.0 - 2.0 * java_max(0.0, squashed)
+        px, py, pth = x, y, th
         x, y, th, blocked = _move(x, y, th, left, right, t - prev_t, seg, s0, s1)
         prev_t = t
         if th != ray_th:
@@ -267,7 +308,10 @@ def _episode(ops, vals, p0, p1, seg, s0, s1, arena, variant, need, res, pose_rec
                 ray_cs[r, 0] = math.cos(angle)
                 ray_cs[r, 1] = math.sin(angle)
             ray_th = th
-        _observe(x, y, th, tx, ty, seg, s0, s1, need, ray_cs, obs)
+        # The observation is a function of the pose: a robot that neither moved nor turned
+        # sees what it saw (but the first observation, all zeros, was not seen from a pose).
+        if k == 0 or x != px or y != py or th != pth:
+            _observe(x, y, th, tx, ty, seg, s0, s1, need, ray_cs, far, obs)
         d = magnitude(x - tx, y - ty)
         tmp = d - comp
         velvel = total + tmp
@@ -344,10 +388,10 @@ def simulate_tasks(
         a = task_arena[i]
         p0 = prog_ptr[p]
         p1 = prog_ptr[p + 1]
-        need = needed_readings(ops, vals, p0, p1)
+        used = needed_inputs(ops, vals, p0, p1)
         rec_trace = trace_rec.shape[0] == n
         if rec_trace:
-            need[:] = True
+            used[:] = True
         _episode(
             ops,
             vals,
@@ -358,7 +402,7 @@ def simulate_tasks(
             seg_ptr[a + 1],
             arenas[a],
             variant,
-            need,
+            used,
             res[i],
             pose_rec[i] if pose_rec.shape[0] == n else empty_pose,
             trace_rec[i] if rec_trace else empty_trace,

@@ -29,8 +29,8 @@ from currigen.domains.navigation.sim._jgea_math import (
 )
 
 # Columns of a segment table row.
-X1, Y1, X2, Y2, LA, LB, LC, XMIN, XMAX, YMIN, YMAX, NCOS, NSIN = range(13)
-N_COLUMNS = 13
+X1, Y1, X2, Y2, LA, LB, LC, XMIN, XMAX, YMIN, YMAX, NCOS, NSIN, POINT = range(14)
+N_COLUMNS = 14
 
 _TWO_PI = 2.0 * math.pi
 _HALF_PI = math.pi / 2.0
@@ -86,19 +86,34 @@ def point_segment_distance(px, py, seg, s):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def ray_hit(px, py, angle, ray_a, ray_b, ray_c, seg, s):
+def ray_hit(px, py, angle, ray_cos, ray_sin, ray_a, ray_b, ray_c, seg, s):
     """``Semiline(p, angle).interception(seg[s])`` and the distance to it: ``(found, dist)``.
 
-    ``(ray_a, ray_b, ray_c)`` is ``Line.from(p, angle)``. A point found on the line counts
-    only if ``|(atan2 - angle) % 2π| <= π/2``: Java's test for "ahead", which for an angle
-    beyond ±π depends on which side of a multiple of 2π the difference rounds to.
+    ``(ray_a, ray_b, ray_c)`` is ``Line.from(p, angle)`` and ``ray_cos, ray_sin`` the
+    direction it was built from. A point found on the line counts only if
+    ``|(atan2 - angle) % 2π| <= π/2``: Java's test for "ahead", which for an angle beyond ±π
+    depends on which side of a multiple of 2π the difference rounds to, and which turns away
+    hits just across the ±π cut. A point more than 120° away from the ray's direction fails
+    that test whatever the rounding, so it is turned away without the ``atan2``.
     """
     found, hx, hy = line_segment_point(ray_a, ray_b, ray_c, seg, s)
     if not found:
         return False, 0.0
-    if abs(java_rem(java_atan2(hy - py, hx - px) - angle, _TWO_PI)) > _HALF_PI:
+    vx = hx - px
+    vy = hy - py
+    if vx * ray_cos + vy * ray_sin < -0.5 * magnitude(vx, vy):
         return False, 0.0
-    return True, magnitude(hx - px, hy - py)
+    if abs(java_rem(java_atan2(vy, vx) - angle, _TWO_PI)) > _HALF_PI:
+        return False, 0.0
+    return True, magnitude(vx, vy)
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def box_gap(px, py, seg, s):
+    """How far ``(px, py)`` lies outside the bounding box of ``seg[s]`` along x or y,
+    whichever is more (0 inside): a lower bound of its distance to any point of the
+    segment."""
+    return max(seg[s, XMIN] - px, px - seg[s, XMAX], seg[s, YMIN] - py, py - seg[s, YMAX], 0.0)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -138,9 +153,10 @@ def segment_table(points):
         points: ``(n, 4)`` rows ``x1, y1, x2, y2`` in metres (JGEA coordinates).
 
     Returns:
-        ``(n, 13)`` rows: the points, ``Line.from(s)``, the bounding box (``Math.min/max`` of
-        the coordinates) and ``cos, sin`` of the normal's direction ``s.direction() + π/2``,
-        exactly as ``Point.distance(Segment)`` computes them.
+        ``(n, 14)`` rows: the points, ``Line.from(s)``, the bounding box (``Math.min/max`` of
+        the coordinates), ``cos, sin`` of the normal's direction ``s.direction() + π/2``,
+        exactly as ``Point.distance(Segment)`` computes them, and 1.0 if both points are the
+        same (a segment of no length, whose distances can come out NaN), else 0.0.
     """
     n = points.shape[0]
     out = np.empty((n, N_COLUMNS))
@@ -161,4 +177,5 @@ def segment_table(points):
         normal = java_atan2(y2 - y1, x2 - x1) + _HALF_PI
         out[s, NCOS] = math.cos(normal)
         out[s, NSIN] = math.sin(normal)
+        out[s, POINT] = 1.0 if x1 == x2 and y1 == y2 else 0.0
     return out

@@ -386,8 +386,18 @@ def java_clip(v, lo, hi):
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def java_rem(a, b):
-    """Java's ``%`` on doubles: C's ``fmod`` (the result has the sign of ``a``), not Python's
-    ``%``."""
+    """Java's ``%`` on doubles: C's ``fmod`` (exact; the result has the sign of ``a``), not
+    Python's ``%``. ``b`` must be positive and finite.
+
+    ``|a| < 2b``, the common case in the kernel, skips the library call: then the result is
+    ``a`` or ``a -+ b``, and that subtraction is exact (Sterbenz's lemma).
+    """
+    m = abs(a)
+    if m < b:
+        return a
+    if m < 2.0 * b:
+        r = a - b if a > 0.0 else a + b
+        return r if r != 0.0 else 0.0 * a  # fmod(-b, b) is -0.0
     return np.fmod(a, b)
 
 
