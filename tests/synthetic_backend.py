@@ -136,10 +136,13 @@ def _metrics(level: float, k: int, n: int, cases: list[str], rng: np.random.Gene
         }
         for name, x in zip(TEST_ARENAS, d, strict=True)
     ]
+    archive_best = float(f_test - abs(rng.normal(0.06, 0.02)))
     return {
         "f_train": f_train,
         "f_test": f_test,
-        "archive_best_test": float(f_test - abs(rng.normal(0.06, 0.02))),
+        "archive_best_test": archive_best,
+        "f_val": float(f_train + abs(rng.normal(0.1, 0.02))),
+        "f_val_test": float(archive_best + abs(rng.normal(0.04, 0.02))),
         "quality_mean": 0.9 * f_train,
         "train": train,
         "test": test,
@@ -249,6 +252,7 @@ def _continue(config: dict[str, Any], out: Path, *, hostile_text: bool) -> None:
         if done:
             raise RuntimeError(f"synthetic interruption after stage {k}")
     (out / "best.json").write_text(json.dumps({"tree": {"ops": [11], "vals": [0.0]}}))
+    (out / "best_validated.json").write_text(json.dumps({"tree": {"ops": [11], "vals": [0.5]}}))
 
 
 def _summary(out: Path, config: dict, stages: list[dict], status: str) -> None:

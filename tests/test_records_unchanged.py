@@ -18,25 +18,33 @@ from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
-from tests.test_reproducible_artifacts import _without_timing, timing_fields
+from tests.test_reproducible_artifacts import _drop, _without_timing, timing_fields
 
 from currigen.cli.main import cli
 
 RECORDS = Path(__file__).parent / "data" / "records_2026-12-23"
 
-# file name -> top-level (or dotted) fields that did not exist on 2026-12-23.
-ADDED: dict[str, list[str]] = {}
+# file name -> fields that did not exist on 2026-12-23, as paths of the timing table
+# (``a.b``, ``a[].b``); "<files>" lists whole files that did not exist.
+ADDED: dict[str, list[str]] = {
+    # issue 27: s_v, the policy chosen on a selection bag, and which policy best.json holds.
+    "<files>": ["best_validated.json"],
+    "config.json": ["select", "selection_size"],
+    "metrics.json": ["f_val", "f_val_test"],
+    "summary.json": [
+        "config.select",
+        "config.selection_size",
+        "stages[].metrics.f_val",
+        "stages[].metrics.f_val_test",
+    ],
+}
 
 
 def _load(path: Path, fields: list[str]) -> list:
     data = _without_timing(path, fields)
     for item in data:
-        for dotted in ADDED.get(path.name, []):
-            *parents, last = dotted.split(".")
-            target = item
-            for key in parents:
-                target = target.get(key, {})
-            target.pop(last, None)
+        for added in ADDED.get(path.name, []):
+            _drop(item, added.split("."))
     return data
 
 

@@ -20,7 +20,16 @@ TRANSCRIPT_KEYS = {"seq", "stage", "role", "kind", "text", "images", "image_size
 STAGE_KEYS = {"stage", "case_name", "case", "understood", "reasoning", "source", "metrics",
               "evaluations", "wall_time_s", "teacher_time_s", "usage", "images",
               "validation"}  # fmt: skip
-METRIC_KEYS = {"f_train", "f_test", "archive_best_test", "quality_mean", "train", "test"}
+METRIC_KEYS = {
+    "f_train",
+    "f_test",
+    "archive_best_test",
+    "quality_mean",
+    "train",
+    "test",
+    "f_val",
+    "f_val_test",
+}  # s_v (issue 27)
 
 
 def test_a_run_directory_holds_exactly_the_documented_files(tmp_path, plugin, small_config):

@@ -89,3 +89,12 @@ def test_campaign_help_documents_the_command_forms():
     for option in ("--out", "--workers", "--executor", "--address", "--methods"):
         assert option in result.output
     assert "--backend" not in result.output
+
+
+def test_campaign_select_tells_every_run_which_policy_best_json_holds(tmp_path, synthetic_default):
+    out = tmp_path / "smoke"
+    args = ["campaign", str(SMOKE), "--out", str(out), "--executor", "serial", "--no-analysis"]
+    result = CliRunner().invoke(cli, [*args, "--methods", "expert", "--select", "validation"])
+    assert result.exit_code == 0, result.output
+    configs = [json.loads(p.read_text()) for p in out.glob("runs/expert/rep_*/config.json")]
+    assert configs and all(c["select"] == "validation" for c in configs)

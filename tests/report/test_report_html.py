@@ -231,8 +231,8 @@ def test_campaign_report_opens_with_the_comparison_table_and_the_paper_figure(
     summary = pd.read_csv(campaign_dir / "stats" / "summary.csv")
     summary = summary[summary["variant"] == "progressive"]
     cells = re.findall(r'data-method="(\w+)" data-metric="(\w+)" data-value="([^"]+)"', headline)
-    assert len(cells) == len(summary) == 6
+    assert len(cells) == len(summary) == 8  # 2 methods x 4 metrics (f_val_test: issue 27)
     for method, metric, value in cells:
         row = summary[(summary["method"] == method) & (summary["metric"] == metric)]
         assert float(value) == float(row["median"].iloc[0])
-    assert headline.count("best</span>") == 3 and "vs best: p " in headline
+    assert headline.count("best</span>") == 4 and "vs best: p " in headline

@@ -16,6 +16,12 @@ import click
 from currigen.cli._groups import flag
 from currigen.curriculum._protocols import FEEDBACK_HELP, FEEDBACK_MODALITIES
 
+SELECT_HELP = (
+    "Which policy DIR/best.json holds: train, s* (best on the training cases, the paper's), "
+    "or validation, s_v (best on a selection bag the domain draws, never a test case). Both "
+    "are kept: s_v is always in best_validated.json."
+)
+
 
 class _Registered(click.ParamType):
     """A name from one of the registries: checked when parsed, listed lazily in ``--help``."""
@@ -306,4 +312,11 @@ class OutputFlags:
     )
     no_report: bool = flag(
         "--no-report", is_flag=True, help="Do not write DIR/report.html at the end."
+    )
+    select: str = flag(
+        "--select",
+        type=click.Choice(["train", "validation"]),
+        default="train",
+        show_default=True,
+        help=SELECT_HELP,
     )

@@ -54,6 +54,14 @@ _EXECUTORS = ("local", "ray", "serial")  # = currigen.experiments.EXECUTORS, kep
     "method, then stop: nothing is called or written, no key is needed.",
 )
 @click.option(
+    "--select",
+    type=click.Choice(["train", "validation"]),
+    default=None,
+    help="Which policy each run's best.json holds: train (s*, the paper's) or validation "
+    "(s_v, best on a selection bag; always also in best_validated.json). Default: the file's "
+    "[defaults] select, else train. Runs already complete keep theirs.",
+)
+@click.option(
     "--quiet", "-q", is_flag=True, help="No progress lines; only the totals and the report path."
 )
 def campaign(
@@ -65,6 +73,7 @@ def campaign(
     methods: str | None,
     no_analysis: bool,
     dry_run: bool,
+    select: str | None,
     quiet: bool,
 ) -> None:
     """Run every repetition of every method in FILE into DIR/runs/<method>/rep_<k>/.
@@ -87,6 +96,8 @@ def campaign(
         spec = load_campaign(file)
     except CampaignError as error:
         raise CommandError(str(error), USAGE) from None
+    if select is not None:
+        spec = spec.model_copy(update={"defaults": {**spec.defaults, "select": select}})
     selected = [m.strip() for m in methods.split(",") if m.strip()] if methods else None
     if dry_run:
         from currigen.estimate import print_campaign_estimate

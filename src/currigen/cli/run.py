@@ -18,7 +18,13 @@ from currigen.cli._common import console
 from currigen.cli._errors import RUNTIME, USAGE, CommandError
 from currigen.cli._groups import option_groups
 from currigen.cli._progress import RunProgress
-from currigen.cli._run_flags import OutputFlags, ProviderFlags, ScheduleFlags, TeacherFlags
+from currigen.cli._run_flags import (
+    SELECT_HELP,
+    OutputFlags,
+    ProviderFlags,
+    ScheduleFlags,
+    TeacherFlags,
+)
 from currigen.cli._run_summary import complete_message, summary_table, totals_line
 from currigen.curriculum import (
     CurriculumStopped,
@@ -234,6 +240,7 @@ def run(
     out_dir = output.out_dir
     try:
         config, settings = _run_config(teaching, llm, schedule)
+        config = config.model_copy(update={"select": output.select})
         if output.dry_run:
             from currigen.estimate import print_run_estimate
 
@@ -307,19 +314,33 @@ def _recorded_estimate(config: RunConfig) -> dict | None:
 @click.argument("run_dir", type=click.Path(path_type=Path, exists=True, file_okay=False))
 @click.option("--quiet", "-q", is_flag=True, help="No live progress; only the final table.")
 @click.option("--no-report", is_flag=True, help="Do not write RUN_DIR/report.html at the end.")
-def resume(run_dir: Path, quiet: bool, no_report: bool) -> None:
+@click.option(
+    "--select",
+    type=click.Choice(["train", "validation"]),
+    default=None,
+    help=SELECT_HELP + " Default: the run's recorded choice; a complete run switches at once.",
+)
+def resume(run_dir: Path, quiet: bool, no_report: bool, select: str | None) -> None:
     """Continue the run in RUN_DIR after its last completed stage.
 
     Recorded teacher answers are reused. A complete run is left untouched: resume says so and
-    what to run instead.
+    what to run instead (with --select, its best.json is rewritten to hold that policy).
     """
+    from currigen.curriculum._reselect import change_selection
+
     rd = RunDirectory(run_dir)
     try:
         config = rd.load_config()
         summary = rd.read_summary()
+        if select is not None:
+            config = change_selection(rd, select)
     except (RunDirectoryError, ValueError) as exc:
         raise CommandError(str(exc), USAGE) from None
     if summary is not None and summary.status == "complete":
+        if select is not None:
+            which = "s_v (best_validated.json)" if select == "validation" else "s*"
+            click.echo(f"{rd.best_path} now holds {which}")
+            return
         click.echo(complete_message(run_dir, summary))
         click.echo(totals_line(summary))
         return

@@ -7,6 +7,7 @@ from typing import Any, Literal
 from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from currigen.curriculum._protocols import Feedback
+from currigen.curriculum._selection import SELECTION_SIZE
 
 
 def equal_episode_budget(evaluations: int, stages: int) -> int:
@@ -21,7 +22,7 @@ def equal_episode_budget(evaluations: int, stages: int) -> int:
 
 #: Fields that change no result, only what is drawn along the way: a run directory written with
 #: one value continues with another (see ``RunDirectory.check``).
-RESULT_NEUTRAL_FIELDS = frozenset({"pictures"})
+RESULT_NEUTRAL_FIELDS = frozenset({"pictures", "select"})
 
 # Keys that must never reach disk, whatever provider settings hold.
 _SECRET_KEYS = frozenset({"api_key", "apikey", "key", "token", "secret", "password"})
@@ -72,6 +73,12 @@ class RunConfig(BaseModel):
             (``currigen report``, :func:`draw_missing_pictures`). A campaign's runs use
             ``"sent"``: nobody reads their pictures during the campaign, and drawing is about
             a tenth of a run. It changes no result, so a run may be continued with either.
+        select: Which policy ``best.json`` holds: ``"train"``, s* (the archive member best on
+            the training bag, the paper's choice), or ``"validation"``, s_v (the member best on
+            the selection bag; see :mod:`currigen.curriculum._selection`). Both are recorded
+            either way (s_v in ``best_validated.json``); it changes no other result.
+        selection_size: Cases in the selection bag that picks s_v, drawn by the domain from
+            a seed stream of its own (never a test case).
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -99,6 +106,8 @@ class RunConfig(BaseModel):
     validation_size: int = Field(12, ge=1, le=64)
     validation_seed: int | None = Field(None, ge=0)
     pictures: Literal["all", "sent"] = "all"
+    select: Literal["train", "validation"] = "train"
+    selection_size: int = Field(SELECTION_SIZE, ge=1, le=64)
 
     @field_validator("teacher")
     @classmethod

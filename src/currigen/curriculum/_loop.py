@@ -47,7 +47,8 @@ from currigen.curriculum._rundir import (
     read_record,
     read_records,
 )
-from currigen.curriculum._seeding import stage_seed
+from currigen.curriculum._seeding import selection_seed, stage_seed
+from currigen.curriculum._selection import BEST_VALIDATED, accepts_selection, selection_bag
 from currigen.curriculum._transcript import Transcript
 from currigen.curriculum._validation import (
     VALIDATION_JSON,
@@ -90,6 +91,22 @@ class CurriculumLoop:
         self._validation: tuple[list[Any], list[str]] | None = None
         if wants_validation(config.feedback):
             self._validation = run_validation_bag(self.domain, config)
+        self._selection = self._selection_bag()
+
+    def _selection_bag(self) -> list[Any] | None:
+        """The bag that chooses s_v, or None when the domain or the assessor cannot."""
+        config = self.config
+        bag = None
+        if accepts_selection(self.plugin.assessor):
+            exclude = self._validation[0] if self._validation else ()
+            seed = selection_seed(config.seed)
+            bag = selection_bag(self.domain, seed=seed, n=config.selection_size, exclude=exclude)
+        if config.select == "validation" and not bag:
+            raise ValueError(
+                "select = 'validation' needs a domain that draws its own cases and an assessor "
+                "that takes a selection bag; this run's cannot, so use select = 'train'"
+            )
+        return bag or None
 
     # public ---------------------------------------------------------------------------------
     def run(self) -> RunSummary:
@@ -286,19 +303,33 @@ class CurriculumLoop:
         With ``pictures="sent"`` only the pictures the teacher is sent are drawn here; the
         rest wait for :func:`draw_missing_pictures`, which draws the same bytes later.
         """
-        opt, folder = self.plugin.optimizer, self.rd.stage_dir(k)
+        folder = self.rd.stage_dir(k)
         wanted = wanted_pictures(self.config)
         drawn = render_stage_pictures(self.plugin, self.config, state, cases, names, wanted)
         # Like the size limit, ``picture=False`` is passed only when wanted, so assessors
         # written before the keyword keep working in runs that draw everything.
-        no_sheet = {} if "test" in wanted else {"picture": False}
-        assessment = self.plugin.assessor.assess(state, cases, names, **no_sheet)
+        extra: dict[str, Any] = {} if "test" in wanted else {"picture": False}
+        if self._selection:  # likewise passed only to assessors that take it
+            extra["selection"] = self._selection
+        assessment = self.plugin.assessor.assess(state, cases, names, **extra)
         drawn["test"] = assessment.test_png
         written = write_stage_pictures(folder, drawn)
         atomic_write_json(folder / "metrics.json", assessment.metrics.model_dump(mode="json"))
-        opt.save_best(state, self.rd.best_path)
+        self._save_policies(state, assessment.selected)
         paths = {key: self.rd.relative(path) for key, path in written.items()}
         return assessment.metrics, StageImages(**paths)
+
+    def _save_policies(self, state: Any, selected: Any) -> None:
+        """``best.json`` (s*, or s_v with ``select = "validation"``) and ``best_validated.json``."""
+        opt = self.plugin.optimizer
+        if selected is None:
+            opt.save_best(state, self.rd.best_path)
+            return
+        opt.save_best(state, self.rd.root / BEST_VALIDATED, elite=selected)
+        if self.config.select == "validation":
+            opt.save_best(state, self.rd.best_path, elite=selected)
+        else:
+            opt.save_best(state, self.rd.best_path)
 
     def _stage_record(
         self,

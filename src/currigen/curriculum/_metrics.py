@@ -61,6 +61,9 @@ class StageMetrics(BaseModel):
         quality_mean: Mean quality of s* over the training bag (what the teacher is told).
         train: Per-case scores of s* on the training bag, in bag order.
         test: Per-case scores of s* on the held-out cases.
+        f_val: ``f(s_v; C_val)``: the fitness of s_v, the archive member chosen on the
+            selection bag, on that bag; None for a run that chose none.
+        f_val_test: ``f(s_v; C_test)``, s_v on the held-out cases; None without either.
     """
 
     model_config = ConfigDict(extra="forbid")
@@ -71,3 +74,5 @@ class StageMetrics(BaseModel):
     quality_mean: float
     train: list[CaseScore]
     test: list[CaseScore]
+    f_val: float | None = None
+    f_val_test: float | None = None

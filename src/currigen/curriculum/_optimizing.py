@@ -89,10 +89,13 @@ class Assessment:
     Attributes:
         metrics: Train and held-out numbers in the domain-neutral contract.
         test_png: The best policy's behaviour on the held-out cases, or None.
+        selected: s_v, the archive member chosen on the selection bag, as the optimizer's
+            :meth:`Optimizer.save_best` takes it (``elite=``); None when none was chosen.
     """
 
     metrics: StageMetrics
     test_png: bytes | None = field(default=None, repr=False)
+    selected: Any = field(default=None, repr=False)
 
 
 @runtime_checkable
@@ -124,7 +127,12 @@ class Optimizer(Protocol):
         ...
 
     def save_best(self, state: Any, path: Path) -> None:
-        """Write the stage's best policy to ``path`` (the run's ``best.json``), atomically."""
+        """Write the stage's best policy to ``path`` (the run's ``best.json``), atomically.
+
+        An optimizer whose assessor chooses s_v also takes ``elite=`` (an
+        :attr:`Assessment.selected`) and then writes that member instead; the keyword is passed
+        only with such a member.
+        """
         ...
 
     def render_progression(
@@ -168,7 +176,10 @@ class Assessor(Protocol):
         """Score the stage's best policy and archive on the training bag and the held-out set.
 
         ``picture=False`` (passed only by runs that draw what the teacher is sent and no more)
-        leaves ``test_png`` None; the numbers are the same either way.
+        leaves ``test_png`` None; the numbers are the same either way. An assessor that takes
+        ``selection=`` (a bag of cases, never held-out ones) also chooses s_v, the archive
+        member with the lowest mean fitness on it, and reports it in
+        :attr:`Assessment.selected`, ``metrics.f_val`` and ``metrics.f_val_test``.
         """
         ...
 

@@ -17,6 +17,7 @@ from currigen.curriculum._loop import CurriculumLoop
 from currigen.curriculum._progress import ProgressSink
 from currigen.curriculum._protocols import DomainPlugin, Teacher, TeacherError, TeacherOptions
 from currigen.curriculum._records import RunSummary
+from currigen.curriculum._reselect import Select, change_selection
 from currigen.curriculum._rundir import RunDirectory, RunDirectoryError
 from currigen.curriculum._seeding import teacher_seed
 
@@ -132,13 +133,17 @@ def resume_run(
     progress: ProgressSink | None = None,
     plugin: DomainPlugin | None = None,
     teacher: Teacher | None = None,
+    select: Select | None = None,
 ) -> RunSummary:
     """Continue the run in ``out_dir`` after its last completed stage.
 
     Recorded teacher answers are reused, never asked again. Resuming a complete run returns
-    its summary and changes nothing.
+    its summary and changes nothing, except that ``select`` (which policy ``best.json``
+    holds; None keeps the recorded choice) is applied to it at once.
     """
     run_dir = RunDirectory(Path(out_dir))
+    if select is not None:
+        change_selection(run_dir, select)
     config = run_dir.load_config()
     summary = run_dir.read_summary()
     if summary is not None and summary.status == "complete":

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-_OPTIMIZER, _TEACHER, _FALLBACK, _VALIDATION = 0, 1, 2, 3
+_OPTIMIZER, _TEACHER, _FALLBACK, _VALIDATION, _SELECTION = 0, 1, 2, 3, 4
 
 
 def _derive(seed: int, stream: int, stage: int) -> np.random.SeedSequence:
@@ -39,3 +39,9 @@ def fallback_rng(seed: int, stage: int) -> np.random.Generator:
 def validation_seed(seed: int) -> int:
     """The seed of the validation bag of modality ``v`` when the run names none."""
     return int(_derive(seed, _VALIDATION, 0).generate_state(1, np.uint64)[0] >> np.uint64(1))
+
+
+def selection_seed(seed: int) -> int:
+    """The seed of the selection bag that picks s_v (a stream of its own: drawing it changes no
+    other random choice of the run)."""
+    return int(_derive(seed, _SELECTION, 0).generate_state(1, np.uint64)[0] >> np.uint64(1))

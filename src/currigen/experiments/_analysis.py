@@ -19,7 +19,7 @@ from currigen.experiments._stats import (
     significance_matrix,
 )
 from currigen.experiments._tables import write_table
-from currigen.experiments._tidy import METRICS, final_rows, method_order, write_results
+from currigen.experiments._tidy import final_rows, method_order, metric_columns, write_results
 
 _NOTES = (
     f"Final stage of complete runs. Two-sided Mann-Whitney U; p_holm: Holm-corrected over the "
@@ -73,10 +73,11 @@ def campaign_statistics(
     methods = methods or list(dict.fromkeys(results["method"]))
     methods = [m for m in methods if m in set(results["method"])]
     prog, bat = final_rows(results), final_rows(results, variant="batch")
+    metrics = metric_columns(results)
     rows = []
     for variant, final in (("progressive", prog), ("batch", bat)):
         for m in methods:
-            for metric in METRICS:
+            for metric in metrics:
                 values = final.loc[final["method"] == m, metric].dropna() if len(final) else []
                 if variant == "batch" and not len(values):
                     continue
@@ -88,7 +89,7 @@ def campaign_statistics(
     columns = ["variant", "method", "metric", "n", "median", "q1", "q3"]
     stats = CampaignStats(summary=pd.DataFrame(rows, columns=columns))
     batch_tables = []
-    for metric in METRICS:
+    for metric in metrics:
         groups = _groups(prog, metric, methods) if len(prog) else {m: [] for m in methods}
         stats.pairwise[metric] = pairwise(groups, margin=margin)
         stats.matrix[metric] = significance_matrix(stats.pairwise[metric], methods)
@@ -121,8 +122,7 @@ def write_statistics(campaign_dir: str | Path, stats: CampaignStats) -> list[Pat
         title="Final-stage summary",
         notes="Median and quartiles over repetitions of complete runs.",
     )
-    for metric in METRICS:
-        pairs = stats.pairwise[metric]
+    for metric, pairs in stats.pairwise.items():
         if not pairs.empty:
             paths += write_table(
                 pairs,

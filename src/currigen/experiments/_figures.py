@@ -25,6 +25,7 @@ AXIS_LABELS = {
     "f_train": r"$f(s^\star; C_\mathrm{train})$",
     "f_test": r"$f(s^\star; C_\mathrm{test})$",
     "archive_best_test": r"$\min_s f(s; C_\mathrm{test})$",
+    "f_val_test": r"$f(s_v; C_\mathrm{test})$",
 }
 
 
@@ -278,7 +279,8 @@ def campaign_figures(
     labels = method_labels(campaign_dir)
     final = final_rows(results)
     paths: list[Path] = []
-    for metric in METRICS:
+    metrics = list(stats.pairwise) or list(METRICS[:3])
+    for metric in metrics:
         fig, ax = plt.subplots(figsize=(4.2, 3.2))
         plot_progression(ax, results, metric, methods, colors, labels)
         ax.legend(fontsize=7, frameon=False, loc="best")
@@ -294,9 +296,9 @@ def campaign_figures(
     if (results["variant"] == "batch").any():
         width = max(4.0, 0.9 * len(methods) + 1.5)
         fig, axes = plt.subplots(
-            len(METRICS), 1, figsize=(width, 2.4 * len(METRICS)), sharex=True, layout="constrained"
+            len(metrics), 1, figsize=(width, 2.4 * len(metrics)), sharex=True, layout="constrained"
         )
-        for ax, metric in zip(axes, METRICS, strict=True):
+        for ax, metric in zip(axes, metrics, strict=True):
             plot_batch(ax, results, metric, methods, colors, labels, stats.batch)
         from matplotlib.patches import Patch
 

@@ -1,6 +1,8 @@
 """Tidy results: one row per method x variant x repetition x stage, read from run directories.
 
-Columns: ``method, variant, rep, seed, stage, n_cases, f_train, f_test, archive_best_test``;
+Columns: ``method, variant, rep, seed, stage, n_cases, f_train, f_test, archive_best_test,
+f_val_test`` (s_v, the archive member chosen on the selection bag, on the test cases; NaN for
+runs that chose none);
 for every held-out case ``test_<case>_quality`` and ``test_<case>_solved`` (the metrics
 contract) and one ``test_<case>_<extra>`` per extra the domain records (navigation:
 ``final_distance``, ``mean_distance``, ``min_distance``, ``collisions``); then
@@ -25,7 +27,7 @@ from pydantic import ValidationError
 from currigen._atomic import atomic_write_bytes, atomic_write_text
 from currigen.curriculum import RunDirectory, StageRecord
 
-METRICS = ("f_train", "f_test", "archive_best_test")
+METRICS = ("f_train", "f_test", "archive_best_test", "f_val_test")
 _LEADING = ["method", "variant", "rep", "seed", "stage", "n_cases", *METRICS]
 _TRAILING = [
     "evaluations",
@@ -133,9 +135,12 @@ def read_results(path: str | Path) -> pd.DataFrame:
 
     Tables of format 1 gain ``test_<case>_quality`` and ``test_<case>_solved`` from their
     ``test_<case>_final_distance`` and ``test_<case>_reached`` columns, which stay as extras.
+    Tables written before s_v existed gain an empty ``f_val_test``.
     """
     path = Path(path)
     frame = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
+    if "f_val_test" not in frame:
+        frame["f_val_test"] = np.nan
     for col in [c for c in frame.columns if c.startswith("test_")]:
         for old, new in (("_final_distance", "_quality"), ("_reached", "_solved")):
             stem = col[: -len(old)]
@@ -171,6 +176,13 @@ def final_rows(results: pd.DataFrame, *, variant: str = "progressive") -> pd.Dat
         return done
     last = done.groupby(["method", "rep"], sort=False)["stage"].transform("max")
     return done[done["stage"] == last].reset_index(drop=True)
+
+
+def metric_columns(results: pd.DataFrame) -> list[str]:
+    """The metrics a campaign compares: those every run has, and ``f_val_test`` when some run
+    chose an s_v (runs of older versions did not)."""
+    optional = {"f_val_test"}
+    return [m for m in METRICS if m not in optional or (m in results and results[m].notna().any())]
 
 
 def write_results(campaign_dir: str | Path, results: pd.DataFrame | None = None) -> pd.DataFrame:

@@ -40,35 +40,45 @@ class MapElitesAssessor:
         case_names: Sequence[str],
         *,
         picture: bool = True,
+        selection: Sequence[Any] | None = None,
     ) -> Assessment:
         """``f(s*; C_train)``, ``f(s*; C_test)``, ``min_s f(s; C_test)`` and per-case scores.
 
         ``f`` is the fitness (the mean per-case fitness); ``quality_mean`` is the mean quality
         of s* on the training bag, the number the teacher sees. With ``picture`` the result
-        also holds s*'s behaviour on the held-out cases as a PNG.
+        also holds s*'s behaviour on the held-out cases as a PNG. With a ``selection`` bag
+        (never held-out cases) it also chooses s_v, the elite of lowest mean fitness on that
+        bag (ties: the lowest cell), and gives ``f_val`` and ``f_val_test``.
         """
         best = state.archive.best().solution
+        elites = state.archive.elites  # cell order, so ties go to the lowest cell
         train = self.problem.evaluate([best], list(cases))
+        chosen, f_val = None, None
+        if selection:
+            on_bag = self.problem.evaluate([e.solution for e in elites], list(selection))
+            means = on_bag.fitness.mean(axis=1)
+            chosen = int(np.argmin(means))
+            f_val = float(means[chosen])
+        common = {
+            "f_train": float(train.fitness[0].mean()),
+            "quality_mean": float(train.quality[0].mean()),
+            "train": train.case_scores(case_names),
+            "f_val": f_val,
+        }
+        selected = None if chosen is None else elites[chosen]
         if not self._test:
-            metrics = StageMetrics(
-                f_train=float(train.fitness[0].mean()),
-                f_test=None,
-                archive_best_test=None,
-                quality_mean=float(train.quality[0].mean()),
-                train=train.case_scores(case_names),
-                test=[],
-            )
-            return Assessment(metrics=metrics, test_png=None)
+            metrics = StageMetrics(f_test=None, archive_best_test=None, test=[], **common)
+            return Assessment(metrics=metrics, test_png=None, selected=selected)
         names = [c.name for c in self._test]
         test = self.problem.evaluate([best], self._test)
-        archive = self.problem.evaluate([e.solution for e in state.archive.elites], self._test)
+        archive = self.problem.evaluate([e.solution for e in elites], self._test)
+        archive_means = archive.fitness.mean(axis=1)
         metrics = StageMetrics(
-            f_train=float(train.fitness[0].mean()),
             f_test=float(test.fitness[0].mean()),
-            archive_best_test=float(np.min(archive.fitness.mean(axis=1))),
-            quality_mean=float(train.quality[0].mean()),
-            train=train.case_scores(case_names),
+            archive_best_test=float(np.min(archive_means)),
             test=test.case_scores(names),
+            f_val_test=None if chosen is None else float(archive_means[chosen]),
+            **common,
         )
         png = self.problem.render_behaviour(best, self._test, names) if picture else None
-        return Assessment(metrics=metrics, test_png=png)
+        return Assessment(metrics=metrics, test_png=png, selected=selected)

@@ -18,7 +18,7 @@ import numpy as np
 
 from currigen._atomic import atomic_write_text
 from currigen.curriculum import CaseProbe, OnProgress, ProbeResult, Progression, StageOutcome
-from currigen.qd._archive import ArchiveSnapshot
+from currigen.qd._archive import ArchiveSnapshot, Elite
 from currigen.qd._config import MapElitesConfig
 from currigen.qd._problem import BagProblem
 from currigen.qd._stage import IterationInfo, StageResult, run_stage
@@ -100,9 +100,11 @@ class MapElitesOptimizer:
         evaluations = int(progression.evaluations[-1]) if len(progression.evaluations) else 0
         return MapElitesState(archive, progression, evaluations)
 
-    def save_best(self, state: MapElitesState, path: Path) -> None:
+    def save_best(self, state: MapElitesState, path: Path, *, elite: Elite | None = None) -> None:
+        """Write s* (or ``elite``, e.g. s_v chosen by the assessor) to ``path``."""
+        chosen = state.archive.best() if elite is None else elite
         self.problem.save_best(
-            state.archive.best(), path, case_names=state.case_names, evaluations=state.evaluations
+            chosen, path, case_names=state.case_names, evaluations=state.evaluations
         )
 
     def render_progression(

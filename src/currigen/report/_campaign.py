@@ -13,6 +13,7 @@ _METRIC_TITLES = {
     "f_train": "f(s*; C_train): best policy on its training cases",
     "f_test": "f(s*; C_test): best policy on the unseen test arenas",
     "archive_best_test": "min over the archive of f(s; C_test)",
+    "f_val_test": "f(s_v; C_test): the archive member chosen on validation, on the test arenas",
 }
 
 

@@ -19,6 +19,7 @@ COLUMNS = {
     "f_test": "f(s*; C_test): final policy on the unseen test cases",
     "f_train": "f(s*; C_train): on its training cases",
     "archive_best_test": "min over the archive of f(s; C_test)",
+    "f_val_test": "f(s_v; C_test): chosen on validation",
 }
 
 
