@@ -27,7 +27,7 @@ from currigen.curriculum._cases import CaseGenerator
 BEST_VALIDATED = "best_validated.json"
 
 #: Cases in the selection bag. Scoring the archive on them costs about 1-2 % of a run's wall
-#: time at the paper's budget (docs/selection.md has the measurement), well under the 5 % bound.
+#: time at the paper's budget (docs/evidence.md has the measurement), well under the 5 % bound.
 SELECTION_SIZE = 12
 
 
