@@ -150,3 +150,28 @@ def test_a_bad_arena_is_refused_with_the_field_named(field, value, message):
     }
     with pytest.raises(ValueError, match=message):
         JgeaArena(**fields)
+
+
+@pytest.mark.parametrize("name", ["jgea-train", "jgea-test", "jgea-test-alt"])
+def test_the_built_in_jgea_sets_give_the_kernel_the_authors_geometry_bit_for_bit(name):
+    from currigen.domains.navigation.arena import load_builtin
+
+    authors = oracle_arenas()
+    for arena in load_builtin(name):
+        ours = JgeaArena.from_geometry(arena.jgea_geometry())
+        theirs = authors[arena.name]
+        assert ours.segments.tobytes() == theirs.segments.tobytes(), arena.name
+        assert (ours.start, ours.heading, ours.target, ours.extent) == (
+            theirs.start,
+            theirs.heading,
+            theirs.target,
+            theirs.extent,
+        ), arena.name
+
+
+def test_a_paper_frame_geometry_is_refused_with_the_fix():
+    from currigen.domains.navigation.arena import load_builtin
+
+    arena = load_builtin("jgea-train")[0]
+    with pytest.raises(ValueError, match="pass arena.jgea_geometry"):
+        JgeaArena.from_geometry(arena.paper_geometry())

@@ -91,6 +91,34 @@ class JgeaArena:
         seg.flags.writeable = False
         object.__setattr__(self, "segments", seg)
 
+    @classmethod
+    def from_geometry(cls, geometry) -> JgeaArena:
+        """The arena of an ``ArenaGeometry`` in the jgea frame (``arena.jgea_geometry()``).
+
+        Its first four segments are the frame in ``Arena.boundaries()`` order; they are left
+        out, since the kernel adds the frame itself.
+
+        Raises:
+            ValueError: the geometry is in the paper frame (y upward).
+        """
+        if not getattr(geometry, "y_down", False):
+            raise ValueError(
+                "JgeaArena needs the jgea frame (y downward): pass arena.jgea_geometry(), "
+                "not arena.paper_geometry()"
+            )
+        arena = cls(
+            segments=np.asarray(geometry.segments, dtype=np.float64),
+            start=tuple(float(v) for v in geometry.start),
+            heading=float(geometry.heading),
+            target=tuple(float(v) for v in geometry.target),
+            extent=tuple(float(v) for v in geometry.extent),
+        )
+        frame = arena.frame_and_walls()[:4]
+        walls = arena.segments
+        if walls.shape[0] >= 4 and np.array_equal(walls[:4], frame):
+            walls = walls[4:]
+        return cls(walls, arena.start, arena.heading, arena.target, arena.extent)
+
     def frame_and_walls(self) -> np.ndarray:
         """``(4 + n, 4)``: ``Arena.boundaries()`` in JGEA's order and direction, then the
         walls."""
