@@ -43,6 +43,7 @@ def test_builtin_names_are_ours_then_the_authors():
         "expert",
         "classic",
         "test",
+        "test-wide",
         "jgea-train",
         "jgea-test",
         "jgea-test-alt",
@@ -74,7 +75,7 @@ def test_unknown_builtin_name_lists_the_valid_ones():
         load_builtin("hard")
     assert (
         str(info.value) == "unknown built-in arena set 'hard'; choose one of expert, classic, "
-        "test, jgea-train, jgea-test, jgea-test-alt"
+        "test, test-wide, jgea-train, jgea-test, jgea-test-alt"
     )
     assert isinstance(info.value, KeyError) and isinstance(info.value, ValueError)
 

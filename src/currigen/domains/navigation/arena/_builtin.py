@@ -21,12 +21,14 @@ _DESCRIPTIONS: dict[str, str] = {
     "expert": "8 arenas from easy to hard, the expert curriculum",
     "classic": "deceptive arenas from the literature: barrier, U-trap, maze, snake, ...",
     "test": "held-out arenas for measuring generalization only",
+    "test-wide": "52 held-out arenas of segments in 13 families that no generator draws; "
+    "measuring only",
     "jgea-train": "the authors' trainProgressive curriculum (8 arenas, mazeS2N twice)",
     "jgea-test": "the authors' testProgressive test arenas (6); measuring only",
     "jgea-test-alt": "the authors' testArenas test arenas (6); measuring only",
 }
 
-TEST_SETS = frozenset({"test", "jgea-test", "jgea-test-alt"})
+TEST_SETS = frozenset({"test", "test-wide", "jgea-test", "jgea-test-alt"})
 """Built-in sets for measuring generalization only: never served by a teacher, never tuned on."""
 
 
