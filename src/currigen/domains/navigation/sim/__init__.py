@@ -6,6 +6,10 @@ all of its arenas. :mod:`currigen.domains.navigation.sim._reference` is a plain 
 implementation of one
 episode, kept as the test oracle. :class:`NavigationEnv` exposes the same physics through the
 Gymnasium API (``gymnasium.make("currigen/Navigation-v0", arena=...)``).
+
+The ``jgea`` profile's simulator is :func:`simulate_jgea`: the authors' Java semantics, in
+JGEA's coordinates (:class:`JgeaArena`, results in :class:`JgeaEpisodes`), and
+:class:`JgeaStepper` for the same episode one step at a time.
 """
 
 from currigen.domains.navigation.sim._config import (
@@ -22,6 +26,8 @@ from currigen.domains.navigation.sim._evaluate import (
     evaluate_trees,
 )
 from currigen.domains.navigation.sim._geometry_pack import ArenaPack, pack_arenas, split_segments
+from currigen.domains.navigation.sim._jgea import JgeaArena, JgeaEpisodes, simulate_jgea
+from currigen.domains.navigation.sim._jgea_step import JgeaStepper
 
 
 def __getattr__(name: str):
@@ -42,10 +48,14 @@ __all__ = [
     "EpisodeBatch",
     "Evaluator",
     "EvaluatorStats",
+    "JgeaArena",
+    "JgeaEpisodes",
+    "JgeaStepper",
     "SimConfig",
     "episode_fitness",
     "episode_reached",
     "evaluate_trees",
     "pack_arenas",
+    "simulate_jgea",
     "split_segments",
 ]
