@@ -13,7 +13,7 @@ import random
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from oracles import OPERATOR_ARITY, tree_nodes
+from oracles import N_INPUTS, OPERATOR_ARITY, tree_nodes
 from strategies import huge_numbers, json_values
 
 from currigen.gp import NAMES, TreeFormatError, load_policy
@@ -130,7 +130,7 @@ def test_a_policy_file_loads_exactly_when_the_independent_validator_accepts_it(s
         path.write_text(text, encoding="utf-8")
         expected = _expected_nodes(text)
         try:
-            policy = load_policy(path)
+            policy = load_policy(path, n_inputs=N_INPUTS)  # navigation's 21 inputs
         except TreeFormatError as exc:
             assert str(path) in str(exc), "the error names the file"
             assert expected is None, f"a valid policy was rejected: {exc}"

@@ -28,6 +28,7 @@ from currigen.gp import (
     TreeFormatError,
     TreeShape,
     apply_op,
+    check_inputs,
     constant_mutation,
     full_tree,
     grow_tree,
@@ -143,7 +144,20 @@ def test_subtree_end_and_tree_validation_agree_with_prefix_arities():
     with pytest.raises(TreeFormatError):
         Tree(np.array([ADD, VAR], np.int8), np.array([0, 0.0]))
     with pytest.raises(TreeFormatError):
-        Tree(np.array([VAR], np.int8), np.array([21.0]))
+        Tree(np.array([VAR], np.int8), np.array([-1.0]))
+
+
+def test_how_many_inputs_a_tree_may_read_is_the_domains_to_check():
+    reads_21 = Tree(np.array([VAR], np.int8), np.array([21.0]))  # a whole index: a valid tree
+    assert reads_21.n_inputs_read == 22 and check_inputs(reads_21, 22) is reads_21
+    with pytest.raises(TreeFormatError, match=r"input index in 0\.\.20"):
+        check_inputs(reads_21, 21)
+    with pytest.raises(TreeFormatError, match=r"0\.\.20"):
+        Tree.from_dict(reads_21.to_dict(), n_inputs=21)
+    one = TreeShape(min_height=2, max_height=4, n_inputs=1)
+    trees = ramped_half_and_half(np.random.default_rng(3), 40, one)
+    trees += [mutate(np.random.default_rng(i), t, one) for i, t in enumerate(trees)]
+    assert {int(v) for t in trees for v in t.vals[t.ops == VAR]} == {0}
 
 
 def test_json_round_trip_is_exact(tmp_path):

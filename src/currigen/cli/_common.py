@@ -125,7 +125,7 @@ def load_policy_file(path: str) -> PolicyFile:
     A folder stands for the ``best.json`` inside it: the ``--out`` folder of ``currigen run``
     or ``currigen train``, whose best policy is the one people mean.
     """
-    from currigen.gp import TreeFormatError, load_policy
+    from currigen.gp import N_INPUTS, TreeFormatError, load_policy
 
     if Path(path).is_dir():
         inside = Path(path) / "best.json"
@@ -136,7 +136,7 @@ def load_policy_file(path: str) -> PolicyFile:
             )
         path = str(inside)
     try:
-        return load_policy(path)
+        return load_policy(path, n_inputs=N_INPUTS)  # the 21 inputs navigation's kernel feeds
     except TreeFormatError as exc:
         raise CliError(str(exc)) from None
     except OSError as exc:

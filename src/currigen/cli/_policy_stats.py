@@ -40,7 +40,7 @@ class FormulaRecord:
 
 def find_policies(paths: list[str], elites: int) -> Iterator[tuple[str, str, object]]:
     """``(source, kind, tree)`` for every policy under ``paths``, in a stable order."""
-    from currigen.gp import TreeGenotype, load_policy
+    from currigen.gp import N_INPUTS, TreeGenotype, load_policy
     from currigen.qd import ArchiveSnapshot
 
     for raw in paths:
@@ -55,7 +55,7 @@ def find_policies(paths: list[str], elites: int) -> Iterator[tuple[str, str, obj
                     yield f"{file}#elite{rank}", "elite", elite.solution
             elif file.name == "best.json" or path.is_file():
                 kind = _kind(file)
-                yield str(file), kind, load_policy(file).tree
+                yield str(file), kind, load_policy(file, n_inputs=N_INPUTS).tree
 
 
 def _kind(file: Path) -> str:

@@ -1,9 +1,9 @@
 """Genetic-programming trees as flat prefix opcode arrays.
 
 A :class:`Tree` is two arrays in prefix order (DEAP's encoding, as integer opcodes): a subtree
-is a slice, and the numba stack machine in :mod:`currigen.domains.navigation.sim` evaluates it
-without Python
-objects. This package builds trees (full, grow, ramped half-and-half), mutates them (subtree
+is a slice, evaluated without Python objects: :func:`tree_values` on many points at once for
+any number of inputs, and a domain's own stack machine (navigation's numba kernel) in its
+simulator. This package builds trees (full, grow, ramped half-and-half), mutates them (subtree
 and Gaussian constant mutation), simplifies them exactly before simulation, and prints them as
 readable, exact formulas (:func:`readable_formula`: text, LaTeX, SymPy; :func:`to_python`: a
 standalone function), with a glossary of the 21 inputs (:func:`input_glossary`), and reads and
@@ -72,7 +72,8 @@ from currigen.gp._policy_file import POLICY_FORMAT, PolicyFile, load_policy, sav
 from currigen.gp._scalar import apply_op
 from currigen.gp._simplify import simplify_for_display, simplify_program
 from currigen.gp._structure import node_depths, subtree_end, tree_height
-from currigen.gp._tree import Tree, TreeFormatError, subtree
+from currigen.gp._tree import Tree, TreeFormatError, check_inputs, subtree
+from currigen.gp._vector import tree_values
 from currigen.gp._wrap import wrap_formula
 
 __all__ = [
@@ -82,10 +83,11 @@ __all__ = [
     "CONVENTIONS", "DEFAULT_TIME_LIMIT", "INPUTS", "INPUT_DOMAINS", "SCALES",
     "Formula", "FormulaError", "InputInfo", "MutationConfig", "POLICY_FORMAT", "PolicyFile",
     "JgeaTreeGenotype", "Tree", "TreeFormatError", "TreeGenotype", "TreeShape",
-    "apply_op", "constant_mutation", "full_tree", "glossary_lines", "glossary_markdown",
+    "apply_op", "check_inputs", "constant_mutation", "full_tree", "glossary_lines",
+    "glossary_markdown",
     "grow_tree", "input_glossary", "load_policy", "mutate", "mutate_all",
     "node_depths", "parse_jgea_tree", "save_policy", "to_jgea_string",
     "ramped_half_and_half", "readable_formula", "simplified_formula", "simplify_for_display",
     "simplify_program", "subtree", "subtree_end", "subtree_mutation", "to_infix", "to_latex",
-    "to_python", "to_sympy", "tree_height", "wrap_formula",
+    "to_python", "to_sympy", "tree_height", "tree_values", "wrap_formula",
 ]  # fmt: skip

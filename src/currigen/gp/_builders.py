@@ -26,14 +26,22 @@ class TreeShape:
         max_height: Largest height of any tree, enforced by every operator.
         constant_range: Ephemeral constants are drawn uniformly from this interval.
         constant_probability: Chance that a terminal is a constant rather than an input.
+        n_inputs: Inputs a tree reads; an input leaf holds an index in ``0 .. n_inputs - 1``.
+            The domain says how many (the default is the navigation plug-in's 21, which every
+            tree of the records was built with).
     """
 
     min_height: int = 4
     max_height: int = 10
     constant_range: tuple[float, float] = (-5.0, 5.0)
     constant_probability: float = 0.5
+    n_inputs: int = N_INPUTS
 
     def __post_init__(self) -> None:
+        if isinstance(self.n_inputs, bool) or not isinstance(self.n_inputs, int):
+            raise ValueError(f"n_inputs must be a whole number, got {self.n_inputs!r}")
+        if self.n_inputs < 1:
+            raise ValueError(f"a tree reads at least one input, got n_inputs={self.n_inputs}")
         if not 1 <= self.min_height <= self.max_height:
             raise ValueError(
                 f"need 1 <= min_height <= max_height, got {self.min_height} and {self.max_height}"
@@ -54,17 +62,23 @@ def max_nodes(height: int) -> int:
 
 
 @numba.njit(cache=True)
-def _terminal(rng, p_const, lo, hi, ops, vals, m):
+def _leaf(rng, p_const, lo, hi, n_inputs, ops, vals, m):
     if rng.random() < p_const:
         ops[m] = CONST
         vals[m] = rng.uniform(lo, hi)
     else:
         ops[m] = VAR
-        vals[m] = float(rng.integers(0, N_INPUTS))
+        vals[m] = float(rng.integers(0, n_inputs))
 
 
 @numba.njit(cache=True)
-def _build(rng, height, grow, p_const, lo, hi, ops, vals, m0):
+def _terminal(rng, p_const, lo, hi, ops, vals, m):
+    """:func:`_leaf` of a tree with the default 21 inputs (the JGEA builders' terminal)."""
+    _leaf(rng, p_const, lo, hi, N_INPUTS, ops, vals, m)
+
+
+@numba.njit(cache=True)
+def _build(rng, height, grow, p_const, lo, hi, n_inputs, ops, vals, m0):
     """Writes a full (``grow=False``) or grow tree of ``height`` at ``ops[m0:]``.
 
     Returns the index one past its last node.
@@ -77,7 +91,7 @@ def _build(rng, height, grow, p_const, lo, hi, ops, vals, m0):
         sp -= 1
         h = pending[sp]
         if h <= 1:
-            _terminal(rng, p_const, lo, hi, ops, vals, m)
+            _leaf(rng, p_const, lo, hi, n_inputs, ops, vals, m)
             m += 1
             continue
         op = rng.integers(0, N_OPERATORS)
@@ -100,7 +114,7 @@ def _tree(rng: np.random.Generator, height: int, shape: TreeShape, grow: bool):
     ops = np.empty(max_nodes(height), dtype=np.int8)
     vals = np.empty(max_nodes(height))
     lo, hi = shape.constant_range
-    m = _build(rng, height, grow, shape.constant_probability, lo, hi, ops, vals, 0)
+    m = _build(rng, height, grow, shape.constant_probability, lo, hi, shape.n_inputs, ops, vals, 0)
     return ops[:m].copy(), vals[:m].copy()
 
 
@@ -154,7 +168,7 @@ def _append(buf_ops, buf_vals, m, ops, vals):
 
 
 @numba.njit(cache=True)
-def _ramped(rng, heights, n_full, p_const, lo, hi):
+def _ramped(rng, heights, n_full, p_const, lo, hi, n_inputs):
     n = heights.shape[0]
     buf_ops = np.empty(1024, dtype=np.int8)
     buf_vals = np.empty(1024)
@@ -164,7 +178,7 @@ def _ramped(rng, heights, n_full, p_const, lo, hi):
         size = (3 ** heights[i] - 1) // 2
         ops = np.empty(size, dtype=np.int8)
         vals = np.empty(size)
-        k = _build(rng, heights[i], i >= n_full, p_const, lo, hi, ops, vals, 0)
+        k = _build(rng, heights[i], i >= n_full, p_const, lo, hi, n_inputs, ops, vals, 0)
         buf_ops, buf_vals, m = _append(buf_ops, buf_vals, m, ops[:k], vals[:k])
         ptr[i + 1] = m
     return buf_ops[:m].copy(), buf_vals[:m].copy(), ptr
@@ -182,6 +196,7 @@ def ramped_half_and_half(
     heights = [cycle[i % len(cycle)] for i in range(n_full)]
     heights += [cycle[i % len(cycle)] for i in range(n - n_full)]
     lo, hi = shape.constant_range
-    ops, vals, ptr = _ramped(rng, np.array(heights, dtype=np.int64), n_full,
-                             shape.constant_probability, lo, hi)  # fmt: skip
+    levels = np.array(heights, dtype=np.int64)
+    p_const, n_inputs = shape.constant_probability, shape.n_inputs
+    ops, vals, ptr = _ramped(rng, levels, n_full, p_const, lo, hi, n_inputs)
     return split_concatenated(ops, vals, ptr)

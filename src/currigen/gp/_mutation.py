@@ -40,8 +40,9 @@ def subtree_mutation(rng: np.random.Generator, tree: Tree, shape: TreeShape = Tr
     never exceeds ``shape.max_height``.
     """
     lo, hi = shape.constant_range
-    return Tree._built(*_subtree_mutation(rng, tree.ops, tree.vals, shape.max_height,
-                                          shape.constant_probability, lo, hi))  # fmt: skip
+    p_const, n_inputs = shape.constant_probability, shape.n_inputs
+    out = _subtree_mutation(rng, tree.ops, tree.vals, shape.max_height, p_const, lo, hi, n_inputs)
+    return Tree._built(*out)
 
 
 def constant_mutation(rng: np.random.Generator, tree: Tree, sigma: float = 0.25) -> Tree:
@@ -77,7 +78,7 @@ def mutate_all(
     lo, hi = shape.constant_range
     out_ops, out_vals, out_ptr = _mutate_all(
         rng, ops, vals, ptr, config.subtree_probability, config.constant_sigma,
-        shape.max_height, shape.constant_probability, lo, hi,
+        shape.max_height, shape.constant_probability, lo, hi, shape.n_inputs,
     )  # fmt: skip
     return split_concatenated(out_ops, out_vals, out_ptr)
 
@@ -87,7 +88,7 @@ def mutate_all(
 
 
 @numba.njit(cache=True)
-def _subtree_mutation(rng, ops, vals, max_height, p_const, lo, hi):
+def _subtree_mutation(rng, ops, vals, max_height, p_const, lo, hi, n_inputs):
     node = rng.integers(0, ops.shape[0])
     depth = node_depths(ops)[node]
     new_height = rng.integers(1, max_height - depth + 1)
@@ -97,7 +98,7 @@ def _subtree_mutation(rng, ops, vals, max_height, p_const, lo, hi):
     out_vals = np.empty(size)
     out_ops[:node] = ops[:node]
     out_vals[:node] = vals[:node]
-    m = _build(rng, new_height, True, p_const, lo, hi, out_ops, out_vals, node)
+    m = _build(rng, new_height, True, p_const, lo, hi, n_inputs, out_ops, out_vals, node)
     rest = ops.shape[0] - end
     out_ops[m : m + rest] = ops[end:]
     out_vals[m : m + rest] = vals[end:]
@@ -121,19 +122,19 @@ def _constant_mutation(rng, ops, vals, sigma):
 
 
 @numba.njit(cache=True)
-def _mutate(rng, ops, vals, p_subtree, sigma, max_height, p_const, lo, hi):
+def _mutate(rng, ops, vals, p_subtree, sigma, max_height, p_const, lo, hi, n_inputs):
     has_const = False
     for i in range(ops.shape[0]):
         if ops[i] == CONST:
             has_const = True
             break
     if rng.random() < p_subtree or not has_const:
-        return _subtree_mutation(rng, ops, vals, max_height, p_const, lo, hi)
+        return _subtree_mutation(rng, ops, vals, max_height, p_const, lo, hi, n_inputs)
     return _constant_mutation(rng, ops, vals, sigma)
 
 
 @numba.njit(cache=True)
-def _mutate_all(rng, ops, vals, ptr, p_subtree, sigma, max_height, p_const, lo, hi):
+def _mutate_all(rng, ops, vals, ptr, p_subtree, sigma, max_height, p_const, lo, hi, n_inputs):
     n = ptr.shape[0] - 1
     buf_ops = np.empty(2 * ops.shape[0] + 64, dtype=np.int8)
     buf_vals = np.empty(2 * ops.shape[0] + 64)
@@ -142,7 +143,7 @@ def _mutate_all(rng, ops, vals, ptr, p_subtree, sigma, max_height, p_const, lo, 
     for i in range(n):
         a, b = ptr[i], ptr[i + 1]
         new_ops, new_vals = _mutate(
-            rng, ops[a:b], vals[a:b], p_subtree, sigma, max_height, p_const, lo, hi
+            rng, ops[a:b], vals[a:b], p_subtree, sigma, max_height, p_const, lo, hi, n_inputs
         )
         buf_ops, buf_vals, m = _append(buf_ops, buf_vals, m, new_ops, new_vals)
         out_ptr[i + 1] = m

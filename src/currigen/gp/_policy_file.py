@@ -48,8 +48,9 @@ def save_policy(path: str | Path, tree: Tree, **meta: Any) -> None:
     atomic_write_text(Path(path), json.dumps(PolicyFile(tree, meta).to_dict(), indent=1))
 
 
-def load_policy(path: str | Path) -> PolicyFile:
-    """Reads a policy file (or a bare tree JSON).
+def load_policy(path: str | Path, *, n_inputs: int | None = None) -> PolicyFile:
+    """Reads a policy file (or a bare tree JSON); with ``n_inputs``, its tree must read only
+    inputs ``0 .. n_inputs - 1`` (the domain's).
 
     Raises:
         TreeFormatError: The file is missing, unreadable, not JSON (or nested absurdly deep),
@@ -76,7 +77,7 @@ def load_policy(path: str | Path) -> PolicyFile:
         )
     tree_data = data.get("tree", data)
     try:
-        tree = Tree.from_dict(tree_data)
+        tree = Tree.from_dict(tree_data, n_inputs=n_inputs)
     except TreeFormatError as exc:
         raise TreeFormatError(f"{path}: {exc}") from None
     meta = {

@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from currigen import _safe_json as safe_json
-from currigen.gp._opcodes import ARITY, CONST, N_INPUTS, N_OPERATORS, NAME_TO_OP, NAMES, VAR
+from currigen.gp._opcodes import ARITY, CONST, N_OPERATORS, NAME_TO_OP, NAMES, VAR
 from currigen.gp._structure import subtree_end, tree_height
 
 TREE_FORMAT = "currigen-tree/1"
@@ -59,7 +59,8 @@ class Tree:
     Attributes:
         ops: ``(n,)`` int8 opcodes in prefix order (see ``currigen.gp.ADD`` and friends).
         vals: ``(n,)`` float64; the constant of a ``CONST`` leaf, the input index of a ``VAR``
-            leaf, 0 for operators.
+            leaf (any whole number from 0: how many inputs there are is the domain's, checked
+            by :func:`check_inputs`), 0 for operators.
     """
 
     ops: np.ndarray
@@ -136,9 +137,17 @@ class Tree:
     def to_json(self) -> str:
         return json.dumps(self.to_dict())
 
+    @property
+    def n_inputs_read(self) -> int:
+        """One more than the largest input index the tree reads (0 if it reads none)."""
+        var = self.ops == VAR
+        return int(self.vals[var].max()) + 1 if var.any() else 0
+
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> Tree:
-        """Reads :meth:`to_dict`'s format; any other value raises :class:`TreeFormatError`."""
+    def from_dict(cls, data: dict[str, Any], *, n_inputs: int | None = None) -> Tree:
+        """Reads :meth:`to_dict`'s format; any other value raises :class:`TreeFormatError`.
+
+        With ``n_inputs`` the tree must read inputs ``0 .. n_inputs - 1`` only."""
         if not isinstance(data, dict) or "prefix" not in data:
             raise TreeFormatError('a tree JSON object needs a "prefix" list of nodes')
         version = data.get("format", TREE_FORMAT)
@@ -158,17 +167,18 @@ class Tree:
             op, val = _node(i, node)
             ops.append(op)
             vals.append(val)
-        return cls(np.array(ops, dtype=np.int8), np.array(vals, dtype=np.float64))
+        tree = cls(np.array(ops, dtype=np.int8), np.array(vals, dtype=np.float64))
+        return tree if n_inputs is None else check_inputs(tree, n_inputs)
 
     @classmethod
-    def from_json(cls, text: str) -> Tree:
+    def from_json(cls, text: str, *, n_inputs: int | None = None) -> Tree:
         try:
             data = safe_json.loads(text, source="tree")
         except safe_json.JSONInputError as exc:
             raise TreeFormatError(f"not valid JSON: {exc.reason}") from exc
         if isinstance(data, dict) and "tree" in data:
             data = data["tree"]  # a policy file (best.json) wraps the tree
-        return cls.from_dict(data)
+        return cls.from_dict(data, n_inputs=n_inputs)
 
 
 def _validate(ops: np.ndarray, vals: np.ndarray) -> None:
@@ -184,11 +194,25 @@ def _validate(ops: np.ndarray, vals: np.ndarray) -> None:
     var = ops == VAR
     if var.any():
         idx = vals[var]
-        if (idx != np.floor(idx)).any() or idx.min() < 0 or idx.max() >= N_INPUTS:
-            raise TreeFormatError(f"VAR leaves must hold an input index in 0..{N_INPUTS - 1}")
+        if not np.isfinite(idx).all() or (idx != np.floor(idx)).any() or idx.min() < 0:
+            raise TreeFormatError("VAR leaves must hold an input index, a whole number from 0")
     if not np.isfinite(vals[ops == CONST]).all():
         raise TreeFormatError("constants must be finite")
     assert N_OPERATORS == CONST  # operators precede the two leaf kinds
+
+
+def check_inputs(tree: Tree, n_inputs: int) -> Tree:
+    """``tree`` itself, if it reads inputs ``0 .. n_inputs - 1`` only.
+
+    Raises:
+        TreeFormatError: it reads an input the domain does not have.
+    """
+    if tree.n_inputs_read > n_inputs:
+        raise TreeFormatError(
+            f"VAR leaves must hold an input index in 0..{n_inputs - 1}, and this tree reads "
+            f"input {tree.n_inputs_read - 1}"
+        )
+    return tree
 
 
 def subtree(tree: Tree, start: int) -> Tree:

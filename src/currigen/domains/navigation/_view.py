@@ -54,6 +54,7 @@ class NavigationView:
         conventions of its operators and the glossary of the inputs it reads."""
         from currigen.gp import (
             CONVENTIONS,
+            N_INPUTS,
             SCALES,
             input_glossary,
             load_policy,
@@ -62,7 +63,7 @@ class NavigationView:
         )
         from currigen.gp._formula import DOMAIN_TEXT
 
-        tree = load_policy(policy).tree  # TreeFormatError is a ValueError
+        tree = load_policy(policy, n_inputs=N_INPUTS).tree  # TreeFormatError is a ValueError
         formula = readable_formula(
             tree, time_limit=FORMULA_SECONDS, inputs="in-range", inline_ternary=True
         )

@@ -6,66 +6,29 @@ from pathlib import Path
 
 import numpy as np
 
-from currigen.gp import (
-    ADD,
-    ARITY,
-    CONST,
-    DIV,
-    GT,
-    IF,
-    LOG,
-    LT,
-    MAX,
-    MIN,
-    MUL,
-    SUB,
-    TANH,
-    VAR,
-    Tree,
-    TreeGenotype,
-    TreeShape,
-)
+from currigen.gp import Tree, TreeGenotype, TreeShape, tree_values
 from currigen.qd import BagEvaluation
 from currigen_example.function._domain import Curve, X, draw_curves
 
 SOLVED_BELOW = 0.05  # largest gap, y units
 
-# The protected semantics of currigen.gp (design §4), on numpy arrays: f(x, y, z).
-_OPS = {
-    ADD: lambda x, y, z: x + y, SUB: lambda x, y, z: x - y, MUL: lambda x, y, z: x * y,
-    DIV: lambda x, y, z: np.where(y == 0, 1.0, x / np.where(y == 0, 1.0, y)),
-    LOG: lambda x, y, z: np.where(x > 0, np.log(np.where(x > 0, x, 1.0)), 0.0),
-    MAX: lambda x, y, z: np.maximum(x, y), MIN: lambda x, y, z: np.minimum(x, y),
-    TANH: lambda x, y, z: np.tanh(x), GT: lambda x, y, z: np.sign(x - y),
-    LT: lambda x, y, z: np.sign(y - x), IF: lambda x, y, z: np.where(x > 0, y, z),
-}  # fmt: skip
 
-
-def predict(tree: Tree) -> np.ndarray:
-    """``(21,)`` values of ``tree`` at the comparison points; every input is ``x``."""
-    stack: list[np.ndarray] = []
-    with np.errstate(all="ignore"):
-        for op, val in zip(tree.ops[::-1].tolist(), tree.vals[::-1].tolist(), strict=True):
-            if op == CONST:
-                stack.append(np.full_like(X, val))
-            elif op == VAR:
-                stack.append(X.copy())
-            else:
-                args = [stack.pop() for _ in range(ARITY[op])]  # first child on top
-                stack.append(_OPS[op](*(args + [X, X])[:3]))
-    out = stack.pop()
-    return np.where(np.isfinite(out), out, 0.0)
+def predict(trees: Sequence[Tree]) -> np.ndarray:
+    """``(P, 21)`` values of the trees at the comparison points, by currigen's GP evaluator;
+    their one input is ``x``, and a value that is not finite counts as 0."""
+    values = tree_values(trees, X[None, :])
+    return np.where(np.isfinite(values), values, 0.0)
 
 
 class FunctionProblem:
     """GP trees on curves: fitness is the root-mean-square gap, quality the mean gap."""
 
-    genotype = TreeGenotype(TreeShape(min_height=2, max_height=5))
+    genotype = TreeGenotype(TreeShape(min_height=2, max_height=5, n_inputs=1))
     # Descriptors: the mean signed gap and the gap's slope against x, each in [-2, 2].
     descriptor_ranges = ((-2.0, 2.0), (-2.0, 2.0))
 
     def evaluate(self, solutions: Sequence[Tree], cases: Sequence[Curve]) -> BagEvaluation:
-        predictions = np.array([predict(t) for t in solutions])  # (P, 21)
+        predictions = predict(solutions)  # (P, 21)
         targets = np.array([c.values() for c in cases])  # (C, 21)
         gap = predictions[:, None, :] - targets[None, :, :]  # (P, C, 21)
         error = np.abs(gap)
@@ -82,7 +45,7 @@ class FunctionProblem:
         return draw_curves(list(np.asarray(progression.quality).T))
 
     def render_behaviour(self, solution: Tree, cases: Sequence[Curve], case_names) -> bytes:
-        return draw_curves([predict(solution) - c.values() for c in cases])
+        return draw_curves([predict([solution])[0] - c.values() for c in cases])
 
     def save_best(self, elite, path: Path, *, case_names, evaluations: int) -> None:
         data = {"fitness": elite.fitness, "case_names": list(case_names),
