@@ -312,4 +312,4 @@ class JgeaTreeGenotype:
         return solution.to_dict()
 
     def from_json(self, data: Any) -> Tree:
-        return Tree.from_dict(data)
+        return Tree.from_dict(data, n_inputs=self.shape.n_inputs)
