@@ -23,6 +23,7 @@ from currigen.domains.navigation.arena import (
     ArenaError,
     generate_arena,
     held_out_reason,
+    is_segment_text,
     minimal_repair,
     mutate_arena,
     parse_arena,
@@ -113,6 +114,13 @@ class NavigationDomain:
         return case.text
 
     def repair_case(self, text: str, *, name: str) -> tuple[Arena, tuple[str, ...]]:
+        if is_segment_text(text):
+            # Repair edits grid cells; a bad arena of segments has no cells to edit, and turning
+            # its text into some grid would keep nothing of what was meant.
+            try:
+                parse_arena(text, name=name)
+            except ArenaError as exc:
+                raise CaseError([_problem(p) for p in exc.problems]) from exc
         arena, changes = minimal_repair(text, name=name)
         return arena, tuple(changes)
 
