@@ -10,7 +10,7 @@ import pytest
 from jgea_oracle_data import oracle_arenas, parsed_trees
 
 from currigen.domains.navigation.sim._jgea import STEPS, JgeaArena, simulate_jgea
-from currigen.gp import parse_jgea_tree
+from currigen.gp import ADD, CONST, TreeFormatError, parse_jgea_tree
 
 _EMPTY = JgeaArena(
     segments=np.zeros((0, 4)), start=(0.2, 0.5), heading=0.0, target=(0.8, 0.5), extent=(1, 1)
@@ -128,6 +128,15 @@ def test_bad_arguments_get_an_error_that_names_them(kwargs, message):
     args = {"programs": [parse_jgea_tree("0.0")], "arenas": _EMPTY, **kwargs}
     with pytest.raises(ValueError, match=message):
         simulate_jgea(**args)
+
+
+def test_a_malformed_program_is_refused_before_the_kernel_runs_it():
+    class Raw:
+        ops = np.array([ADD, CONST], dtype=np.int8)  # + with one operand
+        vals = np.array([0.0, 1.0])
+
+    with pytest.raises(TreeFormatError, match="does not form exactly one tree"):
+        simulate_jgea([Raw()], _EMPTY)
 
 
 @pytest.mark.parametrize(

@@ -43,6 +43,7 @@ from currigen.domains.navigation.sim._jgea_episodes import (
 )
 from currigen.domains.navigation.sim._jgea_geometry import segment_table
 from currigen.domains.navigation.sim._jgea_tree import VARIANTS
+from currigen.gp import Tree
 from currigen.gp._opcodes import N_INPUTS
 
 __all__ = ["OPERATORS", "STEPS", "JgeaArena", "JgeaEpisodes", "simulate_jgea"]
@@ -199,6 +200,7 @@ def simulate_jgea(
 
     Raises:
         ValueError: an unknown ``operators`` name, or no programs or arenas.
+        currigen.gp.TreeFormatError: a program is not a well-formed prefix tree.
     """
     if operators not in VARIANTS:
         raise ValueError(f"operators must be one of {', '.join(VARIANTS)}, not {operators!r}")
@@ -238,8 +240,11 @@ def simulate_jgea(
 def _pack_programs(programs: Sequence[Program]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if len(programs) == 0:
         raise ValueError("simulate_jgea needs at least one program")
-    ops = [np.asarray(p.ops, dtype=np.int8) for p in programs]
-    vals = [np.asarray(p.vals, dtype=np.float64) for p in programs]
+    # A Tree is well formed by construction; anything else is checked the same way (the
+    # kernel trusts its arrays: a malformed prefix would read past its stack).
+    trees = [p if isinstance(p, Tree) else Tree(p.ops, p.vals) for p in programs]
+    ops = [t.ops for t in trees]
+    vals = [t.vals for t in trees]
     ptr = np.zeros(len(ops) + 1, dtype=np.int64)
     np.cumsum([o.shape[0] for o in ops], out=ptr[1:])
     return np.concatenate(ops), np.concatenate(vals), ptr
