@@ -43,12 +43,40 @@ class CampaignStats:
         pairwise: Per metric, the pairwise table of the progressive methods.
         matrix: Per metric, the significance matrix.
         batch: ``metric, method, ...``: progressive against batch (empty if no batch runs).
+        profiles: Method names by the profile their runs name (``""``: none). Methods of
+            different profiles are never compared: each profile's pairs are their own family
+            of the Holm correction.
     """
 
     summary: pd.DataFrame
     pairwise: dict[str, pd.DataFrame] = field(default_factory=dict)
     matrix: dict[str, pd.DataFrame] = field(default_factory=dict)
     batch: pd.DataFrame = field(default_factory=pd.DataFrame)
+    profiles: dict[str, list[str]] = field(default_factory=dict)
+
+    @property
+    def mixes_profiles(self) -> bool:
+        """Whether the campaign's methods ran under more than one profile."""
+        return len(self.profiles) > 1
+
+
+def methods_by_profile(results: pd.DataFrame, methods: list[str]) -> dict[str, list[str]]:
+    """``{profile: [methods]}`` in method order; a table without profiles is one group."""
+    groups: dict[str, list[str]] = {}
+    for m in methods:
+        values = []
+        if "profile" in results:
+            values = results.loc[results["method"] == m, "profile"].dropna().astype(str).unique()
+        groups.setdefault(values[0] if len(values) else "", []).append(m)
+    return groups
+
+
+def _pairwise_within(groups: dict, profiles: dict[str, list[str]], margin: float) -> pd.DataFrame:
+    """The pairwise table, profile by profile (never across two profiles)."""
+    tables = [pairwise({m: groups[m] for m in names}, margin=margin) for names in profiles.values()]
+    if len(tables) == 1:
+        return tables[0]
+    return pd.concat([t for t in tables if not t.empty] or tables[:1], ignore_index=True)
 
 
 def _groups(final: pd.DataFrame, metric: str, methods: list[str]) -> dict[str, pd.Series]:
@@ -87,11 +115,12 @@ def campaign_statistics(
     # The columns are named even without rows: a campaign whose every run failed still gets
     # a readable (empty) summary table.
     columns = ["variant", "method", "metric", "n", "median", "q1", "q3"]
-    stats = CampaignStats(summary=pd.DataFrame(rows, columns=columns))
+    profiles = methods_by_profile(results, methods)
+    stats = CampaignStats(summary=pd.DataFrame(rows, columns=columns), profiles=profiles)
     batch_tables = []
     for metric in metrics:
         groups = _groups(prog, metric, methods) if len(prog) else {m: [] for m in methods}
-        stats.pairwise[metric] = pairwise(groups, margin=margin)
+        stats.pairwise[metric] = _pairwise_within(groups, profiles, margin)
         stats.matrix[metric] = significance_matrix(stats.pairwise[metric], methods)
         if len(bat):
             table = batch_vs_progressive(groups, _groups(bat, metric, methods), margin=margin)

@@ -74,6 +74,9 @@ class MethodSpec(_Strict):
             ``max_tokens``, ``temperature``, ``timeout_s``, ...).
         prompt: Prompt preset of an LLM teacher: ``paper`` (default), ``guided`` or a folder
             of templates (relative to the working directory).
+        profile: The domain's semantics profile for this method (navigation: ``paper``,
+            ``jgea``, ``jgea-jan29``); overrides the campaign's. It reaches the run as the
+            optimizer option ``profile``; the domain checks the name.
         overrides: Any further ``RunConfig`` fields, passed through unchanged.
     """
 
@@ -87,6 +90,7 @@ class MethodSpec(_Strict):
     api_key_env: str | None = None
     provider_options: dict[str, Any] = Field(default_factory=dict)
     prompt: str | None = None
+    profile: str | None = Field(None, min_length=1)
     overrides: dict[str, Any] = Field(default_factory=dict)
 
     @model_validator(mode="after")
@@ -205,6 +209,9 @@ class CampaignSettings(_Strict):
         equivalence_margin: The ``m`` of the verdict "equivalent within +-m": two methods are
             equivalent on a metric when the 90 % interval of their median difference lies
             inside ``(-m, m)`` (in the metric's unit; see ``currigen.experiments._effects``).
+        profile: The domain's semantics profile of every method that names none (navigation:
+            ``paper``, ``jgea``, ``jgea-jan29``); None keeps the domain's default. Results of
+            two profiles are kept apart: methods are compared within one profile only.
     """
 
     name: str
@@ -216,6 +223,7 @@ class CampaignSettings(_Strict):
     evaluations: int = Field(10_000, ge=1, le=MAX_EVALUATIONS)
     test_arenas: str | None = None
     equivalence_margin: float = Field(DEFAULT_MARGIN, gt=0, le=1e6)
+    profile: str | None = Field(None, min_length=1)
 
     @model_validator(mode="after")
     def _one_seed_source(self) -> CampaignSettings:
@@ -299,7 +307,29 @@ class Campaign(_Strict):
         # A campaign's runs draw only what their teachers are sent (the rest costs about a
         # tenth of a run, and `currigen report RUN` draws it from the saved states when
         # wanted); `pictures = "all"` in [defaults] or a method brings back every picture.
-        return {"pictures": "sent", **self.defaults, **config, **method.overrides}
+        merged = {"pictures": "sent", **self.defaults, **config, **method.overrides}
+        profile = self.profile_of(method)
+        if profile is not None:
+            merged["optimizer"] = {**dict(merged.get("optimizer") or {}), "profile": profile}
+        return merged
+
+    def profile_of(self, method: MethodSpec) -> str | None:
+        """The profile ``method`` runs under: its own, else the campaign's, else the one its
+        optimizer options name (None: the domain's default)."""
+        if method.profile is not None:
+            return method.profile
+        if self.campaign.profile is not None:
+            return self.campaign.profile
+        # As run_config merges them: a method's optimizer options replace the defaults'.
+        options = method.overrides.get("optimizer", self.defaults.get("optimizer")) or {}
+        return dict(options).get("profile")
+
+    def profiles(self) -> dict[str, list[str]]:
+        """Method names by profile (``""`` for the domain's default), in method order."""
+        groups: dict[str, list[str]] = {}
+        for m in self.methods:
+            groups.setdefault(self.profile_of(m) or "", []).append(m.name)
+        return groups
 
     def check_run_configs(self, source: str | Path = "<campaign>") -> None:
         """Resolve everything the runs will need, now, not in every worker: each teacher spec

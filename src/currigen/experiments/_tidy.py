@@ -5,9 +5,10 @@ f_val_test`` (s_v, the archive member chosen on the selection bag, on the test c
 runs that chose none);
 for every held-out case ``test_<case>_quality`` and ``test_<case>_solved`` (the metrics
 contract) and one ``test_<case>_<extra>`` per extra the domain records (navigation:
-``final_distance``, ``mean_distance``, ``min_distance``, ``collisions``); then
-``evaluations, wall_time_s, input_tokens, output_tokens, cost_usd, batch_budget`` (batch rows
-only) and ``status`` (of the run: ``complete``, ``running`` or ``failed``).
+``final_distance``, ``mean_distance``, ``min_distance``, ``collisions``); then ``profile``
+(the domain's semantics profile the run names, ``""`` when it names none), ``evaluations,
+wall_time_s, input_tokens, output_tokens, cost_usd, batch_budget`` (batch rows only) and
+``status`` (of the run: ``complete``, ``running`` or ``failed``).
 
 Run directories of format 1 are read through the typed records, which upgrade them.
 :func:`read_results` reads a ``results.csv`` or ``.parquet`` of either format (format 1 had only
@@ -30,6 +31,7 @@ from currigen.curriculum import RunDirectory, StageRecord
 METRICS = ("f_train", "f_test", "archive_best_test", "f_val_test")
 _LEADING = ["method", "variant", "rep", "seed", "stage", "n_cases", *METRICS]
 _TRAILING = [
+    "profile",
     "evaluations",
     "wall_time_s",
     "input_tokens",
@@ -79,6 +81,7 @@ def read_run(run_dir: str | Path, *, method: str, rep: int, variant: str) -> lis
         "seed": summary.config.get("seed"),
         "batch_budget": summary.config.get("batch_evaluations") if variant == "batch" else None,
         "status": summary.status,
+        "profile": str((summary.config.get("optimizer") or {}).get("profile") or ""),
     }
     return [_stage_row(stage, base) for stage in summary.stages]
 

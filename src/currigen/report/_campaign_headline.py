@@ -4,7 +4,9 @@ The table is read from ``stats/`` (so it shows exactly what the analysis wrote):
 method, the final-stage median and quartiles of each metric over its complete progressive
 runs. In each column the best median is bold; a method marked ``*`` differs from the best one
 (two-sided Mann-Whitney U, Holm-corrected over the pairs of that metric, p < 0.05), and the
-cell gives that p and A12 against the best.
+cell gives that p and A12 against the best. A campaign whose methods ran under different
+semantics profiles says so, shows each method's profile, and compares a method only with the
+best of its own profile: results of two profiles are never pooled.
 """
 
 from __future__ import annotations
@@ -40,6 +42,33 @@ def _versus_best(pairs, method: str, best: str) -> tuple[bool, float, float] | N
     return None
 
 
+def method_profiles(root: Path) -> dict[str, str]:
+    """Each method's profile, from ``results.csv`` (``""`` where the runs name none)."""
+    import pandas as pd
+
+    path = root / "results.csv"
+    if not path.exists():
+        return {}
+    results = pd.read_csv(path, keep_default_na=False)
+    if "profile" not in results:
+        return {}
+    return {str(m): str(g["profile"].iloc[0]) for m, g in results.groupby("method", sort=False)}
+
+
+def _profile_note(profiles: dict[str, str], labels: dict[str, str]) -> str:
+    names: dict[str, list[str]] = {}
+    for method, profile in profiles.items():
+        names.setdefault(profile or "the default", []).append(labels.get(method, method))
+    if len(names) < 2:
+        return ""
+    listed = "; ".join(f"{p}: {', '.join(ms)}" for p, ms in names.items())
+    return (
+        f'<p class="note"><b>This campaign mixes semantics profiles</b> ({esc(listed)}). '
+        "Results of two profiles are never pooled: each method is compared with the best of "
+        "its own profile, and the statistics test pairs within a profile only.</p>"
+    )
+
+
 def comparison_table(root: Path, labels: dict[str, str]) -> str:
     """The main comparison table (progressive runs, final stage)."""
     import pandas as pd
@@ -51,12 +80,18 @@ def comparison_table(root: Path, labels: dict[str, str]) -> str:
     summary = summary[summary["variant"] == "progressive"]
     methods = list(dict.fromkeys(summary["method"]))
     metrics = [m for m in COLUMNS if (summary["metric"] == m).any()]
+    profiles = method_profiles(root)
+    mixed = len(set(profiles.get(m, "") for m in methods)) > 1
     head = "".join(f"<th>{esc(COLUMNS[m])}</th>" for m in metrics)
     cells: dict[tuple[str, str], str] = {}
     counts: dict[str, int] = {}
     for metric in metrics:
         rows = summary[summary["metric"] == metric].set_index("method")
-        best = rows["median"].astype(float).idxmin() if rows["median"].notna().any() else None
+        medians = rows["median"].astype(float)
+        best_of = {}  # per profile: the best median among that profile's methods
+        for profile in dict.fromkeys(profiles.get(m, "") for m in methods):
+            own = medians[[profiles.get(m, "") == profile for m in medians.index]]
+            best_of[profile] = own.idxmin() if own.notna().any() else None
         pair_path = root / "stats" / f"pairwise_{metric}.csv"
         pairs = pd.read_csv(pair_path, keep_default_na=False) if pair_path.exists() else None
         if pairs is not None:
@@ -64,6 +99,7 @@ def comparison_table(root: Path, labels: dict[str, str]) -> str:
                 pairs[col] = pd.to_numeric(pairs[col], errors="coerce")
             pairs["significant"] = pairs["significant"].astype(str) == "True"
         for method in methods:
+            best = best_of[profiles.get(method, "")]
             r = rows.loc[method]
             counts[method] = int(r["n"])
             median = float(r["median"])
@@ -83,15 +119,19 @@ def comparison_table(root: Path, labels: dict[str, str]) -> str:
                         f"vs best: p {_number(p)}, A12 {a12:.2f}</span>"
                     )
             cells[(method, metric)] = f'<td class="num" {attrs}>{body}</td>'
+    profile_head = "<th>profile</th>" if mixed else ""
     body = "".join(
-        f'<tr><th scope="row">{esc(labels.get(m, m))}</th><td class="num">{counts[m]}</td>'
+        f'<tr><th scope="row">{esc(labels.get(m, m))}</th>'
+        + (f"<td>{esc(profiles.get(m) or 'default')}</td>" if mixed else "")
+        + f'<td class="num">{counts[m]}</td>'
         + "".join(cells[(m, metric)] for metric in metrics)
         + "</tr>"
         for m in methods
     )
     return (
-        '<div class="scroll"><table class="comparison"><thead><tr><th>method</th><th>runs</th>'
-        f"{head}</tr></thead><tbody>{body}</tbody></table></div>"
+        _profile_note(profiles, labels)
+        + '<div class="scroll"><table class="comparison"><thead><tr><th>method</th>'
+        f"{profile_head}<th>runs</th>{head}</tr></thead><tbody>{body}</tbody></table></div>"
         '<p class="note">Final stage of the complete progressive runs: median [first quartile, '
         "third quartile] over repetitions; every metric is a cost (lower is better). Bold: the "
         "best median of the column. * : differs from the best (two-sided Mann-Whitney U, "
