@@ -46,11 +46,15 @@ def test_json_output_is_one_object_matching_the_simulator(policy_file):
     report = json.loads(result.stdout)  # nothing but the object on stdout
     arenas = load_builtin("test")
     batch = evaluate_trees([TREE], arenas)
-    assert set(report) == {"arenas", "mean_fitness", "mean_final_distance", "reached_fraction"}
+    keys = {"profile", "arenas", "mean_fitness", "mean_final_distance", "reached_fraction"}
+    assert set(report) == keys and report["profile"] == "paper"
     assert [r["name"] for r in report["arenas"]] == [a.name for a in arenas]
     assert [r["fitness"] for r in report["arenas"]] == batch.fitness[0].tolist()
     assert [r["final_distance"] for r in report["arenas"]] == batch.final_distance[0].tolist()
     assert [r["reached"] for r in report["arenas"]] == batch.reached[0].tolist()
+    assert [r["mean_d"] for r in report["arenas"]] == batch.mean_distance[0].tolist()
+    gaps = batch.final_position[0] - np.array([a.target for a in arenas])
+    assert [[r["dx"], r["dy"]] for r in report["arenas"]] == gaps.tolist()
     assert report["mean_fitness"] == pytest.approx(batch.fitness[0].mean())
     assert report["mean_final_distance"] == pytest.approx(batch.final_distance[0].mean())
     assert report["reached_fraction"] == pytest.approx(batch.reached[0].mean())
@@ -72,7 +76,8 @@ def test_a_policy_trained_by_train_can_be_evaluated(tmp_path):
     result = run("evaluate", out / "best.json", "--arenas", "builtin:expert", "--json")
     assert result.exit_code == 0
     trained = json.loads((out / "result.json").read_text())
-    assert json.loads(result.stdout)["arenas"] == trained["arenas"]
+    rows = json.loads(result.stdout)["arenas"]
+    assert [{k: r[k] for k in trained["arenas"][0]} for r in rows] == trained["arenas"]
 
 
 def test_a_missing_policy_file_is_a_one_line_error(tmp_path):

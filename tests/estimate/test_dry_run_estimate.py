@@ -39,7 +39,9 @@ def _reply(k: int) -> str:
 @pytest.fixture(autouse=True)
 def _fast(monkeypatch):
     monkeypatch.setenv(KEY_ENV, "sk-test")
-    monkeypatch.setattr("currigen.estimate._table.calibrate", lambda domain="navigation": FIXED)
+    monkeypatch.setattr(
+        "currigen.estimate._table.calibrate", lambda domain="navigation", options=None: FIXED
+    )
 
 
 def test_image_token_rules_give_the_providers_published_examples():

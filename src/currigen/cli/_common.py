@@ -119,6 +119,29 @@ def load_bag(spec: str) -> list[Arena]:
     return arenas
 
 
+#: ``--profile`` of run, train and evaluate (the same text everywhere).
+PROFILE_HELP = (
+    "Semantics profile: paper (default: the paper's text), jgea (the authors' Java code, "
+    "jsdynsym and JGEA, with the operators of 2026-01-11) or jgea-jan29 (their operators of "
+    "2026-01-29); see docs/fidelity.md. Results of two profiles are never pooled."
+)
+
+
+def navigation_options(profile: str | None, **options: Any):
+    """The navigation plug-in's options for ``--profile`` (None: the default profile).
+
+    Raises:
+        CliError: an unknown profile, listing the known ones.
+    """
+    from currigen.domains.navigation import NavigationOptions
+
+    given = {**options, **({} if profile is None else {"profile": profile})}
+    try:
+        return NavigationOptions.from_mapping(given)
+    except ValueError as exc:
+        raise CliError(f"--profile: {exc}") from None
+
+
 def load_policy_file(path: str) -> PolicyFile:
     """A policy file, or a :class:`CliError` naming the file and what to pass instead.
 

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import click
 
+from currigen.cli._common import PROFILE_HELP
 from currigen.cli._groups import flag
 from currigen.curriculum._protocols import FEEDBACK_HELP, FEEDBACK_MODALITIES
 
@@ -251,6 +252,12 @@ class ScheduleFlags:
         default="navigation",
         show_default=True,
         help="The problem the curriculum is for (installed packages may add domains).",
+    )
+    profile: str | None = flag(
+        "--profile",
+        default=None,
+        metavar="NAME",
+        help=PROFILE_HELP + " Recorded as the optimizer option 'profile' when given.",
     )
     test_arenas: str = flag(
         "--test-arenas",

@@ -13,7 +13,9 @@ import textwrap
 
 import click
 
-from currigen.cli._common import CliError, console, friendly_errors, load_policy_file
+from currigen.cli._common import CliError, console, friendly_errors
+from currigen.cli._policy_source import TREE_HELP, policy_and_profile
+from currigen.domains.navigation._profile import DEFAULT_PROFILE
 
 _INPUTS_HELP = (
     "Where the formula must equal the tree: any (every double, NaN included), finite (every "
@@ -53,7 +55,14 @@ def _time_limit_option(func):
 
 
 @policy.command()
-@click.argument("policy_path", metavar="POLICY")
+@click.argument("policy_path", metavar="[POLICY]", required=False)
+@click.option("--tree", "tree_text", metavar="STRING|FILE", default=None, help=TREE_HELP)
+@click.option(
+    "--jgea",
+    "as_jgea",
+    is_flag=True,
+    help="Print only the tree in JGEA's syntax (Tree.toString(); inputs x0..x20), for any policy.",
+)
 @click.option("--latex", is_flag=True, help="Print only the formula as LaTeX.")
 @click.option(
     "--python", "as_python", is_flag=True, help="Print a standalone Python function inputs -> a'."
@@ -75,7 +84,9 @@ def _time_limit_option(func):
 )
 @friendly_errors
 def show(
-    policy_path: str,
+    policy_path: str | None,
+    tree_text: str | None,
+    as_jgea: bool,
     latex: bool,
     as_python: bool,
     inputs: str,
@@ -85,17 +96,38 @@ def show(
 ) -> None:
     """Print the policy in POLICY as an exact formula, with a glossary of its inputs.
 
-    POLICY is a best.json, or the run folder holding one.
+    POLICY is a best.json, or the run folder holding one; --tree gives a tree in JGEA's
+    syntax instead.
 
     The formula's variables are the 21 controller inputs: 7 sensor readings (5 rays, the
     target distance and angle, each scaled to [-1, 1]), their trends and their means; the
-    glossary under the formula and docs/inputs.md say what each one means.
+    glossary under the formula and docs/inputs.md say what each one means. A policy of the
+    jgea profiles (and a --tree) is printed in JGEA's syntax with the glossary of that
+    profile's inputs, whose order and meaning differ (docs/fidelity.md).
     """
     from currigen.gp import readable_formula, to_python
 
-    if latex and as_python:
-        raise CliError("--latex and --python exclude each other; pass one of them")
-    tree = load_policy_file(policy_path).tree
+    given = [
+        n for n, on in (("--latex", latex), ("--python", as_python), ("--jgea", as_jgea)) if on
+    ]
+    if len(given) > 1:
+        listed = f"{', '.join(given[:-1])} and {given[-1]}"
+        raise CliError(f"{listed} exclude each other; pass one of them")
+    tree, profile = policy_and_profile(policy_path, tree_text, None)
+    if as_jgea or profile != DEFAULT_PROFILE:
+        from currigen.gp._jgea_syntax import to_jgea_string
+    if as_jgea:
+        click.echo(to_jgea_string(tree))
+        return
+    if profile != DEFAULT_PROFILE:
+        if latex or as_python:
+            raise CliError(
+                f"--latex and --python name the paper profile's inputs; this policy is of the "
+                f"{profile!r} profile. Use --jgea"
+            )
+        for line in _jgea_report(tree, profile, to_jgea_string(tree)):
+            click.echo(line)
+        return
     if as_python:
         click.echo(to_python(tree, inputs=inputs), nl=False)
         return
@@ -106,6 +138,28 @@ def show(
     out = console()
     for line in _report(formula, tree, width or min(out.width, 120)):
         out.print(line, markup=False)
+
+
+def _jgea_report(tree, profile: str, text: str) -> list[str]:
+    from currigen.domains.navigation._profile import (
+        JGEA_CONVENTIONS,
+        JGEA_INPUTS,
+        JGEA_STEERING,
+        profile_named,
+    )
+
+    operators = profile_named(profile).operators or "jan11"
+    return [
+        f"tree:    {tree.size} nodes, height {tree.height}, {profile} profile",
+        "",
+        text,
+        "",
+        JGEA_CONVENTIONS[operators],
+        JGEA_STEERING,
+        "",
+        "Inputs (JGEA's order):",
+        *(f"  {name:<9}{rng:<10}{meaning}" for name, rng, meaning in JGEA_INPUTS),
+    ]
 
 
 def _report(formula, tree, width: int) -> list[str]:

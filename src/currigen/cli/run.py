@@ -297,6 +297,7 @@ def _run_config(
         batch_evaluations=schedule.batch_evals,
         repair_tries=schedule.repair_tries,
         repair_fallback=schedule.on_invalid,
+        optimizer={} if schedule.profile is None else {"profile": schedule.profile},
     )
     if settings is not None:
         _validated(settings)  # a bad combination fails here, not in the teacher

@@ -18,6 +18,7 @@ import numpy as np
 
 from currigen.cli import _columns as col
 from currigen.cli._common import (
+    PROFILE_HELP,
     CliError,
     atomic_write_bytes,
     check_evaluations,
@@ -25,6 +26,7 @@ from currigen.cli._common import (
     friendly_errors,
     load_archive,
     load_bag,
+    navigation_options,
     stage_progress,
 )
 
@@ -59,11 +61,18 @@ _RESULT_FILES = ("best.json", "result.json", "archive.json", "progression.json")
     default=None,
     help="Warm-start from DIR/archive.json, the output of an earlier train.",
 )
+@click.option("--profile", default=None, metavar="NAME", help=PROFILE_HELP)
 @click.option("--out", "out", required=True, metavar="DIR", help="Folder for the results.")
 @click.option("--force", is_flag=True, help="Overwrite a previous train result in --out.")
 @friendly_errors
 def train(
-    arenas_spec: str, evals: int, seed: int, init_from: str | None, out: str, force: bool
+    arenas_spec: str,
+    evals: int,
+    seed: int,
+    init_from: str | None,
+    profile: str | None,
+    out: str,
+    force: bool,
 ) -> None:
     """Optimize one MAP-Elites stage on the bag of arenas in FILE.
 
@@ -73,26 +82,35 @@ def train(
       currigen train --arenas more.txt --init-from runs/train1 --out runs/train2
     """
     from currigen.curriculum import case_name
-    from currigen.domains.navigation import train_stage
-    from currigen.domains.navigation.sim import Evaluator, evaluate_trees
+    from currigen.domains.navigation import make_evaluator, profile_record, train_stage
 
     check_evaluations(evals)
+    options = navigation_options(profile)
     out_dir = Path(out)
     _check_out_dir(out_dir, force)
     arenas = load_bag(arenas_spec)
     names = [a.name or case_name(i) for i, a in enumerate(arenas)]
     warm = load_archive(init_from) if init_from is not None else None
 
-    evaluator = Evaluator()
+    evaluator = make_evaluator(options)
     with stage_progress(evals, description="train") as on_iteration:
-        result = train_stage(arenas, evaluations=evals, seed=seed, warm_start=warm,
-                             evaluator=evaluator, on_iteration=on_iteration,
-                             case_names=names)  # fmt: skip
+        result = train_stage(
+            arenas,
+            evaluations=evals,
+            seed=seed,
+            warm_start=warm,
+            options=options,
+            evaluator=evaluator,
+            on_iteration=on_iteration,
+            case_names=names,
+        )
 
-    # Re-simulate s* once for the trajectories and "reached" (the stage keeps neither).
-    batch = evaluate_trees([result.best], arenas, trajectories=True)
+    # Re-simulate s* once for the trajectories and "reached" (the stage keeps neither), with
+    # an evaluator of its own so that the stage's episode count stays the stage's.
+    batch = make_evaluator(options).evaluate([result.best], arenas, trajectories=True)
     per_arena = batch.case_records(names)
     summary = {
+        **profile_record(options.profile),
         "arenas_spec": arenas_spec,
         "arena_names": names,
         "arenas": per_arena,

@@ -10,9 +10,12 @@ compiles the kernels (numba), which a real run pays once too.
 
 from __future__ import annotations
 
+import json
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
+from typing import Any
 
 __all__ = ["Calibration", "calibrate"]
 
@@ -35,21 +38,27 @@ class Calibration:
     seconds: float
 
 
+def calibrate(domain: str, options: Mapping[str, Any] | None = None) -> Calibration | None:
+    """A quick measurement (a few seconds) of the domain's own optimizer with a run's
+    optimizer ``options`` (a profile may run another simulator), or None for a domain whose
+    view offers no typical cases to time it on. Measured once per domain and options."""
+    return _calibrate(domain, json.dumps(dict(options or {}), sort_keys=True))
+
+
 @cache
-def calibrate(domain: str) -> Calibration | None:
-    """A quick measurement (a few seconds) of the domain's own optimizer, or None for a domain
-    whose view offers no typical cases to time it on."""
+def _calibrate(domain: str, options_json: str) -> Calibration | None:
     from currigen.curriculum import case_name
     from currigen.domains import make_plugin
 
-    cases = make_plugin(domain, None, {}).view.typical_cases(CALIBRATION_CASES)
+    options = json.loads(options_json)
+    cases = make_plugin(domain, None, options).view.typical_cases(CALIBRATION_CASES)
     if not cases:
         return None
     names = [case_name(i) for i in range(len(cases))]
 
     def stage(evaluations: int, seed: int) -> None:
         # A plug-in of its own per stage, so that no episode of the first sits in a cache.
-        optimizer = make_plugin(domain, None, {}).optimizer
+        optimizer = make_plugin(domain, None, options).optimizer
         optimizer.run_stage(
             cases, case_names=names, evaluations=evaluations, seed=seed, warm_start=None
         )

@@ -142,7 +142,7 @@ def print_run_estimate(
     from rich.console import Console
 
     console = console or Console()
-    calibration = calibration or calibrate(config.domain)
+    calibration = calibration or calibrate(config.domain, config.optimizer)
     estimate = estimate_run(config, calibration=calibration, name=config.teacher)
     console.print(estimate_table([estimate], title="Estimated cost of this run"))
     if estimate.model:
@@ -162,7 +162,9 @@ def campaign_estimates(
         if methods and m.name not in methods:
             continue
         config = RunConfig.model_validate(campaign.run_config(m, seed))
-        rows.append(estimate_run(config, calibration=calibration, name=m.name).times(reps))
+        # Timed with the method's own optimizer options: a profile may be another simulator.
+        timing = calibration or calibrate(config.domain, config.optimizer)
+        rows.append(estimate_run(config, calibration=timing, name=m.name).times(reps))
         budget = campaign.batch_budget()
         if budget is not None:
             fields = {
@@ -172,17 +174,18 @@ def campaign_estimates(
                 "teacher": "expert",
                 "provider": None,
             }
-            batch.append(estimate_run(RunConfig.model_validate(fields), calibration=calibration))
+            batch.append(estimate_run(RunConfig.model_validate(fields), calibration=timing))
     if batch:
         rows.append(total(batch).times(reps, name="batch (RQ2)"))
     return rows
 
 
-def _campaign_domain(campaign) -> str:
-    """The domain the campaign's runs use (the first method's; a campaign has one domain)."""
+def _campaign_domain(campaign) -> tuple[str, dict]:
+    """The domain the campaign's runs use and the first method's optimizer options (a
+    campaign has one domain; the notes show that method's calibration)."""
     seed = campaign.campaign.rep_seeds()[0]
-    first = campaign.methods[0]
-    return RunConfig.model_validate(campaign.run_config(first, seed)).domain
+    config = RunConfig.model_validate(campaign.run_config(campaign.methods[0], seed))
+    return config.domain, config.optimizer
 
 
 def print_campaign_estimate(
@@ -192,8 +195,8 @@ def print_campaign_estimate(
     from rich.console import Console
 
     console = console or Console()
-    calibration = calibration or calibrate(_campaign_domain(campaign))
     rows = campaign_estimates(campaign, methods, calibration=calibration)
+    calibration = calibration or calibrate(*_campaign_domain(campaign))
     title = f"Estimated cost of campaign {campaign.campaign.name!r}"
     console.print(estimate_table(rows, title=title, workers=workers))
     if _models(rows):

@@ -213,8 +213,9 @@ def _constant_mutation_jgea(rng, ops, vals, sigma):
 
 
 @numba.njit(cache=True)
-def _mutate_all_jgea(rng, ops, vals, ptr, any_operator, sigma, max_height, p_const, lo, hi,
-                     replace_all):  # fmt: skip
+def _mutate_all_jgea(
+    rng, ops, vals, ptr, any_operator, sigma, max_height, p_const, lo, hi, replace_all
+):
     n = ptr.shape[0] - 1
     buf_ops = np.empty(2 * ops.shape[0] + 64, dtype=np.int8)
     buf_vals = np.empty(2 * ops.shape[0] + 64)
@@ -239,8 +240,9 @@ def jgea_ramped_half_and_half(
     """JGEA's ``RampedHalfAndHalf``: ``n // 2`` full trees, then grow trees, heights cycling
     through ``min_height .. max_height`` across both halves."""
     lo, hi = shape.constant_range
-    ops, vals, ptr = _ramped_jgea(rng, n, shape.min_height, shape.max_height,
-                                  shape.constant_probability, lo, hi)  # fmt: skip
+    ops, vals, ptr = _ramped_jgea(
+        rng, n, shape.min_height, shape.max_height, shape.constant_probability, lo, hi
+    )
     return split_concatenated(ops, vals, ptr)
 
 
@@ -258,8 +260,19 @@ def _mutate_batch(rng, trees, shape, sigma, any_operator, replace_all) -> list[T
         return []
     ops, vals, ptr = concatenate_programs([t.ops for t in trees], [t.vals for t in trees])
     lo, hi = shape.constant_range
-    out = _mutate_all_jgea(rng, ops, vals, ptr, any_operator, sigma, shape.max_height,
-                           shape.constant_probability, lo, hi, replace_all)  # fmt: skip
+    out = _mutate_all_jgea(
+        rng,
+        ops,
+        vals,
+        ptr,
+        any_operator,
+        sigma,
+        shape.max_height,
+        shape.constant_probability,
+        lo,
+        hi,
+        replace_all,
+    )
     return split_concatenated(*out)
 
 
@@ -300,13 +313,15 @@ class JgeaTreeGenotype:
 
     def mutate_all(self, rng: np.random.Generator, parents: Sequence[Tree]) -> list[Tree]:
         """Subtree mutation of each parent: MAP-Elites' only operator in JGEA."""
-        return _mutate_batch(rng, list(parents), self.shape, self.constant_sigma, False,
-                             self.replace_all)  # fmt: skip
+        return _mutate_batch(
+            rng, list(parents), self.shape, self.constant_sigma, False, self.replace_all
+        )
 
     def mutate_any_all(self, rng: np.random.Generator, parents: Sequence[Tree]) -> list[Tree]:
         """Subtree or constant mutation, drawn uniformly for each parent (the seeded start)."""
-        return _mutate_batch(rng, list(parents), self.shape, self.constant_sigma, True,
-                             self.replace_all)  # fmt: skip
+        return _mutate_batch(
+            rng, list(parents), self.shape, self.constant_sigma, True, self.replace_all
+        )
 
     def to_json(self, solution: Tree) -> dict[str, Any]:
         return solution.to_dict()

@@ -20,7 +20,12 @@ import importlib
 from typing import Any
 
 _LAZY = {
+    "DEFAULT_PROFILE": "_profile",
     "EXTRAS": "_optimizer",
+    "PROFILES": "_profile",
+    "make_evaluator": "_optimizer",
+    "profile_named": "_profile",
+    "profile_record": "_profile",
     "QUALITY_SCALE": "_domain",
     "NavigationDomain": "_domain",
     "NavigationOptions": "_optimizer",

@@ -9,6 +9,11 @@ distance ``d(600)``, metres), whether the target was reached, the descriptors (t
 ``x - x_target`` and ``y - y_target``; MAP-Elites averages them over the bag) and the rest of the
 episode record as extras. The generic :class:`~currigen.qd.MapElitesOptimizer` and
 :class:`~currigen.qd.MapElitesAssessor` do everything else.
+
+The options' ``profile`` (:mod:`currigen.domains.navigation._profile`) picks the simulator,
+the genotype's operators, the archive's rules and the descriptors: ``paper`` (the default)
+as above, ``jgea`` and ``jgea-jan29`` as the authors' code (descriptors divided by the arena's
+extent, in JGEA's y-downward frame).
 """
 
 from __future__ import annotations
@@ -22,9 +27,22 @@ from typing import Any
 import numpy as np
 
 from currigen.curriculum import Progression
+from currigen.domains.navigation._profile import (
+    DEFAULT_PROFILE,
+    profile_defaults,
+    profile_named,
+    profile_record,
+)
 from currigen.domains.navigation.arena import Arena
 from currigen.domains.navigation.sim import EpisodeBatch, Evaluator, SimConfig
-from currigen.gp import MutationConfig, Tree, TreeGenotype, TreeShape, save_policy
+from currigen.gp import (
+    JgeaTreeGenotype,
+    MutationConfig,
+    Tree,
+    TreeGenotype,
+    TreeShape,
+    save_policy,
+)
 from currigen.qd import (
     ArchiveSnapshot,
     BagEvaluation,
@@ -38,6 +56,9 @@ from currigen.qd import (
 #: Per-episode numbers kept in the per-case scores besides fitness, quality and "solved".
 EXTRAS = ("final_distance", "mean_distance", "min_distance", "collisions")
 
+#: A grid's cell side under the jgea profiles, metres: JGEA's ``fromString`` default.
+JGEA_CELL_SIZE = 0.1
+
 
 @dataclass(frozen=True)
 class NavigationOptions:
@@ -45,12 +66,17 @@ class NavigationOptions:
 
     Attributes:
         map_elites: MAP-Elites settings (``n_pop``, ``n_batch``, ``bins``,
-            ``warm_elite_fraction``).
+            ``warm_elite_fraction``, and the rules the profile sets).
         descriptor_range: Domain of both descriptors (the final x and y gap to the target,
-            averaged over the bag), metres; values outside fall in the edge bins.
+            averaged over the bag), metres (under ``jgea``: divided by the arena's extent);
+            values outside fall in the edge bins.
         shape: Tree language and builder parameters.
-        mutation: Mutation operator parameters.
-        sim: Simulation parameters.
+        mutation: Mutation operator parameters (under ``jgea`` only ``constant_sigma``, the
+            warm start's constant mutation).
+        sim: Simulation parameters (the ``paper`` simulator's).
+        profile: ``paper``, ``jgea`` or ``jgea-jan29`` (see the module docstring).
+        cell_size: A grid's cell side under the ``jgea`` profiles, metres (JGEA's 0.1 makes a
+            15 x 15 grid 1.5 m a side); the ``paper`` profile's grids are always 1 m.
     """
 
     map_elites: MapElitesConfig = field(default_factory=MapElitesConfig)
@@ -58,26 +84,43 @@ class NavigationOptions:
     shape: TreeShape = field(default_factory=TreeShape)
     mutation: MutationConfig = field(default_factory=MutationConfig)
     sim: SimConfig = field(default_factory=SimConfig)
+    profile: str = DEFAULT_PROFILE
+    cell_size: float = JGEA_CELL_SIZE
+
+    @property
+    def is_jgea(self) -> bool:
+        """Whether the run follows the authors' code (``jgea`` or ``jgea-jan29``)."""
+        return profile_named(self.profile).is_jgea
 
     @classmethod
     def from_mapping(cls, options: Mapping[str, Any]) -> NavigationOptions:
-        """Options from a run configuration: MAP-Elites fields, ``descriptor_range``,
-        ``shape``, ``mutation`` and ``sim`` (the last three as mappings of their fields).
+        """Options from a run configuration: ``profile``, MAP-Elites fields,
+        ``descriptor_range``, ``cell_size``, and ``shape``, ``mutation`` and ``sim`` (the last
+        three as mappings of their fields). The profile's own settings
+        (:func:`~currigen.domains.navigation._profile.profile_defaults`) apply unless an
+        option sets them.
 
         Raises:
-            ValueError: an unknown option, naming the valid ones.
+            ValueError: an unknown option or profile, naming the valid ones, or an option
+                the profile has no use for.
         """
         me_fields = {f.name for f in dataclasses.fields(MapElitesConfig)}
         nested = {"shape": TreeShape, "mutation": MutationConfig, "sim": SimConfig}
-        valid = sorted(me_fields | set(nested) | {"descriptor_range"})
+        valid = sorted(me_fields | set(nested) | {"descriptor_range", "profile", "cell_size"})
         unknown = sorted(set(options) - set(valid))
         if unknown:
             raise ValueError(
                 f"unknown optimizer option(s) {', '.join(unknown)}; valid: {', '.join(valid)}"
             )
+        profile = profile_named(options.get("profile", DEFAULT_PROFILE))
+        _check_profile_options(profile.name, profile.is_jgea, options)
+        options = {**profile_defaults(profile), **options}
         parts: dict[str, Any] = {
-            "map_elites": MapElitesConfig(**{k: v for k, v in options.items() if k in me_fields})
+            "map_elites": MapElitesConfig(**{k: v for k, v in options.items() if k in me_fields}),
+            "profile": profile.name,
         }
+        if "cell_size" in options:
+            parts["cell_size"] = _cell_size(options["cell_size"])
         for key, kind in nested.items():
             if key in options:
                 value = options[key]
@@ -86,6 +129,34 @@ class NavigationOptions:
             lo, hi = options["descriptor_range"]
             parts["descriptor_range"] = (float(lo), float(hi))
         return cls(**parts)
+
+
+def _cell_size(value: Any) -> float:
+    try:
+        size = float(value)
+    except (TypeError, ValueError):
+        size = float("nan")
+    if not (size > 0 and size < float("inf")):
+        raise ValueError(
+            f"cell_size must be a positive number of metres (JGEA's default is "
+            f"{JGEA_CELL_SIZE}), not {str(value)[:40]!r}"
+        )
+    return size
+
+
+def _check_profile_options(name: str, is_jgea: bool, options: Mapping[str, Any]) -> None:
+    """Refuses options that mean nothing under the profile, rather than ignore them."""
+    if not is_jgea and "cell_size" in options:
+        raise ValueError(
+            f"cell_size applies to the jgea profiles (a grid's cell side in JGEA); under "
+            f"{name!r} a grid is always 1 m a side. Set profile = 'jgea' or drop cell_size"
+        )
+    mutation = options.get("mutation")
+    if is_jgea and isinstance(mutation, Mapping) and "subtree_probability" in mutation:
+        raise ValueError(
+            f"mutation.subtree_probability has no meaning under {name!r}: JGEA's MAP-Elites "
+            "mutates by subtree mutation only (constant mutation runs in the warm start)"
+        )
 
 
 class NavigationProblem:
@@ -101,8 +172,12 @@ class NavigationProblem:
         self, options: NavigationOptions | None = None, *, evaluator: Evaluator | None = None
     ) -> None:
         self.options = options or NavigationOptions()
-        self.evaluator = evaluator or Evaluator(config=self.options.sim)
-        self.genotype = TreeGenotype(self.options.shape, self.options.mutation)
+        self.evaluator = evaluator or make_evaluator(self.options)
+        if self.options.is_jgea:
+            sigma = self.options.mutation.constant_sigma
+            self.genotype = JgeaTreeGenotype(self.options.shape, constant_sigma=sigma)
+        else:
+            self.genotype = TreeGenotype(self.options.shape, self.options.mutation)
         self.descriptor_ranges = (self.options.descriptor_range,) * 2
 
     def evaluate(self, solutions: Sequence[Tree], cases: Sequence[Arena]) -> BagEvaluation:
@@ -132,6 +207,7 @@ class NavigationProblem:
     ) -> None:
         """s* as a policy file, written by :func:`currigen.gp.save_policy` like ``train``."""
         meta = {
+            **profile_record(self.options.profile),
             "fitness": elite.fitness,
             "case_names": list(case_names),
             "case_fitness": elite.case_fitness.tolist(),
@@ -143,15 +219,34 @@ class NavigationProblem:
         save_policy(path, elite.solution, **meta)
 
 
+def make_evaluator(options: NavigationOptions):
+    """The batch evaluator of the options' profile (its cache spans the stages of a run)."""
+    if options.is_jgea:
+        from currigen.domains.navigation._jgea_batch import JgeaEvaluator
+
+        operators = profile_named(options.profile).operators
+        return JgeaEvaluator(operators=operators, cell_size=options.cell_size)
+    return Evaluator(config=options.sim)
+
+
 def bag_evaluation(batch: EpisodeBatch, arenas: Sequence[Arena]) -> BagEvaluation:
-    """An episode batch in the MAP-Elites contract (the descriptors are the final gaps)."""
-    targets = np.array([a.target for a in arenas], dtype=np.float64)
+    """An episode batch in the MAP-Elites contract (the descriptors are the final gaps).
+
+    A batch that carries its own descriptors (the jgea profile's, divided by the extent in
+    JGEA's frame) gives those; otherwise they are the final robot - target offsets.
+    """
+    if batch.descriptors is not None:
+        descriptors = batch.descriptors
+    else:
+        targets = np.array([a.target for a in arenas], dtype=np.float64)
+        descriptors = batch.final_position - targets[None, :, :]
     return BagEvaluation(
         fitness=batch.fitness,
         quality=batch.final_distance,
         solved=batch.reached,
-        descriptors=batch.final_position - targets[None, :, :],
-        extras={name: getattr(batch, name) for name in EXTRAS},
+        descriptors=descriptors,
+        # The jgea simulator records no minimum distance: what a batch lacks is left out.
+        extras={n: getattr(batch, n) for n in EXTRAS if getattr(batch, n) is not None},
     )
 
 
@@ -198,5 +293,13 @@ def train_stage(
     )
 
 
-__all__ = ["EXTRAS", "IterationInfo", "NavigationOptions", "NavigationProblem", "bag_evaluation",
-           "train_stage"]  # fmt: skip
+__all__ = [
+    "EXTRAS",
+    "JGEA_CELL_SIZE",
+    "IterationInfo",
+    "NavigationOptions",
+    "NavigationProblem",
+    "bag_evaluation",
+    "make_evaluator",
+    "train_stage",
+]

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from currigen.curriculum import GlossaryEntry, Picture, SolutionView, SolvedRule
+from currigen.domains.navigation._profile import DEFAULT_PROFILE
 
 #: SymPy time for the formula of a report, seconds (the exact tier is shown if it runs out).
 FORMULA_SECONDS = 5.0
@@ -26,6 +27,7 @@ class NavigationView:
 
     def __init__(self, options: Any) -> None:
         self.sim = options.sim
+        self.profile = options.profile
         steps, weight = self.sim.steps, self.sim.final_weight
         self.quality_label = f"d({steps})"
         self.quality_heading = f"mean d({steps})"
@@ -64,6 +66,8 @@ class NavigationView:
         from currigen.gp._formula import DOMAIN_TEXT
 
         tree = load_policy(policy, n_inputs=N_INPUTS).tree  # TreeFormatError is a ValueError
+        if self.profile != DEFAULT_PROFILE:
+            return jgea_solution_view(tree, self.profile, width=width)
         formula = readable_formula(
             tree, time_limit=FORMULA_SECONDS, inputs="in-range", inline_ternary=True
         )
@@ -142,3 +146,34 @@ class NavigationView:
 
         expert = load_builtin("expert")
         return [expert[i % len(expert)] for i in range(n)]
+
+
+def jgea_solution_view(tree: Any, profile: str, *, width: int) -> SolutionView:
+    """A policy of a jgea profile in JGEA's syntax, with that profile's inputs and operators.
+
+    No formula is simplified: the paper profile's simplifier folds constants with the paper's
+    protected operators and names the paper's inputs, which are not these.
+    """
+    import textwrap
+
+    from currigen.domains.navigation._profile import (
+        JGEA_CONVENTIONS,
+        JGEA_INPUTS,
+        JGEA_STEERING,
+        profile_named,
+    )
+    from currigen.gp._jgea_syntax import to_jgea_string
+
+    operators = profile_named(profile).operators or "jan11"
+    text = to_jgea_string(tree)
+    return SolutionView(
+        lines=tuple(textwrap.wrap(f"y = {text}", width=width, subsequent_indent="    ")),
+        lhs="y",
+        about=(
+            f"The tree as evolved ({tree.size} nodes, height {tree.height}), in JGEA's "
+            f"syntax: the {profile} profile runs it as the authors' code does."
+        ),
+        conventions=(JGEA_CONVENTIONS[operators], JGEA_STEERING),
+        glossary_title="The 21 inputs, in JGEA's order:",
+        glossary=tuple(GlossaryEntry(n, r, m) for n, r, m in JGEA_INPUTS),
+    )

@@ -5,6 +5,12 @@ so an RL agent sees exactly what an evolved tree sees. The action is the steerin
 ``h = tanh(a')`` in ``[-1, 1]``: 0 drives straight, -1 spins left, +1 spins right. The
 per-step reward is chosen so that an episode's return is ``-f_single``:
 ``-(1 - w) d(k) / T`` every step, plus ``-w d(T)`` at the last step.
+
+``profile="jgea"`` (or ``"jgea-jan29"``: the operators are the policy's business, not the
+environment's) runs the authors' simulator instead (:mod:`._env_jgea`): the observation is
+JGEA's 21 inputs in JGEA's order, the first step does not move, NaN steering stops the robot,
+and the return is ``-(0.1 mean d + 0.9 d(600))`` over JGEA's 600 states. The arena is read in
+JGEA's frame at ``cell_size`` metres a grid cell.
 """
 
 from __future__ import annotations
@@ -32,13 +38,24 @@ class NavigationEnv(gym.Env):
     Args:
         arena: An object with ``segments``, ``start`` and ``target`` (e.g. ``Arena``), or a
             15x15 grid string; None gives an open arena with the target across it.
-        config: Physical and episode parameters.
+        config: Physical and episode parameters (of the ``paper`` profile).
         render_mode: ``"rgb_array"`` renders the arena and the path so far.
+        profile: ``paper`` (default), ``jgea`` or ``jgea-jan29``.
+        cell_size: A grid's cell side under the jgea profiles, metres.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, arena: Any = None, config: SimConfig | None = None, render_mode=None):
+    def __init__(
+        self,
+        arena: Any = None,
+        config: SimConfig | None = None,
+        render_mode=None,
+        profile: str = "paper",
+        cell_size: float = 0.1,
+    ):
+        from currigen.domains.navigation._profile import profile_named
+
         if arena is None or isinstance(arena, str):
             from currigen.domains.navigation.arena import parse_grid
 
@@ -47,6 +64,21 @@ class NavigationEnv(gym.Env):
         self.arena = arena
         self.config = config or SimConfig()
         self.render_mode = render_mode
+        self.profile = profile_named(profile).name
+        self._jgea = None
+        if profile_named(profile).is_jgea:
+            from currigen.domains.navigation._jgea_batch import JgeaEvaluator
+            from currigen.domains.navigation.sim._env_jgea import JgeaEpisode
+            from currigen.domains.navigation.sim._jgea import JgeaArena
+
+            if not isinstance(arena, JgeaArena):
+                arena = JgeaEvaluator(cell_size=cell_size).geometry(arena)
+            self._jgea = JgeaEpisode(arena)
+            # Readings and means lie in [-1, 1]; a trend is at most 2 over the 0.1 s of a step.
+            self.observation_space = spaces.Box(-20.0, 20.0, shape=(21,), dtype=np.float64)
+            self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float64)
+            self._path: list[tuple[float, float]] = []
+            return
         self._pack = pack_arenas([arena])
         self.observation_space = spaces.Box(-2.0, 2.0, shape=(3 * N_READINGS,), dtype=np.float64)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float64)
@@ -77,6 +109,10 @@ class NavigationEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
+        if self._jgea is not None:
+            obs = self._jgea.reset()
+            self._path = [(self._jgea.x, self._jgea.y)]
+            return obs, {"distance": self._jgea.distance()}
         self._pose = np.array([*self._pack.starts[0], 0.0])
         self._k = 0
         self._path = [(self._pose[0], self._pose[1])]
@@ -86,7 +122,22 @@ class NavigationEnv(gym.Env):
     def _distance(self) -> float:
         return float(np.hypot(*(self._pose[:2] - self._pack.targets[0])))
 
+    def _jgea_step(self, action):
+        episode = self._jgea
+        h = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0], -1.0, 1.0))
+        obs, blocked = episode.step(h)
+        self._path.append((episode.x, episode.y))
+        d = episode.distance()
+        reward = -0.1 * d / 600
+        if episode.done:
+            reward -= 0.9 * d
+            obs = np.zeros(21)  # no further input: the episode is over
+        info = {"distance": d, "collided": blocked, "reached": d < self.config.reach_threshold}
+        return obs, float(reward), False, episode.done, info
+
     def step(self, action):
+        if self._jgea is not None:
+            return self._jgea_step(action)
         cfg = self.config
         h = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0], -1.0, 1.0))
         if not np.isfinite(h):
@@ -118,7 +169,18 @@ class NavigationEnv(gym.Env):
 
         from currigen.domains.navigation.arena import render_arenas
 
-        png = render_arenas([self.arena], trajectories=[np.array(self._path)])
+        path = np.array(self._path)
+        if self._jgea is not None and not hasattr(self.arena, "extent"):
+            return None  # a bare JgeaArena has no drawing
+        if self._jgea is not None:  # the path is in JGEA's frame: draw it in the arena's
+            from currigen.domains.navigation._jgea_batch import to_arena_frame
+
+            width, height = self.arena.extent
+            extent = self._jgea.arena.extent
+            scale = np.array([width / extent[0], height / extent[1], height])
+            poses = np.column_stack([path, np.zeros(len(path))])
+            path = to_arena_frame(poses, scale)[:, :2]
+        png = render_arenas([self.arena], trajectories=[path])
         return (mpimg.imread(io.BytesIO(png), format="png")[..., :3] * 255).astype(np.uint8)
 
 

@@ -42,6 +42,8 @@ class EpisodeBatch:
         reached: ``final_distance < reach_threshold``.
         final_position: ``(P, C, 2)`` robot position after the last step, metres.
         trajectories: ``(P, C, T+1, 3)`` poses ``(x, y, heading)`` or None.
+        descriptors: ``(P, C, 2)`` the MAP-Elites descriptors when the simulator defines
+            its own (the jgea profile's); None: the final offsets to the target.
     """
 
     fitness: np.ndarray
@@ -52,6 +54,7 @@ class EpisodeBatch:
     reached: np.ndarray
     final_position: np.ndarray
     trajectories: np.ndarray | None = None
+    descriptors: np.ndarray | None = None
 
     @property
     def shape(self) -> tuple[int, int]:
