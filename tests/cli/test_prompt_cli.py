@@ -32,7 +32,7 @@ def test_copy_writes_a_folder_that_run_accepts_and_refuses_a_folder_in_use(tmp_p
     assert _invoke("prompt", "copy", "paper", str(target)).exit_code == 0
     assert (target / "context.md").exists() and (target / "preset.toml").exists()
     shown = _invoke("prompt", "show", str(target), "--message", "repair")
-    assert shown.exit_code == 0 and "row 4 has 14 characters" in shown.output
+    assert shown.exit_code == 0 and "row 7 has 14 characters" in shown.output  # the domain's words
     again = _invoke("prompt", "copy", "paper", str(target))
     assert again.exit_code != 0 and "not empty" in again.output
 

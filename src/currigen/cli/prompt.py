@@ -6,35 +6,64 @@ from pathlib import Path
 
 import click
 
+from currigen.curriculum._config import RunConfig
 from currigen.curriculum._protocols import FEEDBACK_HELP, FEEDBACK_MODALITIES
 
 
-def _book(preset: str, feedback: str, stages: int):
-    from currigen.domains.navigation import NavigationDomain
+def _domain(name: str):
+    """The domain ``name`` (built without test cases: a prompt never shows them)."""
+    from currigen.domains import make_plugin
+
+    try:
+        return make_plugin(name, None).domain
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="--domain") from None
+
+
+def _book(domain, preset: str, feedback: str, stages: int):
     from currigen.teachers._presets import PromptError, load_preset
     from currigen.teachers._prompts import PromptBook
 
+    description = domain.describe()
     try:
         loaded = load_preset(preset)
-        loaded.check(("system", "context", "feedback", "repair", "static"), domain="navigation")
-        return PromptBook(NavigationDomain().describe(), n_stages=stages, feedback=feedback,
-                          preset=loaded)  # fmt: skip
+        loaded.check(("system", "context", "feedback", "repair", "static"), domain=domain.name)
+        return PromptBook(description, n_stages=stages, feedback=feedback, preset=loaded)
     except PromptError as exc:
         raise click.ClickException(str(exc)) from None
 
 
-def _example_feedback(feedback: str, stages: int, after: int):
+def _example_problem(domain):
+    """A real problem of a made-up case: the domain's example with its middle character
+    dropped, as the domain words it (a made-up problem if that is still a valid case)."""
+    from currigen.curriculum import CaseError, CaseProblem
+
+    text = domain.describe().example
+    try:
+        domain.parse_case(text[: len(text) // 2] + text[len(text) // 2 + 1 :], name="s1")
+    except CaseError as exc:
+        if exc.problems:
+            return exc.problems[0]
+    return CaseProblem("example", "(a made-up problem: the real message says what is wrong)")
+
+
+def _example_feedback(domain, feedback: str, stages: int, after: int):
     """The feedback after stage ``after`` with made-up numbers (shown as such)."""
-    from currigen.curriculum import StageFeedback
+    from currigen.curriculum import CaseGenerator, StageFeedback
     from currigen.curriculum._validation import ValidationRecord
 
     quality = tuple(round(0.01 + 0.04 * i, 3) for i in range(after))
     validation = None
-    if "v" in feedback:  # made-up numbers too, on three of the navigation kinds
+    if "v" in feedback:  # made-up numbers too, on three validation cases of the domain's own
         shown = [0.05, 0.21, 0.47]
+        names = [f"v{i}" for i in range(3)]
+        if isinstance(domain, CaseGenerator):
+            cases = domain.validation_cases(seed=0, n=3)
+            names = [str(getattr(c, "name", "") or n) for c, n in zip(cases, names, strict=True)]
+        optimal = domain.describe().scale.optimal_below
         validation = ValidationRecord(
-            case_names=["v0_open", "v1_barrier", "v2_u_trap"], quality=shown,
-            solved=[q < 0.1 for q in shown], quality_mean=sum(shown) / 3,
+            case_names=names, quality=shown,
+            solved=[q < optimal for q in shown], quality_mean=sum(shown) / 3,
             archive_best_mean=0.19, archive_size=60,
         )  # fmt: skip
     return StageFeedback(
@@ -72,20 +101,31 @@ def prompt() -> None:
 )
 @click.option("--after", default=2, show_default=True, type=click.IntRange(1, 99),
               help="For --message feedback: the stage just finished.")  # fmt: skip
-def show(preset: str, feedback: str, stages: int, message: str, after: int) -> None:
+@click.option(
+    "--domain",
+    "domain_name",
+    default=RunConfig.model_fields["domain"].default,
+    show_default=True,
+    help="The domain whose description fills the templates.",
+)
+def show(
+    preset: str, feedback: str, stages: int, message: str, after: int, domain_name: str
+) -> None:
     """Print one message of PRESET (a name or a folder) as a model would receive it.
 
     Feedback and repair messages are filled with made-up numbers and problems.
     """
-    from currigen.curriculum import CaseProblem, CaseProposal, CaseRejection
+    from currigen.curriculum import CaseProposal, CaseRejection
 
-    book = _book(preset, feedback, stages)
+    domain = _domain(domain_name)
+    book = _book(domain, preset, feedback, stages)
     if message == "feedback":
-        text, images = book.feedback(_example_feedback(feedback, stages, min(after, stages - 1)))
+        shown = _example_feedback(domain, feedback, stages, min(after, stages - 1))
+        text, images = book.feedback(shown)
         labels = ", ".join(label for label, _ in images) or "none"
         text += f"\n[attached images: {labels}]\n"
     elif message == "repair":
-        problem = CaseProblem("row-length", "row 4 has 14 characters but needs exactly 15")
+        problem = _example_problem(domain)
         bad = CaseRejection(2, CaseProposal("", "", "", "llm"), (problem,), 1, 1)
         text = book.repair(bad)
     else:

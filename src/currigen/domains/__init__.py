@@ -5,12 +5,18 @@ a factory ``factory(test_cases, options)``. The built-in ones are listed here by
 ``"module:attribute"`` path and imported on first use; a separately installed package adds one
 through the ``currigen.domains`` entry point (see :mod:`currigen._plugins` and
 docs/extending.md), and :func:`register_domain` adds one in-process. No change to the loop.
+
+This module is the one place outside a plug-in that names its modules, as ``"module:attr"``
+strings resolved by ``importlib`` when they are first needed: the plug-in factory, and the
+prompt presets a built-in plug-in ships (:func:`domain_presets`).
 """
 
 from __future__ import annotations
 
 import importlib
 from collections.abc import Mapping
+from importlib import resources
+from importlib.resources.abc import Traversable
 from typing import Any
 
 from currigen._plugins import DOMAINS, PluginError, installed, load
@@ -19,6 +25,22 @@ from currigen.curriculum import DomainPlugin, DomainView, GenericView, PluginFac
 _REGISTRY: dict[str, str | PluginFactory] = {
     "navigation": "currigen.domains.navigation._plugin:make_plugin",
 }
+
+# Prompt presets the built-in plug-ins ship, by name: "package:folder", a folder of templates
+# inside the package (read as package data, so naming it imports only the package itself).
+_PRESETS: dict[str, str] = {
+    "paper": "currigen.domains.navigation:prompts/paper",
+}
+
+
+def domain_presets() -> dict[str, Traversable]:
+    """The prompt presets that the built-in plug-ins ship (their wording is the domain's), by
+    name, as folders of templates."""
+    found = {}
+    for name, where in _PRESETS.items():
+        package, _, folder = where.partition(":")
+        found[name] = resources.files(package).joinpath(folder)
+    return found
 
 
 def register_domain(name: str, factory: str | PluginFactory, *, replace: bool = False) -> None:
@@ -75,4 +97,4 @@ def domain_view(name: str, options: Mapping[str, Any] | None = None) -> DomainVi
         return GenericView(name)
 
 
-__all__ = ["available_domains", "domain_view", "make_plugin", "register_domain"]
+__all__ = ["available_domains", "domain_presets", "domain_view", "make_plugin", "register_domain"]

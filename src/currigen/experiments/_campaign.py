@@ -33,6 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from currigen.curriculum._protocols import Feedback
 from currigen.experiments._effects import DEFAULT_MARGIN
+from currigen.teachers._presets import builtin_presets
 
 #: Evaluations of the paper's batch runs (its §4 says 40,000).
 PAPER_BATCH_EVALUATIONS = 40_000
@@ -107,9 +108,10 @@ class MethodSpec(_Strict):
             raise ValueError(
                 f"prompt applies to llm, llm-static and manual teachers, not {self.teacher!r}"
             )
-        if self.prompt not in ("paper", "guided") and not Path(self.prompt).is_dir():
+        presets = builtin_presets()
+        if self.prompt not in presets and not Path(self.prompt).is_dir():
             raise ValueError(
-                f"prompt {self.prompt!r} is neither a preset (paper, guided) nor a folder"
+                f"prompt {self.prompt!r} is neither a preset ({', '.join(presets)}) nor a folder"
             )
         return self
 
@@ -370,7 +372,7 @@ def _teacher_spec(spec: str) -> str:
 
 def _prompt_path(prompt: str) -> str:
     """A preset name as it is; a template folder as an absolute path (workers may chdir)."""
-    return prompt if prompt in ("paper", "guided") else str(Path(prompt).resolve())
+    return prompt if prompt in builtin_presets() else str(Path(prompt).resolve())
 
 
 def _format_errors(path: Path, error: ValidationError) -> str:

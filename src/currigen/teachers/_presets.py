@@ -7,9 +7,11 @@ A preset is a folder holding one template per message kind (:data:`TEMPLATES`: `
     description = "one line shown by --help and in the report"
     domains = ["navigation"]   # the domains its wording is written for; absent = any domain
 
-The built-in presets are ``currigen/prompts/paper`` (the paper's prompts, in our words) and
-``currigen/prompts/guided`` (a richer text). ``--prompt DIR`` uses a folder of your own; copy a
-built-in one to start (``docs/prompts.md`` lists every value a template gets).
+The built-in presets are ``currigen/prompts/guided`` (a richer text that fills itself from any
+domain's description) and those the built-in domain plug-ins ship, whose wording is the
+domain's: navigation's ``paper`` (the paper's prompts, in our words), found through the domain
+registry (:func:`currigen.domains.domain_presets`). ``--prompt DIR`` uses a folder of your own;
+copy a built-in one to start (``docs/prompts.md`` lists every value a template gets).
 
 Templates are Jinja with ``StrictUndefined``: a value a template uses but is not given fails
 loudly instead of leaking ``{{ name }}`` to a model. :meth:`PromptPreset.check` goes further
@@ -29,14 +31,35 @@ import tomllib
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
+from importlib.resources.abc import Traversable
 from pathlib import Path
+from typing import Any
 
 from currigen._atomic import atomic_write_text
 
-BUILTIN_PRESETS = ("paper", "guided")
-"""Names of the presets shipped in ``currigen/prompts/``; ``paper`` is the default."""
+CORE_PRESETS = ("guided",)
+"""Presets shipped in ``currigen/prompts/``: their wording is no domain's."""
 
 DEFAULT_PRESET = "paper"
+"""The preset of a run that names none (``RunConfig.prompt``): the paper's, which the
+navigation plug-in ships."""
+
+
+def builtin_presets() -> dict[str, Traversable]:
+    """Every built-in preset by name: the domain plug-ins' first, then the core's."""
+    from currigen.domains import domain_presets
+
+    core = {name: resources.files("currigen") / "prompts" / name for name in CORE_PRESETS}
+    return {**domain_presets(), **core}
+
+
+def __getattr__(name: str) -> Any:
+    # BUILTIN_PRESETS is computed on first use, so importing this module does not import the
+    # domain registry (``--help`` stays fast).
+    if name == "BUILTIN_PRESETS":
+        return tuple(builtin_presets())
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 PROMPTED_TEACHERS = frozenset({"llm", "llm-static", "hybrid", "manual"})
 """Teachers whose messages come from a prompt preset (``RunConfig.prompt``)."""
@@ -150,7 +173,7 @@ class PromptPreset:
 
     @property
     def builtin(self) -> bool:
-        return self.name in BUILTIN_PRESETS
+        return self.name in builtin_presets()
 
     def check(self, templates: Iterable[str], *, domain: str | None = None) -> None:
         """Raise :class:`PromptError` unless every template in ``templates`` can be rendered.
@@ -253,8 +276,9 @@ def load_preset(spec: str) -> PromptPreset:
     Raises:
         PromptError: no such preset or folder, or an unreadable ``preset.toml``.
     """
-    if spec in BUILTIN_PRESETS:
-        folder = resources.files("currigen") / "prompts" / spec
+    builtin = builtin_presets()
+    if spec in builtin:
+        folder = builtin[spec]
         sources = {p.name: p.read_text(encoding="utf-8") for p in folder.iterdir()
                    if p.name.endswith(".md")}  # fmt: skip
         meta = folder / "preset.toml"
@@ -262,7 +286,7 @@ def load_preset(spec: str) -> PromptPreset:
     path = Path(spec).expanduser()
     if not path.is_dir():
         raise PromptError(
-            f"--prompt {spec!r} is neither a built-in preset ({', '.join(BUILTIN_PRESETS)}) nor "
+            f"--prompt {spec!r} is neither a built-in preset ({', '.join(builtin)}) nor "
             "a folder of templates; copy one with `currigen prompt copy paper DIR`"
         )
     sources = {p.name: p.read_text(encoding="utf-8") for p in sorted(path.glob("*.md"))}
