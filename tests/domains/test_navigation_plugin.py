@@ -68,7 +68,7 @@ def test_test_arenas_never_reach_the_teacher_or_the_optimizer(nav_run):
     seen_text.append((out / "transcript.jsonl").read_text())
     blob = "\n".join(seen_text)
     assert not any(grid in blob for grid in TEST_GRIDS)
-    assert vars(plugin.domain) == {}  # the domain object holds no cases at all
+    assert set(vars(plugin.domain)) <= {"cell_size"}  # the domain object holds no cases at all
     test_keys = {arena_key(a) for a in load_builtin("test")}
     assert not test_keys & {akey for _, akey in plugin.optimizer.problem.evaluator._records}
 

@@ -105,3 +105,12 @@ def test_a_jgea_stage_is_jgeas_map_elites_on_the_authors_simulator():
     assert result.best_fitness == run.fitness[0].mean()
     warm = train_stage(arenas, evaluations=40, seed=2, options=options, warm_start=result.archive)
     assert warm.evaluations == 40
+
+
+def test_under_jgea_the_teacher_is_told_the_grid_cell_side_the_simulator_reads():
+    from currigen.domains import make_plugin
+
+    paper = make_plugin("navigation", None, {}).domain.describe()
+    jgea = make_plugin("navigation", None, {"profile": "jgea", "cell_size": 0.08}).domain.describe()
+    assert "1 m x 1 m" in paper.task and "1/15 m wide" in paper.case_format
+    assert "1.2 m x 1.2 m" in jgea.task and "Each cell is 0.08 m wide." in jgea.case_format

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 
 import numpy as np
@@ -99,8 +100,22 @@ class NavigationDomain:
     name = "navigation"
     case_key = "grid"
 
+    def __init__(self, cell_size: float | None = None) -> None:
+        # The side of a grid cell the teacher is told: 1/15 m (the paper's 1 m arena) unless
+        # a jgea profile reads grids at JGEA's cell side (0.1 m by default: 1.5 m arenas).
+        self.cell_size = cell_size
+
     def describe(self) -> DomainDescription:
-        return _DESCRIPTION
+        if self.cell_size is None:
+            return _DESCRIPTION
+        side = f"{15 * self.cell_size:g} m"
+        return dataclasses.replace(
+            _DESCRIPTION,
+            task=_DESCRIPTION.task.replace("a 1 m x 1 m arena", f"a {side} x {side} arena"),
+            case_format=_DESCRIPTION.case_format.replace(
+                "Each cell is 1/15 m wide.", f"Each cell is {self.cell_size:g} m wide."
+            ),
+        )
 
     def parse_case(self, text: str, *, name: str) -> AnyArena:
         # A teacher is asked for grids, but run records also hold arenas of segments served

@@ -20,8 +20,8 @@ def make_plugin(test_cases: str | None = "builtin:test", options: Mapping[str, A
             (a plug-in to describe, estimate or report with).
         options: :meth:`NavigationOptions.from_mapping` fields, e.g. ``{"n_pop": 50}``.
     """
-    domain = NavigationDomain()
     settings = NavigationOptions.from_mapping(options or {})
+    domain = NavigationDomain(settings.cell_size if settings.is_jgea else None)
     optimizer = MapElitesOptimizer(NavigationProblem(settings), settings.map_elites)
     # A problem of its own, so that no test-arena episode ever sits in the optimizer's cache.
     held_out = [] if test_cases is None else domain.load_cases(test_cases)
