@@ -68,15 +68,7 @@ class JgeaEvaluator:
 
         if isinstance(arena, JgeaArena):
             return arena
-        g = arena.jgea_geometry(self.cell_size)
-        start, target = (float(v) for v in g.start), (float(v) for v in g.target)
-        return JgeaArena(
-            segments=g.walls,
-            start=tuple(start),
-            heading=g.heading,
-            target=tuple(target),
-            extent=g.extent,
-        )
+        return JgeaArena.from_geometry(arena.jgea_geometry(self.cell_size))
 
     def evaluate(
         self, trees: Sequence, arenas: Sequence, *, trajectories: bool = False

@@ -33,8 +33,7 @@ def test_a_tree_driven_through_the_env_ends_where_the_jgea_kernel_ends(name):
     episodes = simulate_jgea([tree], arena)
     env = NavigationEnv(arena, profile="jgea")
     total, info = _drive(env, tree)
-    episode = env._jgea
-    assert (episode.x, episode.y, episode.heading) == tuple(episodes.final_pose[0, 0])
+    assert env._jgea.pose == tuple(episodes.final_pose[0, 0])
     assert info["distance"] == episodes.final_d[0, 0]
     assert total == pytest.approx(-episodes.fitness[0, 0], abs=1e-12)
 
@@ -43,9 +42,9 @@ def test_the_first_step_does_not_move_and_the_first_inputs_are_all_zeros():
     env = NavigationEnv(oracle_arenas()["emptySW2NE"], profile="jgea")
     obs, _ = env.reset(seed=0)
     assert obs.shape == (21,) and not obs.any()
-    start = (env._jgea.x, env._jgea.y)
+    start = env._jgea.pose
     env.step(np.array([0.0]))
-    assert (env._jgea.x, env._jgea.y) == start
+    assert env._jgea.pose == start
 
 
 def test_the_jgea_env_passes_the_gymnasium_env_checker():

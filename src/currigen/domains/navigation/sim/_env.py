@@ -7,7 +7,7 @@ per-step reward is chosen so that an episode's return is ``-f_single``:
 ``-(1 - w) d(k) / T`` every step, plus ``-w d(T)`` at the last step.
 
 ``profile="jgea"`` (or ``"jgea-jan29"``: the operators are the policy's business, not the
-environment's) runs the authors' simulator instead (:mod:`._env_jgea`): the observation is
+environment's) runs the authors' simulator instead (``JgeaStepper``): the observation is
 JGEA's 21 inputs in JGEA's order, the first step does not move, NaN steering stops the robot,
 and the return is ``-(0.1 mean d + 0.9 d(600))`` over JGEA's 600 states. The arena is read in
 JGEA's frame at ``cell_size`` metres a grid cell.
@@ -68,12 +68,12 @@ class NavigationEnv(gym.Env):
         self._jgea = None
         if profile_named(profile).is_jgea:
             from currigen.domains.navigation._jgea_batch import JgeaEvaluator
-            from currigen.domains.navigation.sim._env_jgea import JgeaEpisode
             from currigen.domains.navigation.sim._jgea import JgeaArena
+            from currigen.domains.navigation.sim._jgea_step import JgeaStepper
 
             if not isinstance(arena, JgeaArena):
                 arena = JgeaEvaluator(cell_size=cell_size).geometry(arena)
-            self._jgea = JgeaEpisode(arena)
+            self._jgea = JgeaStepper(arena)
             # Readings and means lie in [-1, 1]; a trend is at most 2 over the 0.1 s of a step.
             self.observation_space = spaces.Box(-20.0, 20.0, shape=(21,), dtype=np.float64)
             self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float64)
@@ -111,8 +111,9 @@ class NavigationEnv(gym.Env):
         super().reset(seed=seed)
         if self._jgea is not None:
             obs = self._jgea.reset()
-            self._path = [(self._jgea.x, self._jgea.y)]
-            return obs, {"distance": self._jgea.distance()}
+            self._path = [self._jgea.pose[:2]]
+            (x, y, _), (tx, ty) = self._jgea.pose, self._jgea.arena.target
+            return obs, {"distance": float(np.hypot(x - tx, y - ty))}
         self._pose = np.array([*self._pack.starts[0], 0.0])
         self._k = 0
         self._path = [(self._pose[0], self._pose[1])]
@@ -123,17 +124,20 @@ class NavigationEnv(gym.Env):
         return float(np.hypot(*(self._pose[:2] - self._pack.targets[0])))
 
     def _jgea_step(self, action):
-        episode = self._jgea
+        stepper = self._jgea
         h = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0], -1.0, 1.0))
-        obs, blocked = episode.step(h)
-        self._path.append((episode.x, episode.y))
-        d = episode.distance()
-        reward = -0.1 * d / 600
-        if episode.done:
+        obs = stepper.step_steering(h)
+        self._path.append(stepper.pose[:2])
+        d = stepper.distances[-1]
+        reward = -0.1 * d / 600  # the mean of JGEA's fitness is over its 600 states
+        if stepper.done:
             reward -= 0.9 * d
-            obs = np.zeros(21)  # no further input: the episode is over
-        info = {"distance": d, "collided": blocked, "reached": d < self.config.reach_threshold}
-        return obs, float(reward), False, episode.done, info
+        info = {
+            "distance": d,
+            "collided": stepper.blocked,
+            "reached": d < self.config.reach_threshold,
+        }
+        return obs, float(reward), False, stepper.done, info
 
     def step(self, action):
         if self._jgea is not None:
