@@ -149,6 +149,39 @@ def _metrics(level: float, k: int, n: int, cases: list[str], rng: np.random.Gene
     }
 
 
+#: On a test set whose label holds "wide", these teachers do this much worse (a made-up shift,
+#: so that a pair's verdict flips between sets).
+_WIDE_SHIFT = {"expert": 0.35, "procedural": -0.1}
+
+
+def _several_sets(metrics: dict, config: dict, k: int, n: int, rng) -> dict:
+    """``metrics`` with one set per spec of ``config["test_cases"]`` (pooled at the top)."""
+    from currigen.curriculum import set_label
+
+    teacher = str(config.get("teacher", "expert")).split(":", 1)[0]
+    sets, cases = [], []
+    for spec in config["test_cases"]:
+        label = set_label(spec)
+        shift = _WIDE_SHIFT.get(teacher, 0.0) if "wide" in label else 0.0
+        part = _metrics(_level(config) + shift, k, n, [], rng)
+        for c in part["test"]:
+            c["name"] = f"{label}/{c['name']}"
+        cases += part["test"]
+        keys = ("f_test", "archive_best_test", "f_val_test")
+        sets.append(
+            {
+                "name": label,
+                "cases": [c["name"] for c in part["test"]],
+                **{key: part[key] for key in keys},
+            }
+        )
+    pooled = {
+        key: float(np.mean([x[key] for x in sets]))
+        for key in ("f_test", "archive_best_test", "f_val_test")
+    }
+    return {**metrics, **pooled, "test": cases, "test_sets": sets}
+
+
 def start(config: dict[str, Any], out_dir: Path, *, hostile_text: bool = False) -> None:
     """Write a complete synthetic run into ``out_dir`` (campaign backend entry point).
 
@@ -213,6 +246,8 @@ def _continue(config: dict[str, Any], out: Path, *, hostile_text: bool) -> None:
             usage=usage,
         )
         metrics = _metrics(_level(config), k, n, bag, rng)
+        if not isinstance(config.get("test_cases", ""), str):
+            metrics = _several_sets(metrics, config, k, n, rng)
         sdir = out / "stages" / f"stage_{k:02d}"
         sdir.mkdir(parents=True, exist_ok=True)
         imgs = {name: draw_grid(bag[-1], rng) for name in ("progression", "behaviour", "test")}

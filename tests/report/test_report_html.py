@@ -235,4 +235,4 @@ def test_campaign_report_opens_with_the_comparison_table_and_the_paper_figure(
     for method, metric, value in cells:
         row = summary[(summary["method"] == method) & (summary["metric"] == metric)]
         assert float(value) == float(row["median"].iloc[0])
-    assert headline.count("best</span>") == 4 and "vs best: p " in headline
+    assert headline.count("best</span>") == 4 and "vs best: " in headline and ", p " in headline

@@ -26,7 +26,7 @@ from rich.text import Text
 from currigen._clock import clock
 from currigen.cli import _columns as col
 from currigen.cli._eta import RunEta
-from currigen.curriculum import CaseProposal, NullProgress, RunConfig, StageRecord, Usage
+from currigen.curriculum import CaseProposal, NullProgress, RunConfig, StageRecord, Usage, set_specs
 
 # Teachers whose wait is a person typing: no spinner may redraw over their prompt.
 _INTERACTIVE_TEACHERS = ("manual",)
@@ -160,7 +160,7 @@ class RunProgress(NullProgress):
         )
         self._say(
             f"[bold]currigen run[/] {escape(str(out_dir))}: {schedule}, teacher "
-            f"{escape(c.teacher)}, test arenas {escape(c.test_cases)}{where}"
+            f"{escape(c.teacher)}, test arenas {escape(', '.join(set_specs(c.test_cases)))}{where}"
         )
 
     def teacher_asked(self, stage: int) -> None:

@@ -15,6 +15,7 @@ Entry points:
 from currigen.curriculum._accept import CurriculumStopped
 from currigen.curriculum._config import RunConfig, equal_episode_budget
 from currigen.curriculum._feedback import case_name
+from currigen.curriculum._metrics import TestSetScore
 from currigen.curriculum._pictures import draw_missing_pictures, stage_pictures
 from currigen.curriculum._progress import NullProgress, ProgressSink
 from currigen.curriculum._protocols import (
@@ -78,8 +79,14 @@ from currigen.curriculum._run_cases import (
 from currigen.curriculum._rundir import RunDirectory, RunDirectoryError
 from currigen.curriculum._runner import resolve_plugin, resolve_teacher, resume_run, run_curriculum
 from currigen.curriculum._seeding import stage_seed, teacher_rng, teacher_seed
+from currigen.curriculum._test_sets import SEPARATOR as SET_SEPARATOR
+from currigen.curriculum._test_sets import set_label, set_specs
 
 __all__ = [
+    "SET_SEPARATOR",
+    "TestSetScore",
+    "set_label",
+    "set_specs",
     "RUN_PREFIX",
     "RunCase",
     "RunCases",

@@ -8,6 +8,7 @@ from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator
 
 from currigen.curriculum._protocols import Feedback
 from currigen.curriculum._selection import SELECTION_SIZE
+from currigen.curriculum._test_sets import check_set_labels
 
 
 def equal_episode_budget(evaluations: int, stages: int) -> int:
@@ -47,8 +48,10 @@ class RunConfig(BaseModel):
         stages: Number of stages, and of cases in the curriculum.
         evaluations: Fitness evaluations per stage (progressive administration).
         seed: Run seed; every stage and teacher seed derives from it.
-        test_cases: Held-out cases for generalization metrics (``"builtin:test"`` or a path);
-            never shown to the teacher or the optimizer.
+        test_cases: Held-out cases for generalization metrics (``"builtin:test"`` or a path),
+            or a list of such sets, each scored on its own and then pooled (see
+            :mod:`currigen.curriculum._test_sets`); never shown to the teacher or the
+            optimizer. A list of one is recorded as that one spec.
         administration: ``"progressive"`` (design §1) or ``"batch"``: ONE stage on all cases of
             a fixed curriculum with ``batch_evaluations``.
         batch_evaluations: Budget of the batch stage; None means equal episodes with the
@@ -91,7 +94,7 @@ class RunConfig(BaseModel):
     stages: int = Field(8, ge=1, le=100)
     evaluations: int = Field(10_000, ge=1)
     seed: int = Field(0, ge=0)
-    test_cases: str = Field(
+    test_cases: str | list[str] = Field(
         "builtin:test", validation_alias=AliasChoices("test_cases", "test_arenas")
     )
     administration: Literal["progressive", "batch"] = "progressive"
@@ -115,6 +118,14 @@ class RunConfig(BaseModel):
         if not value.strip():
             raise ValueError("teacher spec is empty; use e.g. 'procedural' or 'file:PATH'")
         return value.strip()
+
+    @field_validator("test_cases")
+    @classmethod
+    def _test_sets(cls, value: str | list[str]) -> str | list[str]:
+        if isinstance(value, str):
+            return value
+        check_set_labels(value)
+        return value[0] if len(value) == 1 else list(value)
 
     @field_validator("prompt")
     @classmethod

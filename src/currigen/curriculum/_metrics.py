@@ -51,6 +51,27 @@ class CaseScore(BaseModel):
         return upgrade_case_score(data)
 
 
+class TestSetScore(BaseModel):
+    """One held-out set of a run that has several (``StageMetrics.test_sets``).
+
+    Attributes:
+        name: The set's label (:func:`currigen.curriculum._test_sets.set_label`).
+        cases: Its cases' names in the per-case scores (``<label>/<case>``).
+        f_test: s* on the set.
+        archive_best_test: The lowest fitness on the set of any archive member.
+        f_val_test: s_v on the set, or None when the run chose no s_v.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+    __test__ = False  # not a test class, whatever pytest reads into its name
+
+    name: str
+    cases: list[str]
+    f_test: float
+    archive_best_test: float
+    f_val_test: float | None = None
+
+
 class StageMetrics(BaseModel):
     """A stage's assessment (``metrics.json``): train and held-out numbers of its results.
 
@@ -64,6 +85,8 @@ class StageMetrics(BaseModel):
         f_val: ``f(s_v; C_val)``: the fitness of s_v, the archive member chosen on the
             selection bag, on that bag; None for a run that chose none.
         f_val_test: ``f(s_v; C_test)``, s_v on the held-out cases; None without either.
+        test_sets: With several held-out sets, each set's own numbers (the fields above are
+            then pooled over all their cases); None, and left out of the records, with one.
     """
 
     model_config = ConfigDict(extra="forbid")
@@ -76,3 +99,4 @@ class StageMetrics(BaseModel):
     test: list[CaseScore]
     f_val: float | None = None
     f_val_test: float | None = None
+    test_sets: list[TestSetScore] | None = Field(None, exclude_if=lambda v: v is None)

@@ -9,7 +9,7 @@ from pathlib import Path
 import pandas as pd
 
 from currigen._atomic import atomic_write_text
-from currigen.experiments._comparisons import comparisons_table, verdict_table
+from currigen.experiments._comparisons import by_set_table, comparisons_table, verdict_table
 from currigen.experiments._effects import DEFAULT_MARGIN
 from currigen.experiments._stats import (
     ALPHA,
@@ -144,6 +144,16 @@ def write_statistics(campaign_dir: str | Path, stats: CampaignStats) -> list[Pat
             out / "verdicts",
             title="Verdicts: every pair of methods on every metric",
             notes=_NOTES,
+        )
+    per_set = by_set_table(comparisons)
+    if not per_set.empty:
+        paths += write_table(
+            per_set,
+            out / "verdicts_by_set",
+            title="Verdicts on each test set, and pooled",
+            notes="Verdict of a against b (and median(a) - median(b)) on each test set and on "
+            "all their cases pooled. flips: two sets give different decisive verdicts "
+            "(better, worse, equivalent); an inconclusive set is not a flip.",
         )
     paths += write_table(
         stats.summary,

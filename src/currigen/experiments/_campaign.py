@@ -207,7 +207,8 @@ class CampaignSettings(_Strict):
         stages: Curriculum stages (paper: 8).
         evaluations: Fitness evaluations per stage (paper: 10,000).
         test_arenas: Test-arena spec passed to every run as ``RunConfig.test_cases``
-            (``"builtin:test"`` or an arena file path); None keeps the run default.
+            (``"builtin:test"`` or an arena file path), or a list of them: every set is then
+            scored and compared on its own, and pooled; None keeps the run default.
         equivalence_margin: The ``m`` of the verdict "equivalent within +-m": two methods are
             equivalent on a metric when the 90 % interval of their median difference lies
             inside ``(-m, m)`` (in the metric's unit; see ``currigen.experiments._effects``).
@@ -223,7 +224,7 @@ class CampaignSettings(_Strict):
     seeds: list[Seed] | None = Field(None, max_length=MAX_REPETITIONS)
     stages: int = Field(8, ge=1, le=100)
     evaluations: int = Field(10_000, ge=1, le=MAX_EVALUATIONS)
-    test_arenas: str | None = None
+    test_arenas: str | list[str] | None = None
     equivalence_margin: float = Field(DEFAULT_MARGIN, gt=0, le=1e6)
     profile: str | None = Field(None, min_length=1)
 

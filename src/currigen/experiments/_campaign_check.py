@@ -258,7 +258,7 @@ def run_problems(campaign: Campaign, source: str | Path) -> list[str]:
             problems.append(f"{where}: run config: {_exception_text(exc)}")
             continue
         test_field = _test_cases_field(campaign, m, where)
-        key = (config.domain, config.test_cases, repr(sorted(config.optimizer.items())))
+        key = (config.domain, repr(config.test_cases), repr(sorted(config.optimizer.items())))
         if key not in plugins:
             plugins[key] = _plugin_or_problems(config, test_field, where)
         plugin, found = plugins[key]

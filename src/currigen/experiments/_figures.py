@@ -19,7 +19,7 @@ import pandas as pd  # noqa: E402
 
 from currigen._atomic import atomic_write_bytes  # noqa: E402
 from currigen.experiments._palette import method_colors  # noqa: E402
-from currigen.experiments._tidy import METRICS, final_rows, method_labels  # noqa: E402
+from currigen.experiments._tidy import AT, METRICS, final_rows, method_labels  # noqa: E402
 
 AXIS_LABELS = {
     "f_train": r"$f(s^\star; C_\mathrm{train})$",
@@ -279,7 +279,8 @@ def campaign_figures(
     labels = method_labels(campaign_dir)
     final = final_rows(results)
     paths: list[Path] = []
-    metrics = list(stats.pairwise) or list(METRICS[:3])
+    # Figures show the pooled metrics; each test set's own are in the tables and the report.
+    metrics = [m for m in stats.pairwise if AT not in m] or list(METRICS[:3])
     for metric in metrics:
         fig, ax = plt.subplots(figsize=(4.2, 3.2))
         plot_progression(ax, results, metric, methods, colors, labels)

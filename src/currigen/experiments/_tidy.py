@@ -3,7 +3,9 @@
 Columns: ``method, variant, rep, seed, stage, n_cases, f_train, f_test, archive_best_test,
 f_val_test`` (s_v, the archive member chosen on the selection bag, on the test cases; NaN for
 runs that chose none);
-for every held-out case ``test_<case>_quality`` and ``test_<case>_solved`` (the metrics
+with several test sets, ``f_test@<set>``, ``archive_best_test@<set>`` and ``f_val_test@<set>``
+for each set (the plain columns are then pooled over all sets' cases); for every held-out case
+``test_<case>_quality`` and ``test_<case>_solved`` (the metrics
 contract) and one ``test_<case>_<extra>`` per extra the domain records (navigation:
 ``final_distance``, ``mean_distance``, ``min_distance``, ``collisions``); then ``profile``
 (the domain's semantics profile the run names, ``""`` when it names none), ``evaluations,
@@ -29,6 +31,23 @@ from currigen._atomic import atomic_write_bytes, atomic_write_text
 from currigen.curriculum import RunDirectory, StageRecord
 
 METRICS = ("f_train", "f_test", "archive_best_test", "f_val_test")
+#: The metrics each of several test sets has on its own.
+SET_METRICS = ("f_test", "archive_best_test", "f_val_test")
+#: Between a metric and a test set's label in a column name: ``f_test@test-wide``.
+AT = "@"
+
+
+def per_set(metric: str, label: str) -> str:
+    """The column of ``metric`` on the test set ``label``."""
+    return f"{metric}{AT}{label}"
+
+
+def split_metric(column: str) -> tuple[str, str | None]:
+    """``("f_test", "test-wide")`` for ``f_test@test-wide``; ``(column, None)`` when pooled."""
+    metric, at, label = column.partition(AT)
+    return (metric, label) if at else (column, None)
+
+
 _LEADING = ["method", "variant", "rep", "seed", "stage", "n_cases", *METRICS]
 _TRAILING = [
     "profile",
@@ -56,6 +75,10 @@ def _stage_row(stage: StageRecord, base: dict) -> dict:
         "output_tokens": stage.usage.output_tokens,
         "cost_usd": stage.usage.cost_usd,
     }
+    for part in metrics.test_sets or ():
+        for m in SET_METRICS:
+            value = getattr(part, m)
+            row[per_set(m, part.name)] = np.nan if value is None else value
     for t in metrics.test:
         row[f"test_{t.name}_quality"] = t.quality
         row[f"test_{t.name}_solved"] = t.solved
@@ -106,10 +129,11 @@ def tidy_results(campaign_dir: str | Path) -> pd.DataFrame:
     if frame.empty:
         return pd.DataFrame(columns=_LEADING + _TRAILING)
     tests = sorted(c for c in frame.columns if c.startswith("test_"))
+    sets = [c for c in frame.columns if AT in c]  # in the order the runs name their sets
     for col in _LEADING + _TRAILING:
         if col not in frame:
             frame[col] = None
-    frame = frame[_LEADING + tests + _TRAILING]
+    frame = frame[_LEADING + sets + tests + _TRAILING]
     order = method_order(root) or sorted(frame["method"].unique())
     frame["method"] = pd.Categorical(frame["method"], categories=order, ordered=True)
     frame["variant"] = pd.Categorical(frame["variant"], categories=["progressive", "batch"])
@@ -128,7 +152,7 @@ def _typed(frame: pd.DataFrame, tests: list[str]) -> pd.DataFrame:
             frame[col] = pd.array(frame[col], dtype="boolean")
         elif col.endswith("_quality") or pd.api.types.is_numeric_dtype(values):
             frame[col] = pd.to_numeric(frame[col], errors="coerce").astype(float)
-    for col in ("cost_usd", "wall_time_s", *METRICS):
+    for col in ("cost_usd", "wall_time_s", *METRICS, *(c for c in frame.columns if AT in c)):
         frame[col] = pd.to_numeric(frame[col], errors="coerce").astype(float)
     return frame
 
@@ -150,9 +174,10 @@ def read_results(path: str | Path) -> pd.DataFrame:
             if col.endswith(old) and f"{stem}{new}" not in frame:
                 frame[f"{stem}{new}"] = frame[col]
     leading = [c for c in _LEADING if c in frame]
+    sets = [c for c in frame.columns if AT in c]
     trailing = [c for c in _TRAILING if c in frame]
     tests = sorted(c for c in frame.columns if c.startswith("test_"))
-    return _typed(frame[leading + tests + trailing].copy(), tests)
+    return _typed(frame[leading + sets + tests + trailing].copy(), tests)
 
 
 def method_order(campaign_dir: str | Path) -> list[str]:
@@ -182,10 +207,15 @@ def final_rows(results: pd.DataFrame, *, variant: str = "progressive") -> pd.Dat
 
 
 def metric_columns(results: pd.DataFrame) -> list[str]:
-    """The metrics a campaign compares: those every run has, and ``f_val_test`` when some run
-    chose an s_v (runs of older versions did not)."""
-    optional = {"f_val_test"}
-    return [m for m in METRICS if m not in optional or (m in results and results[m].notna().any())]
+    """The metrics a campaign compares: those every run has, ``f_val_test`` when some run
+    chose an s_v (runs of older versions did not), then each test set's own, set by set."""
+
+    def present(column: str) -> bool:
+        return column in results and bool(results[column].notna().any())
+
+    pooled = [m for m in METRICS if m != "f_val_test" or present(m)]
+    labels = list(dict.fromkeys(split_metric(c)[1] for c in results.columns if AT in c))
+    return pooled + [per_set(m, x) for x in labels for m in SET_METRICS if present(per_set(m, x))]
 
 
 def write_results(campaign_dir: str | Path, results: pd.DataFrame | None = None) -> pd.DataFrame:

@@ -6,12 +6,13 @@ and ``test.png`` and never passes any of it to the teacher or the optimizer.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
-from currigen.curriculum import Assessment, StageMetrics
+from currigen.curriculum import SET_SEPARATOR as SEPARATOR
+from currigen.curriculum import Assessment, StageMetrics, TestSetScore
 from currigen.qd._optimizer import MapElitesState
 from currigen.qd._problem import BagProblem
 
@@ -22,12 +23,24 @@ class MapElitesAssessor:
     Args:
         problem: The domain's problem. Give the assessor its own instance, so that no held-out
             result ever sits in a cache the optimizer reads.
-        test_cases: The held-out cases (each with a ``name``).
+        test_cases: The held-out cases (each with a ``name``), or several sets of them by
+            label: each set is then scored on its own and pooled (cases named
+            ``<label>/<name>``; see :mod:`currigen.curriculum._test_sets`).
     """
 
-    def __init__(self, problem: BagProblem, test_cases: Sequence[Any]) -> None:
+    def __init__(
+        self, problem: BagProblem, test_cases: Sequence[Any] | Mapping[str, Sequence[Any]]
+    ) -> None:
         self.problem = problem
-        self._test = list(test_cases)
+        if isinstance(test_cases, Mapping):
+            sets = {label: list(cases) for label, cases in test_cases.items()}
+            self._test = [c for cases in sets.values() for c in cases]
+            self._names = [f"{label}{SEPARATOR}{c.name}" for label, cs in sets.items() for c in cs]
+            self._sets = {label: len(cases) for label, cases in sets.items()}
+        else:
+            self._test = list(test_cases)
+            self._names = [c.name for c in self._test]
+            self._sets = None
 
     @property
     def n_test(self) -> int:
@@ -69,16 +82,45 @@ class MapElitesAssessor:
         if not self._test:
             metrics = StageMetrics(f_test=None, archive_best_test=None, test=[], **common)
             return Assessment(metrics=metrics, test_png=None, selected=selected)
-        names = [c.name for c in self._test]
+        names = self._names
         test = self.problem.evaluate([best], self._test)
-        archive = self.problem.evaluate([e.solution for e in elites], self._test)
-        archive_means = archive.fitness.mean(axis=1)
+        archive = self.problem.evaluate([e.solution for e in elites], self._test).fitness
+        star, val = test.fitness[0], chosen
         metrics = StageMetrics(
-            f_test=float(test.fitness[0].mean()),
-            archive_best_test=float(np.min(archive_means)),
+            **_scores(star, archive, val),
             test=test.case_scores(names),
-            f_val_test=None if chosen is None else float(archive_means[chosen]),
+            test_sets=self._per_set(star, archive, val),
             **common,
         )
         png = self.problem.render_behaviour(best, self._test, names) if picture else None
         return Assessment(metrics=metrics, test_png=png, selected=selected)
+
+    def _per_set(
+        self, star: np.ndarray, archive: np.ndarray, chosen: int | None
+    ) -> list[TestSetScore] | None:
+        """Each set's own scores, from the columns of the pooled evaluation."""
+        if self._sets is None:
+            return None
+        scores, start = [], 0
+        for label, n in self._sets.items():
+            part = slice(start, start + n)
+            scores.append(
+                TestSetScore(
+                    name=label,
+                    cases=self._names[part],
+                    **_scores(star[part], archive[:, part], chosen),
+                )
+            )
+            start += n
+        return scores
+
+
+def _scores(star: np.ndarray, archive: np.ndarray, chosen: int | None) -> dict[str, Any]:
+    """``f_test``, ``archive_best_test`` and ``f_val_test`` of s* (``(C,)`` fitness), the
+    archive (``(E, C)``) and s_v (its row, or None) on some held-out cases."""
+    means = archive.mean(axis=1)
+    return {
+        "f_test": float(star.mean()),
+        "archive_best_test": float(means.min()),
+        "f_val_test": None if chosen is None else float(means[chosen]),
+    }

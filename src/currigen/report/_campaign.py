@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 from currigen.report._campaign_headline import campaign_headline
+from currigen.report._campaign_verdicts import verdicts_section
 from currigen.report._html import esc, frame_table, img_file, status, table, toc
 
 _METRIC_TITLES = {
@@ -35,6 +36,12 @@ def _methods(campaign: dict) -> str:
     return table(rows, ["name", "label", "teacher", "feedback", "LLM", "other options"])
 
 
+def _sets(test_arenas) -> str:
+    if not test_arenas:
+        return "run default"
+    return test_arenas if isinstance(test_arenas, str) else ", ".join(test_arenas)
+
+
 def _design(campaign: dict) -> str:
     s = campaign["campaign"]
     batch = campaign.get("batch", {})
@@ -47,8 +54,9 @@ def _design(campaign: dict) -> str:
                 s.get("repetitions"),
                 s.get("stages"),
                 s.get("evaluations"),
-                s.get("test_arenas") or "run default",
+                _sets(s.get("test_arenas")),
                 batch_text,
+                s.get("equivalence_margin", 0.03),
                 ", ".join(map(str, seeds)),
             ]
         ],
@@ -58,6 +66,7 @@ def _design(campaign: dict) -> str:
             "evaluations per stage",
             "test arenas",
             "batch variant",
+            "equivalence margin",
             "seeds per repetition",
         ],
     )
@@ -164,6 +173,7 @@ def campaign_report(root: Path) -> tuple[str, str, str]:
         ("design", "Design", _design(campaign)),
         ("methods", "Methods", _methods(campaign)),
         ("runs", "Runs", _runs(state)),
+        ("verdicts", "Verdicts", verdicts_section(root)),
         ("figures", "Figures", _figures(root)),
         ("statistics", "Statistics", _stats_tables(root)),
     ]

@@ -29,8 +29,9 @@ def _number(value: float) -> str:
     return "NaN" if math.isnan(value) else f"{value:.3f}"
 
 
-def _versus_best(pairs, method: str, best: str) -> tuple[bool, float, float] | None:
-    """``(significant, p_holm, A12(method, best))`` from the pairwise table, or None."""
+def _versus_best(pairs, method: str, best: str) -> dict | None:
+    """The comparison of ``method`` against ``best`` from the pairwise table (turned around
+    when the table has it the other way), or None."""
     if pairs is None:
         return None
     for a, b, flip in ((method, best, False), (best, method, True)):
@@ -38,7 +39,22 @@ def _versus_best(pairs, method: str, best: str) -> tuple[bool, float, float] | N
         if len(row):
             r = row.iloc[0]
             a12 = float(r["A12"])
-            return bool(r["significant"]), float(r["p_holm"]), (1.0 - a12) if flip else a12
+            sign = -1.0 if flip else 1.0
+            low, high = (float(r.get(k, math.nan)) for k in ("ci_low", "ci_high"))
+            verdict = str(r.get("verdict", ""))
+            if flip:
+                low, high = -high, -low
+                verdict = {"better": "worse", "worse": "better"}.get(verdict, verdict)
+            return {
+                "significant": bool(r["significant"]),
+                "p": float(r["p_holm"]),
+                "a12": (1.0 - a12) if flip else a12,
+                "diff": sign * float(r.get("diff", math.nan)),
+                "low": low,
+                "high": high,
+                "verdict": verdict,
+                "margin": float(r.get("margin", math.nan)),
+            }
     return None
 
 
@@ -69,6 +85,20 @@ def _profile_note(profiles: dict[str, str], labels: dict[str, str]) -> str:
     )
 
 
+def _signed(value: float) -> str:
+    return "NaN" if math.isnan(value) else f"{value:+.3f}"
+
+
+def _versus_text(v: dict) -> str:
+    """``worse, +0.050 [+0.010, +0.090]; p 0.010, A12 0.80`` (the verdict first)."""
+    word = v["verdict"]
+    if word == "equivalent":
+        word = f"equivalent within ±{v['margin']:g}"
+    interval = f"{_signed(v['diff'])} [{_signed(v['low'])}, {_signed(v['high'])}]"
+    head = f"{word}, {interval}; " if word else ""
+    return f"vs best: {head}p {_number(v['p'])}, A12 {v['a12']:.2f}"
+
+
 def comparison_table(root: Path, labels: dict[str, str]) -> str:
     """The main comparison table (progressive runs, final stage)."""
     import pandas as pd
@@ -82,7 +112,13 @@ def comparison_table(root: Path, labels: dict[str, str]) -> str:
     metrics = [m for m in COLUMNS if (summary["metric"] == m).any()]
     profiles = method_profiles(root)
     mixed = len(set(profiles.get(m, "") for m in methods)) > 1
-    head = "".join(f"<th>{esc(COLUMNS[m])}</th>" for m in metrics)
+    # With several test sets the plain columns are pooled; each set's f(s*) follows.
+    per_set = [m for m in dict.fromkeys(summary["metric"]) if m.startswith("f_test@")]
+    titles = {**COLUMNS, **{m: f"f(s*) on {m.split('@', 1)[1]} only" for m in per_set}}
+    if per_set:
+        titles["f_test"] = COLUMNS["f_test"] + ", all sets pooled"
+    metrics += per_set
+    head = "".join(f"<th>{esc(titles[m])}</th>" for m in metrics)
     cells: dict[tuple[str, str], str] = {}
     counts: dict[str, int] = {}
     for metric in metrics:
@@ -95,8 +131,9 @@ def comparison_table(root: Path, labels: dict[str, str]) -> str:
         pair_path = root / "stats" / f"pairwise_{metric}.csv"
         pairs = pd.read_csv(pair_path, keep_default_na=False) if pair_path.exists() else None
         if pairs is not None:
-            for col in ("p_holm", "A12"):
-                pairs[col] = pd.to_numeric(pairs[col], errors="coerce")
+            for col in ("p_holm", "A12", "diff", "ci_low", "ci_high", "margin"):
+                if col in pairs:  # tables of older campaigns lack the effect sizes
+                    pairs[col] = pd.to_numeric(pairs[col], errors="coerce")
             pairs["significant"] = pairs["significant"].astype(str) == "True"
         for method in methods:
             best = best_of[profiles.get(method, "")]
@@ -112,11 +149,10 @@ def comparison_table(root: Path, labels: dict[str, str]) -> str:
                 versus = _versus_best(pairs, method, best) if best else None
                 body = esc(text)
                 if versus is not None:
-                    significant, p, a12 = versus
-                    star = "*" if significant else ""
+                    star = "*" if versus["significant"] else ""
                     body += (
                         f'<span class="mark">{star}</span><br><span class="note">'
-                        f"vs best: p {_number(p)}, A12 {a12:.2f}</span>"
+                        f"{esc(_versus_text(versus))}</span>"
                     )
             cells[(method, metric)] = f'<td class="num" {attrs}>{body}</td>'
     profile_head = "<th>profile</th>" if mixed else ""
@@ -135,8 +171,10 @@ def comparison_table(root: Path, labels: dict[str, str]) -> str:
         '<p class="note">Final stage of the complete progressive runs: median [first quartile, '
         "third quartile] over repetitions; every metric is a cost (lower is better). Bold: the "
         "best median of the column. * : differs from the best (two-sided Mann-Whitney U, "
-        "Holm-corrected over the pairs of that metric, p &lt; 0.05). A12(method, best) &gt; 0.5 "
-        "means the method tends to be worse than the best.</p>"
+        "Holm-corrected over the pairs of that metric, p &lt; 0.05). Under each cell: the "
+        "verdict against the best, the median difference with its 95 % bootstrap interval, "
+        "then p and A12(method, best) (&gt; 0.5: the method tends to be worse). The "
+        "Verdicts section explains the words.</p>"
     )
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from currigen.curriculum import RunConfig
+from currigen.curriculum import RunConfig, set_specs
 from currigen.report._html import esc
 
 _MODALITIES = {
@@ -147,7 +147,10 @@ _ROWS: dict[str, tuple[str, Callable[[Any, Mapping[str, Any]], str]]] = {
     "stages": ("stages", lambda v, c: _count(v, "stages, one new case each")),
     "evaluations": ("evaluations", lambda v, c: _count(v, "fitness evaluations per stage")),
     "seed": ("seed", lambda v, c: f"{v} (every stage and teacher seed derives from it)"),
-    "test_cases": ("test cases", lambda v, c: f"{v} (never shown to teacher or optimizer)"),
+    "test_cases": (
+        "test cases",
+        lambda v, c: f"{', '.join(set_specs(v))} (never shown to teacher or optimizer)",
+    ),
     "administration": ("administration", lambda v, c: str(v)),
     "batch_evaluations": ("batch budget", _batch),
     "repair_tries": ("repair tries", lambda v, c: _count(v, "times an invalid case goes back")),
