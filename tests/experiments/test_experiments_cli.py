@@ -98,3 +98,24 @@ def test_campaign_select_tells_every_run_which_policy_best_json_holds(tmp_path, 
     assert result.exit_code == 0, result.output
     configs = [json.loads(p.read_text()) for p in out.glob("runs/expert/rep_*/config.json")]
     assert configs and all(c["select"] == "validation" for c in configs)
+
+
+def test_campaign_plan_reads_a_finished_campaign_and_prints_repetitions_and_time(
+    tmp_path, analysed_campaign
+):
+    # The pilot: 3 methods x 4 reps of made-up runs (conftest). Plan the smoke file's
+    # expert/random against it: random is far worse, so few repetitions settle it.
+    result = CliRunner().invoke(
+        cli, ["campaign", str(SMOKE), "--plan", str(analysed_campaign), "--workers", "2"]
+    )
+    assert result.exit_code == 0, result.output
+    row = next(line.split() for line in result.stdout.splitlines() if line.startswith("f_test "))
+    metric, a, b, pilot_n, diff, needed, time = row
+    assert (a, b, pilot_n) == ("expert", "random", "4") and float(diff) < 0
+    assert 2 <= int(needed) <= 10 and time.count(":") == 2
+    assert "repetitions" in result.stdout and "worker(s)" in result.stdout
+
+
+def test_campaign_plan_of_an_empty_directory_is_a_usage_error(tmp_path):
+    result = CliRunner().invoke(cli, ["campaign", str(SMOKE), "--plan", str(tmp_path)])
+    assert result.exit_code == 2 and "no complete progressive run" in result.output

@@ -54,6 +54,17 @@ _EXECUTORS = ("local", "ray", "serial")  # = currigen.experiments.EXECUTORS, kep
     "method, then stop: nothing is called or written, no key is needed.",
 )
 @click.option(
+    "--plan",
+    "pilot",
+    default=None,
+    type=click.Path(exists=True, file_okay=False, path_type=Path),
+    metavar="PILOT_DIR",
+    help="Read the finished campaign in PILOT_DIR and print, for every pair of FILE's methods "
+    "and every test metric, the repetitions that detect its observed difference with 80 % "
+    "power and the wall time they would take here (from the pilot's run times, at --workers); "
+    "then stop.",
+)
+@click.option(
     "--select",
     type=click.Choice(["train", "validation"]),
     default=None,
@@ -73,6 +84,7 @@ def campaign(
     methods: str | None,
     no_analysis: bool,
     dry_run: bool,
+    pilot: Path | None,
     select: str | None,
     quiet: bool,
 ) -> None:
@@ -99,6 +111,9 @@ def campaign(
     if select is not None:
         spec = spec.model_copy(update={"defaults": {**spec.defaults, "select": select}})
     selected = [m.strip() for m in methods.split(",") if m.strip()] if methods else None
+    if pilot is not None:
+        _print_plan(spec, pilot, workers)
+        return
     if dry_run:
         from currigen.estimate import print_campaign_estimate
 
@@ -140,6 +155,17 @@ def campaign(
             f"{len(outcome.failed)} run(s) failed: {', '.join(outcome.failed)}; errors are in "
             f"{out_dir / 'campaign_state.json'}; rerun the same command to retry them"
         )
+
+
+def _print_plan(spec, pilot: Path, workers: int) -> None:
+    from currigen.cli._errors import USAGE, CommandError
+    from currigen.experiments._plan import PlanError, format_plan, plan_campaign
+
+    try:
+        plans = plan_campaign(spec, pilot, workers=workers)
+    except PlanError as error:
+        raise CommandError(str(error), USAGE) from None
+    click.echo(format_plan(plans, workers=workers, repetitions=spec.campaign.repetitions))
 
 
 def _totals_line(outcome, out_dir: Path) -> str:
