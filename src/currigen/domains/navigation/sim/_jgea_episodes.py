@@ -254,6 +254,31 @@ def _enhanced_inputs(hist, times, first, k, used, inputs):
         inputs[2 * N_OBS + i] = _compensated_mean(hist, first, k, i) if used[2 * N_OBS + i] else 0.0
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _finish(res, arena, compensated, simple, n, d, n_coll, x, y, th):
+    """Writes the result row: ``compensated`` and ``simple`` are the two sums of the ``n``
+    distances to the target (``computeFinalSum``), ``d`` the last one, ``(x, y, th)`` the
+    final pose."""
+    s = compensated
+    if s != s and math.isinf(simple):
+        s = simple
+    mean_d = s / n
+    w = arena[EXTENT_X]
+    h = arena[EXTENT_Y]
+    tx = arena[TARGET_X]
+    ty = arena[TARGET_Y]
+    res[FITNESS] = 0.1 * mean_d + 0.9 * d
+    res[FINAL_D] = d
+    res[MEAN_D] = mean_d
+    # NavigationFunctions.finalRobotP/finalTargetP (normalized), then "-(frx;ftx)"
+    res[DX] = (java_clip(x, 0.0, w) - 0.0) / (w - 0.0) - (java_clip(tx, 0.0, w) - 0.0) / (w - 0.0)
+    res[DY] = (java_clip(y, 0.0, h) - 0.0) / (h - 0.0) - (java_clip(ty, 0.0, h) - 0.0) / (h - 0.0)
+    res[N_COLLISIONS] = n_coll
+    res[FINAL_X] = x
+    res[FINAL_Y] = y
+    res[FINAL_HEADING] = th
+
+
 @numba.njit(cache=True, error_model="numpy")
 def _episode(ops, vals, p0, p1, seg, s0, s1, arena, variant, used, res, pose_rec, trace_rec):
     """One episode of program ``ops[p0:p1]`` in the arena of segments ``seg[s0:s1]`` and row
@@ -332,22 +357,7 @@ def _episode(ops, vals, p0, p1, seg, s0, s1, arena, variant, used, res, pose_rec
             trace_rec[k, N_OBS + N_INPUTS + 1] = right
         t = t + DT
         k += 1
-    s = total - comp
-    if s != s and math.isinf(simple):
-        s = simple
-    mean_d = s / k
-    w = arena[EXTENT_X]
-    h = arena[EXTENT_Y]
-    res[FITNESS] = 0.1 * mean_d + 0.9 * d
-    res[FINAL_D] = d
-    res[MEAN_D] = mean_d
-    # NavigationFunctions.finalRobotP/finalTargetP (normalized), then "-(frx;ftx)"
-    res[DX] = (java_clip(x, 0.0, w) - 0.0) / (w - 0.0) - (java_clip(tx, 0.0, w) - 0.0) / (w - 0.0)
-    res[DY] = (java_clip(y, 0.0, h) - 0.0) / (h - 0.0) - (java_clip(ty, 0.0, h) - 0.0) / (h - 0.0)
-    res[N_COLLISIONS] = n_coll
-    res[FINAL_X] = x
-    res[FINAL_Y] = y
-    res[FINAL_HEADING] = th
+    _finish(res, arena, total - comp, simple, k, d, n_coll, x, y, th)
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
