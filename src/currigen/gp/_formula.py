@@ -240,10 +240,18 @@ def to_infix(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> str:
     This is the ``formula`` field of policy files: no rewriting, one node per operator.
     """
     templates = {
-        ADD: "({0} + {1})", SUB: "({0} - {1})", MUL: "({0} * {1})", DIV: "pdiv({0}, {1})",
-        LOG: "plog({0})", TANH: "tanh({0})", MAX: "max({0}, {1})", MIN: "min({0}, {1})",
-        GT: "sign({0} - {1})", LT: "sign({1} - {0})", IF: "({1} if {0} > 0 else {2})",
-    }  # fmt: skip
+        ADD: "({0} + {1})",
+        SUB: "({0} - {1})",
+        MUL: "({0} * {1})",
+        DIV: "pdiv({0}, {1})",
+        LOG: "plog({0})",
+        TANH: "tanh({0})",
+        MAX: "max({0}, {1})",
+        MIN: "min({0}, {1})",
+        GT: "sign({0} - {1})",
+        LT: "sign({1} - {0})",
+        IF: "({1} if {0} > 0 else {2})",
+    }
 
     def show(n: Node) -> str:
         if n.op == CONST:

@@ -77,9 +77,18 @@ def mutate_all(
     ops, vals, ptr = concatenate_programs([t.ops for t in trees], [t.vals for t in trees])
     lo, hi = shape.constant_range
     out_ops, out_vals, out_ptr = _mutate_all(
-        rng, ops, vals, ptr, config.subtree_probability, config.constant_sigma,
-        shape.max_height, shape.constant_probability, lo, hi, shape.n_inputs,
-    )  # fmt: skip
+        rng,
+        ops,
+        vals,
+        ptr,
+        config.subtree_probability,
+        config.constant_sigma,
+        shape.max_height,
+        shape.constant_probability,
+        lo,
+        hi,
+        shape.n_inputs,
+    )
     return split_concatenated(out_ops, out_vals, out_ptr)
 
 

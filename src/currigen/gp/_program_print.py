@@ -104,9 +104,13 @@ class _Latex(_Style):
     div_groups = True
     ternary_strength = _ATOM  # a cases block delimits itself
     function_names = {
-        LOG: r"\log", TANH: r"\tanh", MAX: r"\max", MIN: r"\min",
-        GT: r"\operatorname{sign}", LT: r"\operatorname{sign}",
-    }  # fmt: skip
+        LOG: r"\log",
+        TANH: r"\tanh",
+        MAX: r"\max",
+        MIN: r"\min",
+        GT: r"\operatorname{sign}",
+        LT: r"\operatorname{sign}",
+    }
 
     def number(self, value: float) -> str:
         return latex_number(format_number(value, self.digits))
@@ -131,8 +135,13 @@ class _Latex(_Style):
 class _Python(_Style):
     div_groups = True
     function_names = {
-        LOG: "_plog", TANH: "math.tanh", MAX: "_max", MIN: "_min", GT: "_sign", LT: "_sign",
-    }  # fmt: skip
+        LOG: "_plog",
+        TANH: "math.tanh",
+        MAX: "_max",
+        MIN: "_min",
+        GT: "_sign",
+        LT: "_sign",
+    }
 
     def number(self, value: float) -> str:
         if math.isnan(value):

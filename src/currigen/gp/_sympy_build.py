@@ -60,12 +60,18 @@ def to_sympy(tree: Tree | Node) -> Any:
     node = to_node(tree.ops, tree.vals) if isinstance(tree, Tree) else tree
     inputs = symbols()
     ops = {
-        ADD: lambda a: a[0] + a[1], SUB: lambda a: a[0] - a[1], MUL: lambda a: a[0] * a[1],
-        DIV: lambda a: ProtectedDiv(*a), LOG: lambda a: ProtectedLog(a[0]),
-        TANH: lambda a: sp.tanh(a[0]), MAX: lambda a: sp.Max(*a), MIN: lambda a: sp.Min(*a),
-        GT: lambda a: Sign(a[0] - a[1]), LT: lambda a: Sign(a[1] - a[0]),
+        ADD: lambda a: a[0] + a[1],
+        SUB: lambda a: a[0] - a[1],
+        MUL: lambda a: a[0] * a[1],
+        DIV: lambda a: ProtectedDiv(*a),
+        LOG: lambda a: ProtectedLog(a[0]),
+        TANH: lambda a: sp.tanh(a[0]),
+        MAX: lambda a: sp.Max(*a),
+        MIN: lambda a: sp.Min(*a),
+        GT: lambda a: Sign(a[0] - a[1]),
+        LT: lambda a: Sign(a[1] - a[0]),
         IF: lambda a: IfPositive(*a),
-    }  # fmt: skip
+    }
 
     def build(n: Node) -> Any:
         if n.op == CONST:

@@ -70,7 +70,7 @@ def _recorded_batch(monkeypatch):
 
 def test_records_do_not_depend_on_how_many_workers_claim_the_programs(monkeypatch):
     args = list(_recorded_batch(monkeypatch))
-    outputs = args[-8:-2]  # out_final, out_mean, out_min, out_coll, out_pos, out_steps
+    outputs = list(args[-1][:6])  # final, mean and min distance, collisions, position, steps
     results = []
     for n_workers in (1, 2, 3, 64):  # 64: far more workers than programs or threads
         for out in outputs:

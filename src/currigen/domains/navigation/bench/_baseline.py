@@ -184,8 +184,17 @@ def _time_cli_run(version: Version, args: Sequence[str]) -> dict:
         env["PYTHONPATH"] = os.pathsep.join([str(version.src), env.get("PYTHONPATH", "")])
     with tempfile.TemporaryDirectory(prefix="currigen-bench-") as tmp:
         out = Path(tmp) / "run"
-        cmd = [sys.executable, "-c", "from currigen.cli.main import main; main()", "run",
-               *args, "--out", str(out), "--quiet", "--no-report"]  # fmt: skip
+        cmd = [
+            sys.executable,
+            "-c",
+            "from currigen.cli.main import main; main()",
+            "run",
+            *args,
+            "--out",
+            str(out),
+            "--quiet",
+            "--no-report",
+        ]
         before = os.times()
         t0 = time.perf_counter()
         proc = subprocess.run(cmd, capture_output=True, text=True, env=env)

@@ -25,50 +25,53 @@ import numba
 import numpy as np
 
 from currigen.domains.navigation.sim import SimConfig, pack_arenas
+from currigen.domains.navigation.sim._batch_args import Robot, new_outputs
 from currigen.domains.navigation.sim._compile import compile_program, pack_programs, prepare_program
-from currigen.domains.navigation.sim._episodes import _used_inputs, simulate_batch
+from currigen.domains.navigation.sim._episodes import (
+    POSE_WIDTH,
+    _used_inputs,
+    blocked_at,
+    candidate_position,
+    ray_distance,
+    register_file,
+    simulate_batch,
+)
 from currigen.domains.navigation.sim._geometry_pack import index_segments
 from currigen.domains.navigation.sim._interpreter import run_code, run_code_scalar
-from currigen.domains.navigation.sim._kernels import (
-    RAY_COS,
-    RAY_SIN,
-    _bin_of,
-    _cast_near,
-    _collides,
-    _wrap,
-    wheel_speeds,
-)
+from currigen.domains.navigation.sim._kernels import N_READINGS, _bin_of, _wrap, wheel_speeds
+from currigen.gp._opcodes import N_INPUTS
+
+# The replays are compiled as the kernel is (sim._episodes), with the NumPy error model, and
+# call the kernel's own helpers, so each part costs here what it costs there.
 
 
-@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
-def _replay_tree(code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr,
-                 traj, steps, outs):  # fmt: skip
-    for p in range(code_ptr.shape[0] - 1):
+@numba.njit(cache=True, error_model="numpy")
+def _replay_tree(programs, task_ptr, traj, steps, outs):
+    """The register code of every program on its recorded inputs, all its arenas together."""
+    code = programs.code
+    for p in range(programs.code_ptr.shape[0] - 1):
         t0, t1 = task_ptr[p], task_ptr[p + 1]
+        c0, c1 = programs.code_ptr[p], programs.code_ptr[p + 1]
         n = t1 - t0
-        reg = np.empty((n_rows[p], n))
-        k0, k1 = const_ptr[p], const_ptr[p + 1]
-        for k in range(k0, k1):
-            reg[21 + k - k0, :] = consts[k]
-        m0 = 21 + k1 - k0
-        reg[m0 : m0 + 2 * n_memo[p], :] = np.nan
+        reg = register_file(programs, p, n)
         for s in range(steps):
             for j in range(n):
-                for i in range(21):
-                    reg[i, j] = traj[t0 + j, s, 3 + i]
+                for i in range(N_INPUTS):
+                    reg[i, j] = traj[t0 + j, s, POSE_WIDTH + i]
             if n == 1:
-                run_code_scalar(code, code_ptr[p], code_ptr[p + 1], reg, 0)
+                run_code_scalar(code, c0, c1, reg, 0)
             else:
-                run_code(code, code_ptr[p], code_ptr[p + 1], reg, n)
+                run_code(code, c0, c1, reg, n)
             for j in range(n):
-                outs[t0 + j, s] = reg[out_rows[p], j]
+                outs[t0 + j, s] = reg[programs.out_rows[p], j]
 
 
-@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
-def _replay_rays(traj, steps, need, tasks_arena, bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr,
-                 targets, cap):  # fmt: skip
+@numba.njit(cache=True, error_model="numpy")
+def _replay_rays(traj, steps, need, tasks_arena, geometry, slanted, cap):
+    """The rays each program reads and the target angle, at every recorded pose."""
     acc = 0.0
     half = cap / 2.0
+    bins = geometry.bins
     per_arena = bins * bins + 1
     for t in range(traj.shape[0]):
         a = tasks_arena[t]
@@ -76,41 +79,45 @@ def _replay_rays(traj, steps, need, tasks_arena, bins, box, ray_h, ray_h_ptr, ra
             x, y, th = traj[t, k, 0], traj[t, k, 1], traj[t, k, 2]
             c = math.cos(th)
             s = math.sin(th)
-            side0 = (a * per_arena + _bin_of(x, y, box, a, bins)) * 2
+            side0 = (a * per_arena + _bin_of(x, y, geometry.box, a, bins)) * 2
             for r in range(5):
                 if need[t, r]:
-                    dx = c * RAY_COS[r] - s * RAY_SIN[r]
-                    dy = s * RAY_COS[r] + c * RAY_SIN[r]
-                    d = _cast_near(x, y, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap)
+                    d = ray_distance(x, y, c, s, r, side0, a, geometry, slanted, cap)
                     acc += d / half - 1.0
             if need[t, 6]:
-                acc += _wrap(math.atan2(targets[a, 1] - y, targets[a, 0] - x) - th) / math.pi
+                tx, ty = geometry.targets[a, 0], geometry.targets[a, 1]
+                acc += _wrap(math.atan2(ty - y, tx - x) - th) / math.pi
     return acc
 
 
-@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
+@numba.njit(cache=True, error_model="numpy")
 def _candidates(traj, steps, outs, v_max):
+    """The position each recorded step tried to move to."""
     cand = np.empty((traj.shape[0], steps, 2))
     for t in range(traj.shape[0]):
         for k in range(steps):
             left, right = wheel_speeds(outs[t, k], v_max)
-            s = (left + right) / 2.0
-            cand[t, k, 0] = traj[t, k, 0] + s * math.cos(traj[t, k, 2])
-            cand[t, k, 1] = traj[t, k, 1] + s * math.sin(traj[t, k, 2])
+            th = traj[t, k, 2]
+            x, y = candidate_position(
+                traj[t, k, 0], traj[t, k, 1], math.cos(th), math.sin(th), left, right
+            )
+            cand[t, k, 0] = x
+            cand[t, k, 1] = y
     return cand
 
 
-@numba.njit(cache=True, error_model="numpy")  # as the kernel (sim._episodes)
-def _replay_collisions(cand, tasks_arena, bins, box, hit_h, hit_h_ptr, hit_v, hit_v_ptr, radius):
+@numba.njit(cache=True, error_model="numpy")
+def _replay_collisions(cand, tasks_arena, geometry, slanted, radius):
+    """The wall test at every candidate position."""
     hits = 0
+    bins = geometry.bins
     per_arena = bins * bins + 1
     for t in range(cand.shape[0]):
         a = tasks_arena[t]
         for k in range(cand.shape[1]):
             x, y = cand[t, k, 0], cand[t, k, 1]
-            i = a * per_arena + _bin_of(x, y, box, a, bins)
-            hits += _collides(x, y, hit_h, hit_h_ptr[i], hit_h_ptr[i + 1], hit_v, hit_v_ptr[i],
-                              hit_v_ptr[i + 1], radius)  # fmt: skip
+            cell = a * per_arena + _bin_of(x, y, geometry.box, a, bins)
+            hits += blocked_at(x, y, cell, a, geometry, slanted, radius)
     return hits
 
 
@@ -123,8 +130,9 @@ def _min_cpu(fn, repeats: int) -> float:
     return best
 
 
-def step_split(trees: Sequence, arenas: Sequence, *, repeats: int = 5,
-               config: SimConfig = SimConfig()) -> dict:  # fmt: skip
+def step_split(
+    trees: Sequence, arenas: Sequence, *, repeats: int = 5, config: SimConfig = SimConfig()
+) -> dict:
     """Nanoseconds per simulated robot-step (one thread) of every part, and the throughput.
 
     Args:
@@ -145,36 +153,34 @@ def step_split(trees: Sequence, arenas: Sequence, *, repeats: int = 5,
     tasks_arena = np.tile(np.arange(n_a, dtype=np.int64), n_p)
     n_t = n_p * n_a
     index = index_segments(pack, ray_reach=config.sensor_range, disc_reach=config.radius)
-    geometry = (*index.kernel_arrays(), pack.starts, pack.targets,
-                steps, config.radius, config.v_max, config.sensor_range)  # fmt: skip
+    geometry = index.geometry(pack)
+    slanted = None
+    robot = Robot(steps, config.radius, config.v_max, config.sensor_range)
 
-    def run(record: bool) -> tuple[np.ndarray, np.ndarray]:
-        outs = [np.empty(n_t), np.empty(n_t), np.empty(n_t), np.empty(n_t, np.int64),
-                np.empty((n_t, 2)), np.empty(n_t, np.int64)]  # fmt: skip
-        traj = np.empty((n_t if record else 0, steps + 1, 24 if record else 3))
-        simulate_batch(*programs, task_ptr, tasks_arena, *geometry, *outs, record, traj)
-        return outs[5], traj
+    def run(record: bool):
+        outputs = new_outputs(n_t, steps, record=record, inputs=record)
+        simulate_batch(programs, task_ptr, tasks_arena, geometry, slanted, robot, outputs)
+        return outputs.simulated, outputs.traj
 
     previous = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
         simulated, traj = run(True)
-        need = np.zeros((n_t, 7), dtype=np.bool_)
+        need = np.zeros((n_t, N_READINGS), dtype=np.bool_)
         for p, (code, _, out_row, _, _) in enumerate(compiled):
             need[p * n_a : (p + 1) * n_a] = _used_inputs(code, 0, len(code), out_row, False)[1]
         outs = np.empty((n_t, steps))
-        tree_args = (*programs, task_ptr, traj, steps, outs)
-        _replay_tree(*tree_args)
+        _replay_tree(programs, task_ptr, traj, steps, outs)
         cand = _candidates(traj, steps, outs, config.v_max)
-        ray_geo = (tasks_arena, index.bins, index.box, index.ray_h, index.ray_h_ptr,
-                   index.ray_v, index.ray_v_ptr)  # fmt: skip
-        hit_geo = (tasks_arena, index.bins, index.box, index.hit_h, index.hit_h_ptr,
-                   index.hit_v, index.hit_v_ptr)  # fmt: skip
+        cap, radius = config.sensor_range, config.radius
         full = _min_cpu(lambda: run(False), repeats)
-        tree = _min_cpu(lambda: _replay_tree(*tree_args), repeats)
-        rays = _min_cpu(lambda: _replay_rays(traj, steps, need, *ray_geo, pack.targets,
-                                             config.sensor_range), repeats)  # fmt: skip
-        coll = _min_cpu(lambda: _replay_collisions(cand, *hit_geo, config.radius), repeats)
+        tree = _min_cpu(lambda: _replay_tree(programs, task_ptr, traj, steps, outs), repeats)
+        rays = _min_cpu(
+            lambda: _replay_rays(traj, steps, need, tasks_arena, geometry, slanted, cap), repeats
+        )
+        coll = _min_cpu(
+            lambda: _replay_collisions(cand, tasks_arena, geometry, slanted, radius), repeats
+        )
     finally:
         numba.set_num_threads(previous)
     n_sim = int(simulated.sum())

@@ -18,6 +18,7 @@ from collections.abc import Sequence
 import numba
 import numpy as np
 
+from currigen.domains.navigation.sim._batch_args import Programs
 from currigen.domains.navigation.sim._ranges import INPUT_HI, INPUT_LO, fold_ranges
 from currigen.gp import concatenate_programs, simplify_program
 from currigen.gp._opcodes import ARITY, CONST, LOG, N_INPUTS, TANH, VAR
@@ -175,28 +176,34 @@ def _prepare_compile_all(ops, vals, ptr, in_lo, in_hi):
         consts[a : a + cs.shape[0]] = cs
         const_ptr[t + 1] = a + cs.shape[0]
     return (
-        p_ops[: p_ptr[n_t]], p_vals[: p_ptr[n_t]], p_ptr, code[: code_ptr[n_t]], code_ptr,
-        consts[: const_ptr[n_t]], const_ptr, out_rows, n_rows, n_memo,
-    )  # fmt: skip
+        p_ops[: p_ptr[n_t]],
+        p_vals[: p_ptr[n_t]],
+        p_ptr,
+        code[: code_ptr[n_t]],
+        code_ptr,
+        consts[: const_ptr[n_t]],
+        const_ptr,
+        out_rows,
+        n_rows,
+        n_memo,
+    )
 
 
-def pack_programs(compiled: list[tuple]) -> tuple:
-    """Concatenates compiled programs into the flat arrays ``simulate_batch`` reads.
-
-    Returns:
-        ``(code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo)``.
-    """
+def pack_programs(compiled: list[tuple]) -> Programs:
+    """Concatenates compiled programs into the flat arrays ``simulate_batch`` reads."""
     n = len(compiled)
     if n == 0:
         zero = np.zeros(1, dtype=np.int64)
         empty = np.zeros(0, dtype=np.int64)
-        return np.zeros((0, 5), np.int64), zero, np.zeros(0), zero.copy(), empty, empty, empty
+        return Programs(
+            np.zeros((0, 5), np.int64), zero, np.zeros(0), zero.copy(), empty, empty, empty
+        )
     codes, consts, out_rows, n_rows, n_memo = zip(*compiled, strict=True)
     code_ptr = np.zeros(n + 1, dtype=np.int64)
     const_ptr = np.zeros(n + 1, dtype=np.int64)
     np.cumsum([len(c) for c in codes], out=code_ptr[1:])
     np.cumsum([len(c) for c in consts], out=const_ptr[1:])
-    return (
+    return Programs(
         np.concatenate(codes).reshape(-1, 5),
         code_ptr,
         np.concatenate(consts),

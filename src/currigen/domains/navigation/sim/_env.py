@@ -147,11 +147,8 @@ class NavigationEnv(gym.Env):
         if not np.isfinite(h):
             h = 0.0
         left, right = steering_speeds(h, cfg.v_max)
-        hseg, h0, h1, vseg, v0, v1 = self._bounds()
-        x, y, th, blocked = drive(
-            self._pose[0], self._pose[1], self._pose[2], left, right,
-            hseg, h0, h1, vseg, v0, v1, cfg.radius,
-        )  # fmt: skip
+        x, y, th = self._pose
+        x, y, th, blocked = drive(x, y, th, left, right, *self._bounds(), cfg.radius)
         self._pose = np.array([x, y, th])
         self._k += 1
         self._path.append((x, y))

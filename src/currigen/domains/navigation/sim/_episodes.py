@@ -3,8 +3,9 @@
 Why numba: a paper-sized run is 216 M robot steps. Each program runs on all of its arenas
 together, so its register code is decoded once per step for all of them
 (:mod:`currigen.domains.navigation.sim._interpreter`); programs run in parallel and are
-independent, so results do
-not depend on the thread count or the schedule.
+independent, so results do not depend on the thread count or the schedule. The arguments come
+in groups (:mod:`currigen.domains.navigation.sim._batch_args`); walls at other angles than the
+axes take a separate path that numba compiles only for batches that have them.
 
 Work the kernel skips, all of it exactly (the results are bit-for-bit those of the plain
 step-by-step simulation, which the reference tests check):
@@ -28,22 +29,30 @@ step-by-step simulation, which the reference tests check):
 **No zero-division checks.** The kernel modules (this one, ``_kernels``, ``_interpreter``) are
 compiled with numba's NumPy error model. Under the default Python model every ``/`` first tests
 its divisor so that it can raise ``ZeroDivisionError``; that test costs about 2% of a robot-step
-(``docs/reproduction/bench/README.md``). Nothing here divides by zero: every divisor is
-a positive constant of the configuration (``SimConfig`` refuses others) or is guarded
-(``_cast`` skips rows parallel to the ray, ``_div`` replaces a zero divisor), so the results are
-exactly those of the Python model.
-Functions inlined into a caller take the caller's model, so every kernel function states it.
-
-**No reference counts in a step.** numba's reference-count pruning can fail for an array
-passed into an inlined function, and every count left is an atomic call pair a robot-step. The
-exact-repeat check is therefore written in the step loop, and ``_collides`` ends its loops on
-their condition, which the pruner handles: 1.04-1.06x, identical records
 (``docs/reproduction/bench/README.md``).
+Where a divisor can be zero, its quotient is discarded or replaced (``_cast`` skips rows
+parallel to the ray, ``_cast_slanted`` drops the hit of a parallel one, ``_div`` replaces a
+zero divisor); every other divisor is a positive constant of the configuration (``SimConfig``
+refuses others), so the results are exactly those of the Python model. Functions inlined into
+a caller take the caller's model, so every kernel function states it.
+
+**No reference counts in a step.** Every array (or named tuple of arrays) handed to a helper
+inlined into the step loop gets an atomic reference-count pair per call, which costs as much
+as the arithmetic of a robot-step unless numba's pruner removes it (a first draft of this
+module that passed the column state to its helpers freely ran 5 times slower). The pruner
+removes a pair when the helper's last use of the array lies on a path every call takes and no
+loop of another inlined helper lies between the helper's first and last use of it. So the
+helpers load the column's state, compute, and store it back in one place (:func:`_sense`
+stores before it casts the rays); the wall test runs in the loop itself, between
+:func:`_aim` and :func:`_settle`, rather than inside a helper that holds the state; the
+repeat check is one loop without ``break``; and ``_collides`` ends its loops on their
+condition. Compiled, the step loop keeps no reference-count call.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -56,7 +65,9 @@ from currigen.domains.navigation.sim._kernels import (
     RAY_SIN,
     _bin_of,
     _cast_near,
+    _cast_slanted,
     _collides,
+    _near_slanted,
     _wrap,
     wheel_speeds,
 )
@@ -66,7 +77,44 @@ from currigen.gp._opcodes import ARITY, N_INPUTS
 #: Longest cycle (in steps) the kernel looks for while a robot stands still.
 MAX_PERIOD = 4
 _RING = 8  # recent poses, distances and collisions kept per arena (> MAX_PERIOD)
+#: Columns of a recorded trajectory row: the pose (x, y, heading), then the inputs if asked.
+POSE_WIDTH = 3
 _ARITY = ARITY
+
+
+class Columns(NamedTuple):
+    """The state of a program's episodes, one column per arena still simulated.
+
+    Column ``j`` simulates task ``task[j]``. When an arena finishes early, the last active
+    column moves into its place (:func:`_move_column`), so the active columns are always
+    ``0 .. n_act-1`` and the tree runs on no finished one.
+    """
+
+    task: np.ndarray  # (n,) task of each column
+    x: np.ndarray  # (n,) pose
+    y: np.ndarray
+    heading: np.ndarray
+    cos: np.ndarray  # (n,) cosine and sine of the heading, kept while it is unchanged
+    sin: np.ndarray
+    angle: np.ndarray  # (n,) atan2 towards the target, kept while the robot does not move
+    moved: np.ndarray  # (n,) bool: the last step changed the position, the heading
+    turned: np.ndarray
+    hist: np.ndarray  # (n, HISTORY, N_READINGS) normalized readings, a ring over steps
+    sum_d: np.ndarray  # (n,) running sum, least and last post-move target distance
+    min_d: np.ndarray
+    last_d: np.ndarray
+    collisions: np.ndarray  # (n,) blocked steps
+    # (n,) the robot's bin in the segment index (arena a's bins start at a * per_arena).
+    # Looked up once per step, at the position the disc is tested at, which is where the
+    # robot then stands unless it is blocked.
+    cell: np.ndarray
+    last_out: np.ndarray  # (n,) the last tree output and its wheel speeds
+    last_left: np.ndarray
+    last_right: np.ndarray
+    # (n, MAX_PERIOD + 1): match[j, q] counts consecutive steps whose new pose equals the
+    # pose q steps before it.
+    match: np.ndarray
+    ring: np.ndarray  # (n, _RING, 5) x, y, heading of pose m; d and blocked of step m-1
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -89,312 +137,446 @@ def _used_inputs(code, c0, c1, out_row, all_inputs):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _simulate_program(
-    code, c0, c1, consts, k0, k1, n_memo, out_row, n_rows, tasks_arena, t0, t1,
-    bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v, hit_v_ptr,
-    starts, targets, steps, radius, v_max, cap,
-    out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
-):  # fmt: skip
-    n = t1 - t0
-    per_arena = bins * bins + 1
-    record_inputs = record and out_traj.shape[2] >= 3 + 3 * N_READINGS
-    used_rows, need = _used_inputs(code, c0, c1, out_row, record_inputs)
-    half = cap / 2.0
+def register_file(programs, p, n):
+    """Program ``p``'s ``(rows, n)`` register file for ``n`` columns, ready for step 0.
 
-    reg = np.empty((n_rows, n))
+    The constants sit in the rows after the ``N_INPUTS`` input rows, then the memo pairs of
+    ``tanh``/``log``, whose NaN operand no step's operand equals, so the first use computes.
+    """
+    k0 = programs.const_ptr[p]
+    k1 = programs.const_ptr[p + 1]
+    reg = np.empty((programs.n_rows[p], n))
     for k in range(k0, k1):
-        reg[N_INPUTS + k - k0, :] = consts[k]
+        reg[N_INPUTS + k - k0, :] = programs.consts[k]
     memo0 = N_INPUTS + k1 - k0
-    reg[memo0 : memo0 + 2 * n_memo, :] = np.nan
-
-    # Per-column state; column j simulates task col_task[j] (columns are compacted as arenas
-    # finish early, so the active ones are always 0 .. n_act-1).
-    col_task = np.arange(t0, t1)
-    xs = np.empty(n)
-    ys = np.empty(n)
-    ths = np.zeros(n)
-    cs = np.empty(n)
-    sn = np.empty(n)
-    ang = np.empty(n)
-    moved = np.ones(n, dtype=np.bool_)
-    turned = np.ones(n, dtype=np.bool_)
-    hist = np.empty((n, HISTORY, N_READINGS))
-    sum_d = np.zeros(n)
-    min_d = np.full(n, np.inf)
-    last_d = np.zeros(n)
-    coll = np.zeros(n, dtype=np.int64)
-    last_out = np.full(n, np.nan)
-    last_left = np.zeros(n)
-    last_right = np.zeros(n)
-    # match[j, q]: consecutive steps whose new pose equals the pose q steps before it.
-    match = np.zeros((n, MAX_PERIOD + 1), dtype=np.int64)
-    ring = np.empty((n, _RING, 5))  # x, y, heading of pose m; d and blocked of step m-1
-    obs = np.empty(N_READINGS)
-    # cell[j]: the robot's bin in the segment index (arena a's bins start at a * per_arena).
-    # Looked up once per step, at the position the disc is tested at, which is where the
-    # robot then stands unless it is blocked.
-    cell = np.empty(n, dtype=np.int64)
-    for j in range(n):
-        a = tasks_arena[col_task[j]]
-        xs[j] = starts[a, 0]
-        ys[j] = starts[a, 1]
-        cell[j] = a * per_arena + _bin_of(xs[j], ys[j], box, a, bins)
-        match[j, 1] = HISTORY - 1  # the history before step 0 repeats the first reading
-        ring[j, 0, 0] = xs[j]
-        ring[j, 0, 1] = ys[j]
-        ring[j, 0, 2] = 0.0
-        if record:
-            out_traj[col_task[j], 0, 0] = xs[j]
-            out_traj[col_task[j], 0, 1] = ys[j]
-            out_traj[col_task[j], 0, 2] = 0.0
-
-    n_act = n
-    for k in range(steps):
-        if n_act == 0:
-            break
-        slot = k % HISTORY
-        old = (k + 1) % HISTORY  # holds o(k-4)
-        for j in range(n_act):
-            t = col_task[j]
-            a = tasks_arena[t]
-            x = xs[j]
-            y = ys[j]
-            th = ths[j]
-            if turned[j]:
-                cs[j] = math.cos(th)
-                sn[j] = math.sin(th)
-            c = cs[j]
-            s = sn[j]
-            # Only the segments within the sensor range of the robot's bin, on the side each
-            # ray points to (SegmentIndex): the same nearest hit as against all of them.
-            side0 = cell[j] * 2
-            for r in range(5):
-                if need[r]:
-                    dx = c * RAY_COS[r] - s * RAY_SIN[r]
-                    dy = s * RAY_COS[r] + c * RAY_SIN[r]
-                    d = _cast_near(x, y, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap)
-                    obs[r] = d / half - 1.0
-            tx = targets[a, 0]
-            ty = targets[a, 1]
-            if need[5]:
-                dist = last_d[j]  # the post-move distance of the previous step
-                if k == 0:
-                    ddx = tx - x
-                    ddy = ty - y
-                    dist = math.sqrt(ddx * ddx + ddy * ddy)
-                obs[5] = min(dist, cap) / half - 1.0
-            if need[6]:
-                if moved[j]:
-                    ang[j] = math.atan2(ty - y, tx - x)
-                obs[6] = _wrap(ang[j] - th) / math.pi
-            for i in range(N_READINGS):
-                if need[i]:
-                    if k == 0:
-                        for h in range(HISTORY):
-                            hist[j, h, i] = obs[i]
-                    else:
-                        hist[j, slot, i] = obs[i]
-            for u in used_rows:
-                if u < N_READINGS:
-                    reg[u, j] = obs[u]
-                elif u < 2 * N_READINGS:
-                    i = u - N_READINGS
-                    reg[u, j] = obs[i] - hist[j, old, i]
-                else:
-                    i = u - 2 * N_READINGS
-                    # Oldest first, as the reference sums: o(k-4) + ... + o(k).
-                    acc = hist[j, old, i]
-                    for h in range(1, HISTORY):
-                        acc += hist[j, (old + h) % HISTORY, i]
-                    reg[u, j] = acc / HISTORY
-            if record_inputs:
-                for i in range(3 * N_READINGS):
-                    out_traj[t, k, 3 + i] = reg[i, j]
-
-        if n_act == 1:
-            run_code_scalar(code, c0, c1, reg, 0)
-        else:
-            run_code(code, c0, c1, reg, n_act)
-
-        j = 0
-        while j < n_act:
-            t = col_task[j]
-            a = tasks_arena[t]
-            out = reg[out_row, j]
-            if out == last_out[j]:
-                left = last_left[j]
-                right = last_right[j]
-            else:
-                left, right = wheel_speeds(out, v_max)
-                last_out[j] = out
-                last_left[j] = left
-                last_right[j] = right
-            x = xs[j]
-            y = ys[j]
-            th = ths[j]
-            speed = (left + right) / 2.0
-            nx = x + speed * cs[j]
-            ny = y + speed * sn[j]
-            ic = a * per_arena + _bin_of(nx, ny, box, a, bins)
-            blocked = _collides(
-                nx, ny, hit_h, hit_h_ptr[ic], hit_h_ptr[ic + 1], hit_v, hit_v_ptr[ic],
-                hit_v_ptr[ic + 1], radius,
-            )  # fmt: skip
-            if blocked:
-                nx = x
-                ny = y
-            else:
-                cell[j] = ic
-            nth = th + (right - left) / (2.0 * radius)
-            moved[j] = not (nx == x and ny == y)
-            turned[j] = nth != th
-            if moved[j] or k == 0:
-                ddx = nx - targets[a, 0]
-                ddy = ny - targets[a, 1]
-                d = math.sqrt(ddx * ddx + ddy * ddy)
-            else:
-                d = last_d[j]
-            xs[j] = nx
-            ys[j] = ny
-            ths[j] = nth
-            if blocked:
-                coll[j] += 1
-            sum_d[j] += d
-            if d < min_d[j]:
-                min_d[j] = d
-            last_d[j] = d
-            if record:
-                out_traj[t, k + 1, 0] = nx
-                out_traj[t, k + 1, 1] = ny
-                out_traj[t, k + 1, 2] = nth
-            # Record pose m = k + 1 and look for an exact repeat (period q). Written here: as
-            # an inlined helper taking ring and match, in every form tried, it made numba keep
-            # reference counts on both every step.
-            m = k + 1
-            slot_m = m % _RING
-            ring[j, slot_m, 0] = nx
-            ring[j, slot_m, 1] = ny
-            ring[j, slot_m, 2] = nth
-            ring[j, slot_m, 3] = d
-            ring[j, slot_m, 4] = 1.0 if blocked else 0.0
-            period = 0
-            if moved[j]:
-                # Cycles are looked for only while the robot stands still (where they occur).
-                for q in range(MAX_PERIOD + 1):
-                    match[j, q] = 0
-            else:
-                for q in range(1, min(MAX_PERIOD, m) + 1):
-                    pq = (m - q) % _RING  # pose m - q
-                    if ring[j, pq, 0] == nx and ring[j, pq, 1] == ny and ring[j, pq, 2] == nth:
-                        match[j, q] += 1
-                        if match[j, q] >= HISTORY:
-                            period = q
-                            break
-                    else:
-                        match[j, q] = 0
-            if period > 0 and m < steps:
-                _fill_in(
-                    ring[j], period, m, steps, t, record, record_inputs, out_traj,
-                    sum_d, coll, j,
-                )  # fmt: skip
-                _finish(t, m, ring[j, steps % _RING], sum_d[j], min_d[j], coll[j], steps,
-                        out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
-                n_act -= 1
-                if j != n_act:
-                    _move_column(n_act, j, reg, col_task, xs, ys, ths, cs, sn, ang, moved,
-                                 turned, hist, sum_d, min_d, last_d, coll, cell, last_out,
-                                 last_left, last_right, match, ring)  # fmt: skip
-                continue
-            j += 1
-
-    for j in range(n_act):
-        pose = np.array([xs[j], ys[j], ths[j], last_d[j], 0.0])
-        _finish(col_task[j], steps, pose, sum_d[j], min_d[j], coll[j], steps,
-                out_final, out_mean, out_min, out_coll, out_pos, out_steps)  # fmt: skip
+    reg[memo0 : memo0 + 2 * programs.n_memo[p], :] = np.nan
+    return reg
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _fill_in(ring, q, m0, steps, t, record, record_inputs, out_traj, sum_d, coll, j):
-    """Steps ``m0 .. steps-1`` repeat the steps ``q`` earlier: add their distances in order."""
+def _start_columns(tasks_arena, t0, t1, geometry, outputs):
+    """The :class:`Columns` of tasks ``t0 .. t1-1`` at their starts, heading 0 (pose 0 is
+    recorded if asked)."""
+    n = t1 - t0
+    cols = Columns(
+        task=np.arange(t0, t1),
+        x=np.empty(n),
+        y=np.empty(n),
+        heading=np.zeros(n),
+        cos=np.empty(n),
+        sin=np.empty(n),
+        angle=np.empty(n),
+        moved=np.ones(n, dtype=np.bool_),
+        turned=np.ones(n, dtype=np.bool_),
+        hist=np.empty((n, HISTORY, N_READINGS)),
+        sum_d=np.zeros(n),
+        min_d=np.full(n, np.inf),
+        last_d=np.zeros(n),
+        collisions=np.zeros(n, dtype=np.int64),
+        cell=np.empty(n, dtype=np.int64),
+        last_out=np.full(n, np.nan),
+        last_left=np.zeros(n),
+        last_right=np.zeros(n),
+        match=np.zeros((n, MAX_PERIOD + 1), dtype=np.int64),
+        ring=np.empty((n, _RING, 5)),
+    )
+    per_arena = geometry.bins * geometry.bins + 1
+    for j in range(n):
+        t = cols.task[j]
+        a = tasks_arena[t]
+        x = geometry.starts[a, 0]
+        y = geometry.starts[a, 1]
+        cols.x[j] = x
+        cols.y[j] = y
+        cols.cell[j] = a * per_arena + _bin_of(x, y, geometry.box, a, geometry.bins)
+        cols.match[j, 1] = HISTORY - 1  # the history before step 0 repeats the first reading
+        cols.ring[j, 0, 0] = x
+        cols.ring[j, 0, 1] = y
+        cols.ring[j, 0, 2] = 0.0
+        if outputs.record:
+            outputs.traj[t, 0, 0] = x
+            outputs.traj[t, 0, 1] = y
+            outputs.traj[t, 0, 2] = 0.0
+    return cols
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def ray_distance(x, y, c, s, r, side0, a, geometry, slanted, cap):
+    """Distance along ray ``r`` from ``(x, y)``, heading ``(c, s) = (cos, sin)``, capped.
+
+    Only the axis-aligned walls the segment index lists within the sensor range of the
+    robot's bin, on the side the ray points to (``side0`` is the bin's first side), and then
+    arena ``a``'s slanted walls if the batch has any: the same nearest hit as against all.
+    """
+    dx = c * RAY_COS[r] - s * RAY_SIN[r]
+    dy = s * RAY_COS[r] + c * RAY_SIN[r]
+    d = _cast_near(
+        x,
+        y,
+        dx,
+        dy,
+        side0,
+        geometry.ray_h,
+        geometry.ray_h_ptr,
+        geometry.ray_v,
+        geometry.ray_v_ptr,
+        cap,
+    )
+    if slanted is not None:
+        d = _cast_slanted(x, y, dx, dy, slanted.seg, slanted.ptr[a], slanted.ptr[a + 1], d)
+    return d
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def blocked_at(x, y, cell, a, geometry, slanted, radius):
+    """Whether the disc at ``(x, y)``, in bin ``cell`` of the index, touches a wall of arena
+    ``a``: the axis-aligned walls near the bin, then the slanted ones if the batch has any."""
+    hit = _collides(
+        x,
+        y,
+        geometry.hit_h,
+        geometry.hit_h_ptr[cell],
+        geometry.hit_h_ptr[cell + 1],
+        geometry.hit_v,
+        geometry.hit_v_ptr[cell],
+        geometry.hit_v_ptr[cell + 1],
+        radius,
+    )
+    if slanted is not None and not hit:
+        hit = _near_slanted(x, y, slanted.seg, slanted.ptr[a], slanted.ptr[a + 1], radius)
+    return hit
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _sense(k, j, a, cols, obs, need, geometry, slanted, cap):
+    """Writes into ``obs`` the normalized readings of column ``j`` at step ``k`` that the
+    program needs (``need``), reusing what cannot have changed since the last step.
+
+    The column's state is read first and written back at once (unchanged values included),
+    before the rays: see "No reference counts in a step" above.
+    """
+    x = cols.x[j]
+    y = cols.y[j]
+    th = cols.heading[j]
+    c = cols.cos[j]
+    s = cols.sin[j]
+    if cols.turned[j]:
+        c = math.cos(th)
+        s = math.sin(th)
+    tx = geometry.targets[a, 0]
+    ty = geometry.targets[a, 1]
+    angle = cols.angle[j]
+    if need[6] and cols.moved[j]:
+        angle = math.atan2(ty - y, tx - x)
+    dist = cols.last_d[j]  # the post-move distance of the previous step
+    side0 = cols.cell[j] * 2
+    cols.cos[j] = c
+    cols.sin[j] = s
+    cols.angle[j] = angle
+    half = cap / 2.0
+    if need[5]:
+        if k == 0:
+            ddx = tx - x
+            ddy = ty - y
+            dist = math.sqrt(ddx * ddx + ddy * ddy)
+        obs[5] = min(dist, cap) / half - 1.0
+    if need[6]:
+        obs[6] = _wrap(angle - th) / math.pi
+    for r in range(5):
+        if need[r]:
+            d = ray_distance(x, y, c, s, r, side0, a, geometry, slanted, cap)
+            obs[r] = d / half - 1.0
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _write_inputs(k, j, obs, need, used_rows, hist, reg):
+    """Pushes step ``k``'s readings into column ``j``'s history and writes the input rows the
+    program reads: ``o(k)``, the trend ``o(k) - o(k-4)`` and the mean of ``o(k-4) .. o(k)``."""
+    slot = k % HISTORY
+    old = (k + 1) % HISTORY  # holds o(k-4)
+    for i in range(N_READINGS):
+        if need[i]:
+            if k == 0:
+                for h in range(HISTORY):
+                    hist[j, h, i] = obs[i]
+            else:
+                hist[j, slot, i] = obs[i]
+    for u in used_rows:
+        if u < N_READINGS:
+            reg[u, j] = obs[u]
+        elif u < 2 * N_READINGS:
+            i = u - N_READINGS
+            reg[u, j] = obs[i] - hist[j, old, i]
+        else:
+            i = u - 2 * N_READINGS
+            # Oldest first, as the reference sums: o(k-4) + ... + o(k).
+            acc = hist[j, old, i]
+            for h in range(1, HISTORY):
+                acc += hist[j, (old + h) % HISTORY, i]
+            reg[u, j] = acc / HISTORY
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def candidate_position(x, y, c, s, left, right):
+    """Where the wheel speeds take the robot at ``(x, y)``, heading ``(c, s) = (cos, sin)``,
+    in one step, before the wall test (the turn follows the move)."""
+    speed = (left + right) / 2.0
+    return x + speed * c, y + speed * s
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _aim(j, out, cols, robot):
+    """Where column ``j``'s robot tries to go for the tree output ``out``: the wheel speeds
+    (reused while the output repeats) and the candidate position, as ``(nx, ny)``."""
+    last_out = cols.last_out[j]
+    left = cols.last_left[j]
+    right = cols.last_right[j]
+    if out != last_out:
+        left, right = wheel_speeds(out, robot.v_max)
+    cols.last_out[j] = out
+    cols.last_left[j] = left
+    cols.last_right[j] = right
+    return candidate_position(cols.x[j], cols.y[j], cols.cos[j], cols.sin[j], left, right)
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _settle(k, j, nx, ny, cell, blocked, tx, ty, cols, robot):
+    """Moves column ``j`` to the candidate ``(nx, ny)`` in bin ``cell``, or keeps it where it
+    is if ``blocked``, turns it, and counts the step's collision and post-move distance to
+    the target ``(tx, ty)``; returns that distance.
+
+    A helper of its own, apart from :func:`_aim`, so that no helper holds the column state
+    across the loops of the wall test (see "No reference counts in a step" above).
+    """
+    x = cols.x[j]
+    y = cols.y[j]
+    th = cols.heading[j]
+    left = cols.last_left[j]
+    right = cols.last_right[j]
+    d = cols.last_d[j]
+    if blocked:
+        nx = x
+        ny = y
+        cell = cols.cell[j]
+    nth = th + (right - left) / (2.0 * robot.radius)
+    moved = not (nx == x and ny == y)
+    if moved or k == 0:
+        ddx = nx - tx
+        ddy = ny - ty
+        d = math.sqrt(ddx * ddx + ddy * ddy)
+    cols.x[j] = nx
+    cols.y[j] = ny
+    cols.heading[j] = nth
+    cols.moved[j] = moved
+    cols.turned[j] = nth != th
+    cols.cell[j] = cell
+    cols.collisions[j] += 1 if blocked else 0
+    cols.sum_d[j] += d
+    cols.min_d[j] = d if d < cols.min_d[j] else cols.min_d[j]
+    cols.last_d[j] = d
+    return d
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _repeat_period(j, m, blocked, d, cols):
+    """Stores pose ``m`` (just written to column ``j``) in its ring and returns ``q`` if the
+    last five poses equal the five ``q`` steps earlier, else 0.
+
+    Cycles are looked for only while the robot stands still (where they occur): a step that
+    moves resets every count. One loop over every ``q`` without ``break`` and the ring written
+    after it (see "No reference counts in a step" above); the counts past the period found
+    are never read again, since the column then stops.
+    """
+    nx = cols.x[j]
+    ny = cols.y[j]
+    nth = cols.heading[j]
+    still = not cols.moved[j]
+    ring = cols.ring
+    match = cols.match
+    period = 0
+    for q in range(MAX_PERIOD + 1):
+        pq = (m - q) % _RING  # pose m - q
+        same = still & (q >= 1) & (q <= m)
+        same = same & (ring[j, pq, 0] == nx) & (ring[j, pq, 1] == ny) & (ring[j, pq, 2] == nth)
+        count = match[j, q] + 1 if same else 0
+        match[j, q] = count
+        period = q if (period == 0) & (count >= HISTORY) else period
+    slot = m % _RING
+    ring[j, slot, 0] = nx
+    ring[j, slot, 1] = ny
+    ring[j, slot, 2] = nth
+    ring[j, slot, 3] = d
+    ring[j, slot, 4] = 1.0 if blocked else 0.0
+    return period
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _fill_in(cols, j, q, m0, steps, outputs, record_inputs):
+    """Steps ``m0 .. steps-1`` of column ``j`` repeat the steps ``q`` earlier: adds their
+    distances to the running sum one by one in step order (so the mean is the same float),
+    counts their collisions and records their poses and inputs."""
+    ring = cols.ring[j]
+    t = cols.task[j]
+    traj = outputs.traj
     for m in range(m0, steps):
         r = (m + 1) % _RING
         src = (m + 1 - q) % _RING
         for f in range(5):
             ring[r, f] = ring[src, f]
-        sum_d[j] += ring[r, 3]
+        cols.sum_d[j] += ring[r, 3]
         if ring[r, 4] != 0.0:
-            coll[j] += 1
-        if record:
-            out_traj[t, m + 1, 0] = ring[r, 0]
-            out_traj[t, m + 1, 1] = ring[r, 1]
-            out_traj[t, m + 1, 2] = ring[r, 2]
+            cols.collisions[j] += 1
+        if outputs.record:
+            traj[t, m + 1, 0] = ring[r, 0]
+            traj[t, m + 1, 1] = ring[r, 1]
+            traj[t, m + 1, 2] = ring[r, 2]
             if record_inputs:
-                for i in range(3, out_traj.shape[2]):
-                    out_traj[t, m, i] = out_traj[t, m - q, i]
+                for i in range(POSE_WIDTH, traj.shape[2]):
+                    traj[t, m, i] = traj[t, m - q, i]
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _finish(t, simulated, pose, sum_d, min_d, coll, steps,
-            out_final, out_mean, out_min, out_coll, out_pos, out_steps):  # fmt: skip
-    """Writes task t's record; ``pose`` is ``(x, y, heading, d, _)`` after the last step."""
-    out_final[t] = pose[3]
-    out_mean[t] = sum_d / steps
-    out_min[t] = min_d
-    out_coll[t] = coll
-    out_pos[t, 0] = pose[0]
-    out_pos[t, 1] = pose[1]
-    out_steps[t] = simulated
+def _finish(outputs, t, simulated, x, y, final_d, mean_d, min_d, collisions):
+    """Writes task ``t``'s record."""
+    outputs.final_d[t] = final_d
+    outputs.mean_d[t] = mean_d
+    outputs.min_d[t] = min_d
+    outputs.collisions[t] = collisions
+    outputs.position[t, 0] = x
+    outputs.position[t, 1] = y
+    outputs.simulated[t] = simulated
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _move_column(
-    src, dst, reg, col_task, xs, ys, ths, cs, sn, ang, moved, turned, hist,
-    sum_d, min_d, last_d, coll, cell, last_out, last_left, last_right, match, ring,
-):  # fmt: skip
+def _move_column(src, dst, reg, cols):
     """Moves column ``src`` into ``dst`` (whose arena has finished)."""
     reg[:, dst] = reg[:, src]
-    for arr in (xs, ys, ths, cs, sn, ang, sum_d, min_d, last_d, last_out, last_left, last_right):
+    for arr in (
+        cols.x,
+        cols.y,
+        cols.heading,
+        cols.cos,
+        cols.sin,
+        cols.angle,
+        cols.sum_d,
+        cols.min_d,
+        cols.last_d,
+        cols.last_out,
+        cols.last_left,
+        cols.last_right,
+    ):
         arr[dst] = arr[src]
-    col_task[dst] = col_task[src]
-    moved[dst] = moved[src]
-    turned[dst] = turned[src]
-    coll[dst] = coll[src]
-    cell[dst] = cell[src]
-    hist[dst] = hist[src]
-    match[dst] = match[src]
-    ring[dst] = ring[src]
+    cols.task[dst] = cols.task[src]
+    cols.moved[dst] = cols.moved[src]
+    cols.turned[dst] = cols.turned[src]
+    cols.collisions[dst] = cols.collisions[src]
+    cols.cell[dst] = cols.cell[src]
+    cols.hist[dst] = cols.hist[src]
+    cols.match[dst] = cols.match[src]
+    cols.ring[dst] = cols.ring[src]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _simulate_program(programs, p, tasks_arena, t0, t1, geometry, slanted, robot, outputs):
+    """Simulates program ``p`` on tasks ``t0 .. t1-1``, all arenas together, step by step:
+    sense the readings the program reads, run its register code once for all columns, move."""
+    code = programs.code
+    c0 = programs.code_ptr[p]
+    c1 = programs.code_ptr[p + 1]
+    out_row = programs.out_rows[p]
+    traj = outputs.traj
+    record_inputs = outputs.record and traj.shape[2] >= POSE_WIDTH + N_INPUTS
+    used_rows, need = _used_inputs(code, c0, c1, out_row, record_inputs)
+    reg = register_file(programs, p, t1 - t0)
+    cols = _start_columns(tasks_arena, t0, t1, geometry, outputs)
+    obs = np.empty(N_READINGS)
+    per_arena = geometry.bins * geometry.bins + 1
+    steps = robot.steps
+    n_act = t1 - t0
+    for k in range(steps):
+        if n_act == 0:
+            break
+        for j in range(n_act):
+            t = cols.task[j]
+            _sense(k, j, tasks_arena[t], cols, obs, need, geometry, slanted, robot.cap)
+            _write_inputs(k, j, obs, need, used_rows, cols.hist, reg)
+            if record_inputs:
+                for i in range(N_INPUTS):
+                    traj[t, k, POSE_WIDTH + i] = reg[i, j]
+        if n_act == 1:
+            run_code_scalar(code, c0, c1, reg, 0)
+        else:
+            run_code(code, c0, c1, reg, n_act)
+        # Move every active column; one whose episode now repeats exactly gets the rest of
+        # its steps filled in and its record written, and leaves the active columns.
+        m = k + 1
+        j = 0
+        while j < n_act:
+            t = cols.task[j]
+            a = tasks_arena[t]
+            nx, ny = _aim(j, reg[out_row, j], cols, robot)
+            cell = a * per_arena + _bin_of(nx, ny, geometry.box, a, geometry.bins)
+            blocked = blocked_at(nx, ny, cell, a, geometry, slanted, robot.radius)
+            tx = geometry.targets[a, 0]
+            ty = geometry.targets[a, 1]
+            d = _settle(k, j, nx, ny, cell, blocked, tx, ty, cols, robot)
+            if outputs.record:
+                traj[t, m, 0] = cols.x[j]
+                traj[t, m, 1] = cols.y[j]
+                traj[t, m, 2] = cols.heading[j]
+            period = _repeat_period(j, m, blocked, d, cols)
+            if period > 0 and m < steps:
+                _fill_in(cols, j, period, m, steps, outputs, record_inputs)
+                r = steps % _RING
+                ring = cols.ring
+                mean_d = cols.sum_d[j] / steps
+                _finish(
+                    outputs,
+                    t,
+                    m,
+                    ring[j, r, 0],
+                    ring[j, r, 1],
+                    ring[j, r, 3],
+                    mean_d,
+                    cols.min_d[j],
+                    cols.collisions[j],
+                )
+                n_act -= 1
+                if j != n_act:
+                    _move_column(n_act, j, reg, cols)
+                continue
+            j += 1
+    for j in range(n_act):
+        mean_d = cols.sum_d[j] / steps
+        _finish(
+            outputs,
+            cols.task[j],
+            steps,
+            cols.x[j],
+            cols.y[j],
+            cols.last_d[j],
+            mean_d,
+            cols.min_d[j],
+            cols.collisions[j],
+        )
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
-def _simulate_batch(
-    n_workers, code, code_ptr, consts, const_ptr, out_rows, n_rows, n_memo, task_ptr, tasks_arena,
-    bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v, hit_v_ptr,
-    starts, targets, steps, radius, v_max, cap,
-    out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
-):  # fmt: skip
-    """Simulates every compiled program on its arenas, ``n_workers`` threads claiming them.
+def _simulate_batch(n_workers, programs, task_ptr, tasks_arena, geometry, slanted, robot, outputs):
+    """Simulates every program on its tasks, ``n_workers`` threads claiming the programs.
 
     Args:
         n_workers: Workers (one per thread); each claims the next program until none is left.
-        code: ``(M, 5)`` concatenated register instructions (see ``_compile``); program p is
-            ``code[code_ptr[p]:code_ptr[p+1]]`` with constants
-            ``consts[const_ptr[p]:const_ptr[p+1]]``, ``n_memo[p]`` memo pairs, result row
-            ``out_rows[p]`` and a register file of ``n_rows[p]`` rows.
+        programs: The compiled :class:`~currigen.domains.navigation.sim._batch_args.Programs`.
         task_ptr: ``(P+1,)``; program p runs on tasks ``task_ptr[p]:task_ptr[p+1]``.
         tasks_arena: ``(T,)`` arena index of each task.
-        bins .. hit_v_ptr: the arenas' segments, listed per bin of a grid over each arena
-            (:class:`~currigen.domains.navigation.sim._geometry_pack.SegmentIndex`, built for this
-            ``cap`` and
-            ``radius``).
-        starts, targets: ``(A, 2)`` positions in metres.
-        steps: episode length; radius (m), v_max (m/step), cap (m, sensor range).
-        out_*: ``(T,)`` outputs (final, mean and min distance in metres, collisions, steps
-            simulated before an exact repeat filled in the rest) and ``(T, 2)`` final
-            positions; ``out_traj`` is ``(T, steps+1, 3)`` poses when ``record``, or
-            ``(T, steps+1, 24)`` to also get the inputs of each step in columns 3..23 (the
-            last row's inputs are left untouched).
+        geometry: The arenas' :class:`~currigen.domains.navigation.sim._batch_args.Geometry`.
+        slanted: Their :class:`~currigen.domains.navigation.sim._batch_args.Slanted` walls, or
+            None when all walls are axis-aligned (the slanted tests are then compiled out).
+        robot: :class:`~currigen.domains.navigation.sim._batch_args.Robot`.
+        outputs: :class:`~currigen.domains.navigation.sim._batch_args.Outputs`, written.
     """
-    n_prog = code_ptr.shape[0] - 1
+    n_prog = programs.code_ptr.shape[0] - 1
     counter = np.zeros(1, dtype=np.int64)
     # One worker per thread, each claiming the next program until none is left (see
     # _work_queue: prange alone splits the programs into one fixed block per thread).
@@ -405,18 +587,22 @@ def _simulate_batch(
                 break
             t0 = task_ptr[p]
             t1 = task_ptr[p + 1]
-            if t1 == t0:
-                continue
-            _simulate_program(
-                code, code_ptr[p], code_ptr[p + 1], consts, const_ptr[p], const_ptr[p + 1],
-                n_memo[p], out_rows[p], n_rows[p], tasks_arena, t0, t1,
-                bins, box, ray_h, ray_h_ptr, ray_v, ray_v_ptr, hit_h, hit_h_ptr, hit_v,
-                hit_v_ptr, starts, targets, steps, radius, v_max, cap,
-                out_final, out_mean, out_min, out_coll, out_pos, out_steps, record, out_traj,
-            )  # fmt: skip
+            if t1 > t0:
+                _simulate_program(
+                    programs, p, tasks_arena, t0, t1, geometry, slanted, robot, outputs
+                )
 
 
-def simulate_batch(*args) -> None:
+def simulate_batch(programs, task_ptr, tasks_arena, geometry, slanted, robot, outputs) -> None:
     """:func:`_simulate_batch` with one worker per numba thread (same arguments, without
     ``n_workers``). Results do not depend on the number of threads."""
-    _simulate_batch(numba.get_num_threads(), *args)
+    _simulate_batch(
+        numba.get_num_threads(),
+        programs,
+        task_ptr,
+        tasks_arena,
+        geometry,
+        slanted,
+        robot,
+        outputs,
+    )

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from currigen.domains.navigation.sim._batch_args import Robot, new_outputs
 from currigen.domains.navigation.sim._compile import pack_programs, prepare_and_compile_all
 from currigen.domains.navigation.sim._config import SimConfig
 from currigen.domains.navigation.sim._episodes import simulate_batch
@@ -251,29 +252,28 @@ class Evaluator:
             task_list[digest] = list(range(base, base + len(cs)))
         programs = pack_programs([pending[d][0] for d in order])
         n_t = len(tasks_arena)
-        out_final = np.empty(n_t)
-        out_mean = np.empty(n_t)
-        out_min = np.empty(n_t)
-        out_coll = np.empty(n_t, dtype=np.int64)
-        out_pos = np.empty((n_t, 2))
-        out_steps = np.empty(n_t, dtype=np.int64)
-        out_traj = np.empty((n_t if record_traj else 0, cfg.steps + 1, 3))
+        outputs = new_outputs(n_t, cfg.steps, record=record_traj)
         simulate_batch(
-            *programs, np.array(task_ptr, dtype=np.int64),
+            programs,
+            np.array(task_ptr, dtype=np.int64),
             np.array(tasks_arena, dtype=np.int64),
-            *index.kernel_arrays(), pack.starts, pack.targets,
-            cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range,
-            out_final, out_mean, out_min, out_coll, out_pos, out_steps, record_traj,
-            out_traj,
-        )  # fmt: skip
+            index.geometry(pack),
+            None,
+            Robot(cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range),
+            outputs,
+        )
+        out_steps = outputs.simulated
         self.stats.episodes_simulated += n_t
         self.stats.steps_simulated += n_t * cfg.steps
         self.stats.steps_filled_in += int(n_t * cfg.steps - out_steps.sum())
         # Register instructions of each task's program times the steps it simulated.
-        per_task = np.repeat(np.diff(programs[1]), np.diff(np.array(task_ptr, dtype=np.int64)))
+        per_task = np.repeat(
+            np.diff(programs.code_ptr), np.diff(np.array(task_ptr, dtype=np.int64))
+        )
         self.stats.nodes_interpreted += int(per_task @ out_steps)
-        out = np.column_stack([out_final, out_mean, out_min, out_coll, out_pos])
-        return out, out_traj, task_list
+        o = outputs
+        out = np.column_stack([o.final_d, o.mean_d, o.min_d, o.collisions, o.position])
+        return out, o.traj, task_list
 
 
 # Rough cost of one robot-step, in nanoseconds on one core: sensors and motion, plus one

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from currigen.domains.navigation.sim._batch_args import Geometry
+
 
 @dataclass(frozen=True)
 class ArenaPack:
@@ -114,10 +116,22 @@ class SegmentIndex:
     hit_v: np.ndarray
     hit_v_ptr: np.ndarray
 
-    def kernel_arrays(self) -> tuple:
-        """The arguments the batch kernel takes for the geometry, in its order."""
-        return (self.bins, self.box, self.ray_h, self.ray_h_ptr, self.ray_v, self.ray_v_ptr,
-                self.hit_h, self.hit_h_ptr, self.hit_v, self.hit_v_ptr)  # fmt: skip
+    def geometry(self, pack: ArenaPack) -> Geometry:
+        """The batch kernel's :class:`Geometry` of ``pack``, whose index this is."""
+        return Geometry(
+            bins=self.bins,
+            box=self.box,
+            ray_h=self.ray_h,
+            ray_h_ptr=self.ray_h_ptr,
+            ray_v=self.ray_v,
+            ray_v_ptr=self.ray_v_ptr,
+            hit_h=self.hit_h,
+            hit_h_ptr=self.hit_h_ptr,
+            hit_v=self.hit_v,
+            hit_v_ptr=self.hit_v_ptr,
+            starts=pack.starts,
+            targets=pack.targets,
+        )
 
 
 def _rect_gaps(rows: np.ndarray, horizontal: bool, rects: tuple[np.ndarray, ...]) -> np.ndarray:
@@ -161,9 +175,15 @@ def index_segments(
         height = max(float(ys.max()) - lo_y, 1e-9)
         box[a] = (lo_x, lo_y, bins / width, bins / height)
         cell_w, cell_h = width / bins, height / bins
-        rects = tuple(r[:, None] for r in (
-            lo_x + bx * cell_w - _SLACK, lo_x + (bx + 1) * cell_w + _SLACK,
-            lo_y + by * cell_h - _SLACK, lo_y + (by + 1) * cell_h + _SLACK))  # fmt: skip
+        rects = tuple(
+            r[:, None]
+            for r in (
+                lo_x + bx * cell_w - _SLACK,
+                lo_x + (bx + 1) * cell_w + _SLACK,
+                lo_y + by * cell_h - _SLACK,
+                lo_y + (by + 1) * cell_h + _SLACK,
+            )
+        )
         x0, x1, y0, y1 = rects
         gap_h = _rect_gaps(h, True, rects)
         gap_v = _rect_gaps(v, False, rects)
@@ -199,6 +219,14 @@ def index_segments(
     (ray_h, ray_h_ptr), (ray_v, ray_v_ptr) = packed("ray_h"), packed("ray_v")
     (hit_h, hit_h_ptr), (hit_v, hit_v_ptr) = packed("hit_h"), packed("hit_v")
     return SegmentIndex(
-        bins=bins, box=box, ray_h=ray_h, ray_h_ptr=ray_h_ptr, ray_v=ray_v, ray_v_ptr=ray_v_ptr,
-        hit_h=hit_h, hit_h_ptr=hit_h_ptr, hit_v=hit_v, hit_v_ptr=hit_v_ptr,
-    )  # fmt: skip
+        bins=bins,
+        box=box,
+        ray_h=ray_h,
+        ray_h_ptr=ray_h_ptr,
+        ray_v=ray_v,
+        ray_v_ptr=ray_v_ptr,
+        hit_h=hit_h,
+        hit_h_ptr=hit_h_ptr,
+        hit_v=hit_v,
+        hit_v_ptr=hit_v_ptr,
+    )

@@ -71,8 +71,8 @@ def _cast_near(px, py, dx, dy, side0, ray_h, ray_h_ptr, ray_v, ray_v_ptr, cap):
     """
     ih = side0 + (0 if dy > 0.0 else 1)
     iv = side0 + (0 if dx > 0.0 else 1)
-    return _cast(px, py, dx, dy, ray_h, ray_h_ptr[ih], ray_h_ptr[ih + 1], ray_v, ray_v_ptr[iv],
-                 ray_v_ptr[iv + 1], cap)  # fmt: skip
+    h0, h1 = ray_h_ptr[ih], ray_h_ptr[ih + 1]
+    return _cast(px, py, dx, dy, ray_h, h0, h1, ray_v, ray_v_ptr[iv], ray_v_ptr[iv + 1], cap)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -109,6 +109,59 @@ def _collides(px, py, hseg, h0, h1, vseg, v0, v1, radius):
     s = v0
     while not hit and s < v1:
         hit = _near_segment(py, px, vseg[s, 0], vseg[s, 1], vseg[s, 2], radius)
+        s += 1
+    return hit
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _cast_slanted(px, py, dx, dy, seg, s0, s1, best):
+    """``best`` lowered to the distance along the unit ray to rows ``s0..s1`` of ``seg``.
+
+    The rows are segments at any angle ``x1, y1, x2, y2``. The expressions are those of the
+    reference's general case (``_reference.ray_segment_distance``), operand for operand, so
+    the distance is the same double: with ``s = (x2 - x1, y2 - y1)``, ``w = (x1, y1) - p``
+    and ``den = d x s``, the hit is at ``t = (w x s) / den`` if ``t >= 0`` and
+    ``u = (w x d) / den`` lies in [0, 1]. A ray parallel to the segment (``den == 0``) never
+    hits it; its quotients are NaN or infinite, which the NumPy error model allows.
+    Branch-free, as :func:`_cast`.
+    """
+    for s in range(np.uint64(s0), np.uint64(s1)):
+        x1 = seg[s, 0]
+        y1 = seg[s, 1]
+        sx = seg[s, 2] - x1
+        sy = seg[s, 3] - y1
+        den = dx * sy - dy * sx
+        wx = x1 - px
+        wy = y1 - py
+        t = (wx * sy - wy * sx) / den
+        u = (wx * dy - wy * dx) / den
+        hit = (den != 0.0) & (t >= 0.0) & (t < best) & (u >= 0.0) & (u <= 1.0)
+        best = t if hit else best
+    return best
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _near_slanted(px, py, seg, s0, s1, radius):
+    """True if the point is within ``radius`` of any of rows ``s0..s1`` of ``seg``.
+
+    The distance is the reference's (``_reference.point_segment_distance``): project onto the
+    segment, clamp the parameter to [0, 1] as Python's ``min(1, max(0, t))`` does, and take
+    the square root of the squared gap. The loop ends on its condition, as ``_collides``'s do.
+    """
+    hit = False
+    s = s0
+    while not hit and s < s1:
+        x1 = seg[s, 0]
+        y1 = seg[s, 1]
+        sx = seg[s, 2] - x1
+        sy = seg[s, 3] - y1
+        length2 = sx * sx + sy * sy
+        t = 0.0 if length2 == 0.0 else ((px - x1) * sx + (py - y1) * sy) / length2
+        t = t if t > 0.0 else 0.0
+        t = t if t < 1.0 else 1.0
+        ex = px - (x1 + t * sx)
+        ey = py - (y1 + t * sy)
+        hit = math.sqrt(ex * ex + ey * ey) <= radius
         s += 1
     return hit
 

@@ -217,23 +217,38 @@ def fold_ranges(ops: np.ndarray, vals: np.ndarray, in_lo: np.ndarray, in_hi: np.
                 op, lo[c0], hi[c0], nan[c0], lo[c1], hi[c1], nan[c1], lo[c2], hi[c2], nan[c2]
             )
             action[i], value[i] = _decide(
-                op, a, action[c0], action[c1], action[c2], value[c0], value[c1], value[c2],
-                lo[c0], hi[c0], nan[c0], lo[c1], hi[c1], nan[c1], lo[i], hi[i], nan[i],
-            )  # fmt: skip
+                op,
+                a,
+                (action[c0], action[c1], action[c2]),
+                (value[c0], value[c1], value[c2]),
+                (lo[c0], hi[c0], nan[c0]),
+                (lo[c1], hi[c1], nan[c1]),
+                (lo[i], hi[i], nan[i]),
+            )
         stack[sp] = i
         sp += 1
     return _emit(ops, vals, action, value, child)
 
 
 @numba.njit(cache=True)
-def _decide(op, arity, a0, a1, a2, v0, v1, v2, lo0, hi0, n0, lo1, hi1, n1, lo, hi, nan):
-    """``(action, value)`` of an operator node from its children's actions, constant values
-    and enclosures (``a*``, ``v*``, ``lo*``/``hi*``/``n*``) and its own (``lo``, ``hi``,
-    ``nan``); the value counts only for ``_CONST``.
+def _decide(op, arity, actions, values, first_child, second_child, node):
+    """``(action, value)`` of an operator node; the value counts only for ``_CONST``.
 
-    Scalars in and out: with the arrays passed instead, the call costs three times the rest
-    of the fold.
+    Args:
+        op, arity: The operator.
+        actions, values: The three children's actions and constant values (unused children
+            repeat the first).
+        first_child, second_child, node: ``(lo, hi, may_be_nan)`` enclosures of the first
+            two children and of the node itself.
+
+    Scalars in and out, grouped in tuples (numba passes them as plain structs): with the
+    arrays passed instead, the call costs three times the rest of the fold.
     """
+    a0, a1, a2 = actions
+    v0, v1, v2 = values
+    lo0, hi0, n0 = first_child
+    lo1, hi1, n1 = second_child
+    lo, hi, nan = node
     if op == IF:
         if a0 == _CONST:
             first = v0 > 0.0
