@@ -97,13 +97,13 @@ def _expected(lines: list[tuple[str, str | None, str | None]], stem: str):
         first, *rest = content.split(None, 1)
         name, grid = ("", content) if "|" in first else (first, "".join(rest))
         auto = f"{stem}_{len(arenas) + len(bad) + 1:02d}"
-        if not grid or not name.isprintable() or (name or auto) in seen:
+        if not grid or not name.isprintable():
             bad.append(number)
             continue
         name = name or auto
-        seen[name] = number
         canonical = canonical_grid(grid)
-        if canonical is None:
+        # A name may repeat only for the same arena (the authors' curriculum has one twice).
+        if canonical is None or seen.setdefault(name, canonical) != canonical:
             bad.append(number)
         else:
             arenas.append((name, canonical))
