@@ -197,6 +197,31 @@ def campaign_margin(campaign_dir: str | Path) -> float:
     return float(settings.get("equivalence_margin", DEFAULT_MARGIN))
 
 
+def write_claims(campaign_dir: str | Path, results: pd.DataFrame) -> list[Path]:
+    """``stats/claims.*`` when the campaign asks for the paper's claims (``claims = "paper"``)."""
+    root = Path(campaign_dir)
+    path = root / "campaign.json"
+    campaign = json.loads(path.read_text(encoding="utf-8")) if path.exists() else {}
+    if campaign.get("campaign", {}).get("claims") != "paper":
+        return []
+    from currigen.experiments._claims import claims_table, paper_claims
+
+    state_path = root / "campaign_state.json"
+    state = json.loads(state_path.read_text(encoding="utf-8")) if state_path.exists() else {}
+    comparisons = pd.read_csv(root / "comparisons.csv", keep_default_na=False)
+    for column in ("diff", "ci_low", "ci_high"):
+        if column in comparisons:
+            comparisons[column] = pd.to_numeric(comparisons[column], errors="coerce")
+    claims = paper_claims(campaign, state, results, comparisons, margin=campaign_margin(root))
+    return write_table(
+        claims_table(claims),
+        root / "stats" / "claims",
+        title="The paper's claims",
+        notes="holds / fails / not shown by our runs; untested: a method the claim needs did "
+        "not run (needs says what it takes). See currigen/experiments/_claims.py.",
+    )
+
+
 def analyse_campaign(campaign_dir: str | Path, *, figures: bool = True) -> CampaignStats:
     """Write ``results.csv|parquet``, ``stats/`` and (optionally) ``figures/`` of a campaign."""
     root = Path(campaign_dir)
@@ -204,6 +229,7 @@ def analyse_campaign(campaign_dir: str | Path, *, figures: bool = True) -> Campa
     order = method_order(root) or list(dict.fromkeys(results["method"]))
     stats = campaign_statistics(results, order, margin=campaign_margin(root))
     write_statistics(root, stats)
+    write_claims(root, results)
     if figures and not results.empty:
         from currigen.experiments._figures import campaign_figures
 

@@ -209,6 +209,9 @@ class CampaignSettings(_Strict):
         test_arenas: Test-arena spec passed to every run as ``RunConfig.test_cases``
             (``"builtin:test"`` or an arena file path), or a list of them: every set is then
             scored and compared on its own, and pooled; None keeps the run default.
+        claims: ``"paper"`` adds "The paper's claims" to the statistics and the report: each
+            claim of the paper that the methods can test, with our measurement and verdict
+            (``currigen.experiments._claims``); None for none.
         equivalence_margin: The ``m`` of the verdict "equivalent within +-m": two methods are
             equivalent on a metric when the 90 % interval of their median difference lies
             inside ``(-m, m)`` (in the metric's unit; see ``currigen.experiments._effects``).
@@ -226,6 +229,7 @@ class CampaignSettings(_Strict):
     evaluations: int = Field(10_000, ge=1, le=MAX_EVALUATIONS)
     test_arenas: str | list[str] | None = None
     equivalence_margin: float = Field(DEFAULT_MARGIN, gt=0, le=1e6)
+    claims: Literal["paper"] | None = None
     profile: str | None = Field(None, min_length=1)
 
     @model_validator(mode="after")

@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from currigen.report._campaign_headline import campaign_headline
-from currigen.report._campaign_verdicts import verdicts_section
+from currigen.report._campaign_verdicts import claims_section, verdicts_section
 from currigen.report._html import esc, frame_table, img_file, status, table, toc
 
 _METRIC_TITLES = {
@@ -169,7 +169,9 @@ def campaign_report(root: Path) -> tuple[str, str, str]:
     s = campaign["campaign"]
     from currigen.experiments._tidy import method_labels
 
+    claims = claims_section(root)
     sections = [
+        *([("claims", "The paper's claims", claims)] if claims else []),
         ("design", "Design", _design(campaign)),
         ("methods", "Methods", _methods(campaign)),
         ("runs", "Runs", _runs(state)),

@@ -1,4 +1,5 @@
-"""The verdicts section of a campaign report: how large each difference is, and what it means.
+"""The verdicts sections of a campaign report: how large each difference is, what it means,
+and (for ``claims = "paper"``) which of the paper's claims our runs support.
 
 It reads ``stats/verdicts.csv`` and, with several test sets, ``stats/verdicts_by_set.csv``
 (both written by the analysis), so the report says exactly what the tables say. "Equivalent"
@@ -53,3 +54,36 @@ def verdicts_section(root: Path) -> str:
         + frame_table(pd.read_csv(path, keep_default_na=False))
     )
     return "".join(parts)
+
+
+_CLAIMS_NOTE = (
+    '<p class="note">Each claim of the paper that this campaign\'s methods can test: our '
+    "measurement on f(s*; C_test) (pooled over the test sets) and our verdict. <b>holds</b>: the "
+    "data show it; <b>fails</b>: they show the opposite; <b>not shown</b>: neither, yet; "
+    "<b>untested</b>: a method the claim needs did not run, and the last column says what it "
+    "takes. Methods play the paper's roles by their teacher (llm with feedback n, np, npb; "
+    'llm-static; random; expert). "Across stages" compares the final stage with the first, '
+    "run by run.</p>"
+)
+
+
+def claims_section(root: Path) -> str:
+    """The section "The paper's claims", or "" when the campaign did not ask for it."""
+    import pandas as pd
+
+    path = root / "stats" / "claims.csv"
+    if not path.exists():
+        return ""
+    table = pd.read_csv(path, keep_default_na=False)
+    rows = "".join(
+        f"<tr><td>{esc(r.claim)}</td><td>{esc(r.measurement)}</td>"
+        f'<td class="verdict {esc(r.verdict.split(" (")[0].replace(" ", "-"))}">'
+        f"<b>{esc(r.verdict)}</b></td>"
+        f"<td>{esc(r.needs)}</td></tr>"
+        for r in table.itertuples(index=False)
+    )
+    return (
+        _CLAIMS_NOTE + '<div class="scroll"><table class="claims"><thead><tr><th>claim</th><th>our '
+        "measurement</th><th>verdict</th><th>what an untested claim needs</th></tr></thead>"
+        f"<tbody>{rows}</tbody></table></div>"
+    )
