@@ -159,3 +159,43 @@ class _StopsAfter(ScriptedTeacher):
         if feedback.stage >= self.n:
             raise RuntimeError("stop")
         return super().next_case(feedback)
+
+
+def test_a_transcript_line_that_is_not_utf8_names_the_file_the_line_and_the_fix(tmp_path):
+    from currigen.curriculum._rundir import RunDirectoryError
+    from currigen.curriculum._transcript import Transcript
+
+    rd = RunDirectory(tmp_path)
+    rd.transcript_path.write_bytes(b'{"seq": 0}\n{"seq": \xff1}\n{"seq": 2}\n')
+    with pytest.raises(RunDirectoryError) as error:
+        Transcript(rd)
+    text = str(error.value)
+    assert str(rd.transcript_path) in text and "line 2" in text
+    assert "delete line 2" in text and "new directory" in text
+    assert "codec" not in text
+
+
+def test_a_last_transcript_line_cut_inside_a_character_is_torn_not_damaged(tmp_path):
+    from currigen.curriculum._transcript import Transcript
+
+    rd = RunDirectory(tmp_path)
+    rd.transcript_path.write_bytes(b'{"seq": "\xc3')
+    assert Transcript(rd).entries() == []
+
+
+@pytest.mark.parametrize("name", ["summary.json", "config.json"])
+def test_a_run_file_of_an_unknown_format_is_refused_by_name(tmp_path, name):
+    from currigen.curriculum._rundir import RunDirectoryError
+
+    rd = RunDirectory(tmp_path)
+    rd.prepare(RunConfig(teacher="expert", stages=1, evaluations=3))
+    if name == "summary.json":
+        (tmp_path / name).write_text('{"format": "currigen-run/99", "status": "running"}')
+        read = rd.read_summary
+    else:
+        data = json.loads((tmp_path / name).read_text())
+        (tmp_path / name).write_text(json.dumps({**data, "format": "currigen-run/99"}))
+        read = rd.load_config
+    with pytest.raises(RunDirectoryError, match="currigen-run/99") as error:
+        read()
+    assert str(tmp_path / name) in str(error.value)

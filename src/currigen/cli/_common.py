@@ -70,11 +70,19 @@ def console(*, stderr: bool = False) -> Console:
 
 
 def check_evaluations(evals: int) -> None:
-    """Rejects a budget below one evaluation."""
+    """Rejects a budget below one evaluation, or one that would optimize for weeks (the bound
+    of ``currigen run --evals``)."""
+    from currigen.curriculum._config import MAX_EVALUATIONS
+
     if evals < 1:
         raise CliError(
             f"--evals must be at least 1, got {evals}; give the stage's budget of fitness "
             "evaluations, e.g. --evals 10000"
+        )
+    if evals > MAX_EVALUATIONS:
+        raise CliError(
+            f"--evals must be at most {MAX_EVALUATIONS:,}, got {evals:,}; the paper's stages "
+            "have 10,000"
         )
 
 

@@ -15,6 +15,12 @@ import click
 
 from currigen.cli._common import PROFILE_HELP
 from currigen.cli._groups import flag
+from currigen.curriculum._config import (
+    MAX_BATCH_EVALUATIONS,
+    MAX_EVALUATIONS,
+    MAX_SEED,
+    MAX_STAGES,
+)
 from currigen.curriculum._protocols import FEEDBACK_HELP, FEEDBACK_MODALITIES
 
 SELECT_HELP = (
@@ -237,15 +243,23 @@ class ScheduleFlags:
         "from the saved stages (with --no-report, `currigen report DIR` does it later). No "
         "number changes.",
     )
-    stages: int = flag("--stages", default=8, show_default=True, type=int, help="Stages (= cases).")
+    stages: int = flag(
+        "--stages",
+        default=8,
+        show_default=True,
+        type=click.IntRange(1, MAX_STAGES),
+        help="Stages (= cases).",
+    )
     evals: int = flag(
         "--evals",
         default=10_000,
         show_default=True,
-        type=int,
+        type=click.IntRange(1, MAX_EVALUATIONS),
         help="Fitness evaluations per stage.",
     )
-    seed: int = flag("--seed", default=0, show_default=True, type=int, help="Run seed.")
+    seed: int = flag(
+        "--seed", default=0, show_default=True, type=click.IntRange(0, MAX_SEED), help="Run seed."
+    )
     domain: str = flag(
         "--domain",
         type=_Registered("domain", _domains),
@@ -278,14 +292,14 @@ class ScheduleFlags:
     batch_evals: int | None = flag(
         "--batch-evals",
         default=None,
-        type=int,
+        type=click.IntRange(1, MAX_BATCH_EVALUATIONS),
         help="Budget of the batch stage (default: as many episodes as progressive).",
     )
     repair_tries: int = flag(
         "--repair-tries",
         default=2,
         show_default=True,
-        type=int,
+        type=click.IntRange(0, 10),
         help="Times an invalid case goes back to the teacher.",
     )
     on_invalid: str = flag(

@@ -6,6 +6,8 @@ import json
 
 import click
 
+from currigen.curriculum._config import MAX_EVALUATIONS, MAX_SEED
+
 
 @click.command()
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object and nothing else.")
@@ -13,7 +15,7 @@ import click
     "--evals",
     default=10_000,
     show_default=True,
-    type=click.IntRange(min=100),
+    type=click.IntRange(100, MAX_EVALUATIONS),
     help="Budget of each timed stage.",
 )
 @click.option(
@@ -50,7 +52,7 @@ import click
     type=click.IntRange(min=1),
     help="Full runs per version (the median is reported).",
 )
-@click.option("--seed", default=0, show_default=True, type=int)
+@click.option("--seed", default=0, show_default=True, type=click.IntRange(0, MAX_SEED))
 def bench(
     as_json: bool,
     evals: int,
@@ -76,7 +78,9 @@ def bench(
     def log(message: str) -> None:
         err.print(f"[dim]{message}[/dim]")
 
+    # Every option is checked before the minutes of measuring start.
     seed_list = _seeds(seeds)
+    teacher = _absolute_teacher(run_teacher) if run_teacher else None
     versions = _versions(baseline) if (full_run or run_teacher) else []
     result = run_benchmarks(BenchConfig(stage_evals=evals, seed=seed), log=log)
     if full_run:
@@ -85,12 +89,10 @@ def bench(
         result["full_run"] = compare_full_runs(
             versions, evals=evals, seed=seed, repeats=repeats, log=log
         )
-    if run_teacher:
+    if teacher:
         from currigen.domains.navigation.bench._baseline import compare_cli_runs
 
-        result["cli_run"] = compare_cli_runs(
-            versions, teacher=_absolute_teacher(run_teacher), seeds=seed_list, log=log
-        )
+        result["cli_run"] = compare_cli_runs(versions, teacher=teacher, seeds=seed_list, log=log)
     if as_json:
         click.echo(json.dumps(result, indent=1))
         return
@@ -99,11 +101,14 @@ def bench(
 
 def _seeds(text: str) -> list[int]:
     try:
-        return [int(s) for s in text.split(",") if s.strip()]
+        seeds = [int(s) for s in text.split(",") if s.strip()]
     except ValueError:
+        seeds = [-1]
+    if not seeds or not all(0 <= s <= MAX_SEED for s in seeds):
         raise click.BadParameter(
-            f"{text!r}: give integers separated by commas", param_hint="--seeds"
-        ) from None
+            f"{text[:60]!r}: give seeds from 0 to 2^63-1 separated by commas", param_hint="--seeds"
+        )
+    return seeds
 
 
 def _versions(baseline: str) -> list:
@@ -114,8 +119,10 @@ def _versions(baseline: str) -> list:
         return [current]
     try:
         return [current, baseline_source(baseline)]
-    except BaselineError as error:
-        raise click.ClickException(str(error)) from None
+    except BaselineError as error:  # a --baseline that names no usable source
+        from currigen.cli._errors import USAGE, CommandError
+
+        raise CommandError(str(error), USAGE) from None
 
 
 def _absolute_teacher(spec: str) -> str:

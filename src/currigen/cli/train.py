@@ -29,6 +29,7 @@ from currigen.cli._common import (
     navigation_options,
     stage_progress,
 )
+from currigen.curriculum._config import MAX_SEED
 
 #: Fields of result.json that measure time, so they differ between identical runs.
 TIMING_FIELDS = ("wall_time_s",)
@@ -53,7 +54,9 @@ _RESULT_FILES = ("best.json", "result.json", "archive.json", "progression.json")
     show_default=True,
     help="Budget of fitness evaluations (each is one episode per arena).",
 )
-@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the stage.")
+@click.option(
+    "--seed", type=click.IntRange(0, MAX_SEED), default=0, show_default=True, help="Stage seed."
+)
 @click.option(
     "--init-from",
     "init_from",

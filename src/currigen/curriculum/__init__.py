@@ -13,7 +13,14 @@ Entry points:
 """
 
 from currigen.curriculum._accept import CurriculumStopped
-from currigen.curriculum._config import RunConfig, equal_episode_budget
+from currigen.curriculum._config import (
+    MAX_BATCH_EVALUATIONS,
+    MAX_EVALUATIONS,
+    MAX_SEED,
+    MAX_STAGES,
+    RunConfig,
+    equal_episode_budget,
+)
 from currigen.curriculum._feedback import case_name
 from currigen.curriculum._metrics import TestSetScore
 from currigen.curriculum._pictures import draw_missing_pictures, stage_pictures
@@ -73,6 +80,8 @@ from currigen.curriculum._run_cases import (
     RunCase,
     RunCases,
     RunCasesError,
+    absolute_case_spec,
+    case_scheme,
     read_run_cases,
     run_dir_of,
 )
@@ -83,6 +92,10 @@ from currigen.curriculum._test_sets import SEPARATOR as SET_SEPARATOR
 from currigen.curriculum._test_sets import set_label, set_specs
 
 __all__ = [
+    "MAX_BATCH_EVALUATIONS",
+    "MAX_EVALUATIONS",
+    "MAX_SEED",
+    "MAX_STAGES",
     "SET_SEPARATOR",
     "TestSetScore",
     "set_label",
@@ -91,6 +104,8 @@ __all__ = [
     "RunCase",
     "RunCases",
     "RunCasesError",
+    "absolute_case_spec",
+    "case_scheme",
     "read_run_cases",
     "run_dir_of",
     "RUN_FORMAT",

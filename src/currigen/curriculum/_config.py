@@ -21,6 +21,15 @@ def equal_episode_budget(evaluations: int, stages: int) -> int:
     return (evaluations * (stages + 1) + 1) // 2
 
 
+#: Bounds shared by every entry point (``currigen run``, ``train``, campaign files), so a typo
+#: fails at once instead of optimizing until killed. Seeds are stored as signed 64-bit
+#: integers (results tables, NumPy); a stage of ten million evaluations is a thousand times
+#: the paper's and takes days; a batch stage spends at most as much as 100 such stages.
+MAX_SEED = 2**63 - 1
+MAX_STAGES = 100
+MAX_EVALUATIONS = 10_000_000
+MAX_BATCH_EVALUATIONS = MAX_EVALUATIONS * MAX_STAGES
+
 #: Fields that change no result, only what is drawn along the way: a run directory written with
 #: one value continues with another (see ``RunDirectory.check``).
 RESULT_NEUTRAL_FIELDS = frozenset({"pictures", "select"})
@@ -91,14 +100,14 @@ class RunConfig(BaseModel):
     provider: dict[str, Any] | None = None
     prompt: str = "paper"
     domain: str = "navigation"
-    stages: int = Field(8, ge=1, le=100)
-    evaluations: int = Field(10_000, ge=1)
-    seed: int = Field(0, ge=0)
+    stages: int = Field(8, ge=1, le=MAX_STAGES)
+    evaluations: int = Field(10_000, ge=1, le=MAX_EVALUATIONS)
+    seed: int = Field(0, ge=0, le=MAX_SEED)
     test_cases: str | list[str] = Field(
         "builtin:test", validation_alias=AliasChoices("test_cases", "test_arenas")
     )
     administration: Literal["progressive", "batch"] = "progressive"
-    batch_evaluations: int | None = Field(None, ge=1)
+    batch_evaluations: int | None = Field(None, ge=1, le=MAX_BATCH_EVALUATIONS)
     repair_tries: int = Field(2, ge=0, le=10)
     repair_fallback: Literal["repair", "stop"] = "repair"
     optimizer: dict[str, Any] = Field(default_factory=dict)
@@ -107,7 +116,7 @@ class RunConfig(BaseModel):
     image_size: int | None = Field(None, ge=640, le=8192)
     manual_timeout_s: float | None = Field(None, gt=0)
     validation_size: int = Field(12, ge=1, le=64)
-    validation_seed: int | None = Field(None, ge=0)
+    validation_seed: int | None = Field(None, ge=0, le=MAX_SEED)
     pictures: Literal["all", "sent"] = "all"
     select: Literal["train", "validation"] = "train"
     selection_size: int = Field(SELECTION_SIZE, ge=1, le=64)

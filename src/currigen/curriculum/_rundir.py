@@ -27,6 +27,9 @@ from currigen._atomic import atomic_write_bytes, atomic_write_json
 from currigen.curriculum._config import RESULT_NEUTRAL_FIELDS, RunConfig
 from currigen.curriculum._records import RUN_FORMAT, RunSummary
 
+#: The run formats this version reads: its own, and format 1 (no ``format`` key at all).
+READABLE_FORMATS = (RUN_FORMAT,)
+
 RecordT = TypeVar("RecordT", bound=BaseModel)
 
 #: The backend name this loop records; a run directory written by any other is refused.
@@ -94,6 +97,21 @@ def _not_a_record(path: Path, exc: ValidationError) -> str:
         "edited or written by another version: restore it, or start the run again in a new "
         "directory"
     )
+
+
+def check_format(path: Path, data: Any) -> None:
+    """Refuse a run file of a format this version does not read (a newer version's, say):
+    continuing it would mix two layouts in one directory."""
+    if not isinstance(data, dict) or "format" not in data:
+        return  # format 1 had no marker; a document that is no mapping fails its own check
+    found = data["format"]
+    if found not in READABLE_FORMATS:
+        shown = repr(found)[:60]
+        raise RunDirectoryError(
+            f"{path} is of run format {shown}, which this version of currigen does not read "
+            f"(it reads {', '.join(READABLE_FORMATS)}); it was written by another version. Use "
+            "that version, or start the run again in a new directory"
+        )
 
 
 def config_document(config: RunConfig) -> dict[str, Any]:
@@ -248,6 +266,7 @@ class RunDirectory:
     def _recorded_config(self) -> dict[str, Any]:
         """The configuration part of ``config.json``, after checking who wrote the run."""
         provenance, recorded = split_config_document(read_json(self.config_path))
+        check_format(self.config_path, provenance)
         backend = provenance.get("backend", BACKEND)  # format 1 was only ever the real loop
         if backend != BACKEND:
             raise RunDirectoryError(
@@ -271,8 +290,10 @@ class RunDirectory:
     def read_summary(self) -> RunSummary | None:
         if not self.summary_path.exists():
             return None
+        data = read_json(self.summary_path)
+        check_format(self.summary_path, data)
         try:
-            return RunSummary.model_validate(read_json(self.summary_path))
+            return RunSummary.model_validate(data)
         except ValidationError as exc:
             first = exc.errors()[0]
             where = ".".join(map(str, first["loc"])) or "(top level)"

@@ -13,7 +13,12 @@ import time
 from collections.abc import Callable, Sequence
 
 from currigen.curriculum._protocols import MessageKind, Role, TranscriptEntry, Usage
-from currigen.curriculum._rundir import RunDirectory, append_jsonl, atomic_write_bytes
+from currigen.curriculum._rundir import (
+    RunDirectory,
+    RunDirectoryError,
+    append_jsonl,
+    atomic_write_bytes,
+)
 
 
 def _entry_from_json(obj: dict) -> TranscriptEntry:
@@ -41,6 +46,28 @@ def image_size(data: bytes) -> dict[str, int | None]:
     if data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR" and len(data) >= 24:
         width, height = struct.unpack(">II", data[16:24])
     return {"width": width, "height": height, "bytes": len(data)}
+
+
+def _text_lines(path) -> list[str]:
+    """The lines of ``path``; a last line cut inside a character (a crash mid-write) reads as
+    torn, any other byte that is not UTF-8 is damage, reported with the file, line and fix."""
+    lines = path.read_bytes().splitlines()
+    text = []
+    for number, raw in enumerate(lines, start=1):
+        try:
+            text.append(raw.decode("utf-8"))
+        except UnicodeDecodeError as exc:
+            if number == len(lines):
+                text.append("")  # torn: ignored like a cut JSON line
+                break
+            raise RunDirectoryError(
+                f"{path} line {number} is damaged (byte 0x{raw[exc.start]:02x} at column "
+                f"{exc.start + 1} is not UTF-8); it was edited or corrupted on disk. Restore "
+                f"the file from a backup, or delete line {number} and every line after it (the "
+                "teacher is then asked again from that point) and resume; or start the run "
+                "again in a new directory"
+            ) from None
+    return text
 
 
 class Transcript:
@@ -92,7 +119,7 @@ class Transcript:
         if not self._path.exists():
             return []
         entries = []
-        for line in self._path.read_text(encoding="utf-8").splitlines():
+        for line in _text_lines(self._path):
             try:
                 entries.append(_entry_from_json(json.loads(line)))
             except (json.JSONDecodeError, KeyError, TypeError):
@@ -104,7 +131,7 @@ class Transcript:
         if not self._path.exists():
             return []
         kept_lines, kept = [], []
-        for line in self._path.read_text(encoding="utf-8").splitlines():
+        for line in _text_lines(self._path):
             try:
                 entry = _entry_from_json(json.loads(line))
             except (json.JSONDecodeError, KeyError, TypeError):
