@@ -181,3 +181,64 @@ def test_jobs_are_repetition_major_and_batch_jobs_point_at_their_progressive_run
 def test_selecting_an_unknown_method_is_an_error(tmp_path):
     with pytest.raises(ValueError, match="unknown methods"):
         plan_jobs(make_campaign(), tmp_path, methods=["nope"])
+
+
+def test_a_campaign_with_problems_of_every_kind_lists_them_all_in_one_pass(tmp_path):
+    # Bounds, the seed source, a teacher, a file, an arena set and a model: pydantic stops at
+    # the first kind, the run checks come after; all six must come back at once.
+    path = tmp_path / "six.toml"
+    path.write_text(
+        '[campaign]\nname = "x"\nrepetitions = 0\nseeds = [1, 1]\ntest_arenas = "nope.txt"\n'
+        '[[methods]]\nname = "a"\nteacher = "nosuch"\n'
+        '[[methods]]\nname = "b"\nteacher = "file:missing.txt"\n'
+        '[[methods]]\nname = "c"\nteacher = "llm"\nmodel = ""\n'
+    )
+    with pytest.raises(CampaignError) as info:
+        load_campaign(path)
+    text = str(info.value)
+    assert "(6 problems)" in text, text
+    for named in ("campaign.repetitions", "1 repeated", "nosuch", "missing.txt", "nope.txt"):
+        assert named in text, (named, text)
+    assert "methods[2]).model" in text
+
+
+@pytest.mark.parametrize(
+    ("table", "field"),
+    [
+        ("seed = 9223372036854775808", "campaign.seed"),
+        ("seed = 1\nevaluations = 10000001", "campaign.evaluations"),
+    ],
+)
+def test_campaign_seeds_and_budgets_have_the_bounds_of_a_run(tmp_path, table, field):
+    from currigen.curriculum import MAX_EVALUATIONS, MAX_SEED, RunConfig
+
+    path = tmp_path / "c.toml"
+    method = '[[methods]]\nname = "e"\nteacher = "expert"\n'
+    path.write_text(f'[campaign]\nname = "x"\n{table}\n{method}')
+    with pytest.raises(CampaignError, match=field):
+        load_campaign(path)
+    with pytest.raises(ValueError):
+        RunConfig(seed=MAX_SEED + 1)
+    with pytest.raises(ValueError):
+        RunConfig(evaluations=MAX_EVALUATIONS + 1)
+
+
+@pytest.mark.parametrize("provider", ['""', '"/etc/passwd"', '"anthropic"'])
+def test_provider_settings_on_an_offline_method_are_refused(tmp_path, provider):
+    path = tmp_path / "c.toml"
+    path.write_text(
+        f'[campaign]\nname = "x"\nseed = 1\n[[methods]]\nname = "e"\nteacher = "expert"\n'
+        f"provider = {provider}\n"
+    )
+    with pytest.raises(CampaignError, match=r"methods\[0\]\)\.provider: the 'expert' teacher"):
+        load_campaign(path)
+
+
+def test_a_bad_override_is_named_as_an_override(tmp_path):
+    path = tmp_path / "c.toml"
+    path.write_text(
+        '[campaign]\nname = "x"\nseed = 1\n[[methods]]\nname = "e"\nteacher = "expert"\n'
+        "overrides = {a = 1}\n"
+    )
+    with pytest.raises(CampaignError, match=r"methods\[0\]\)\.overrides\.a: Extra inputs"):
+        load_campaign(path)

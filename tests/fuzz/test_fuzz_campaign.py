@@ -33,6 +33,8 @@ from reliability import checked, count, fuzz_settings
 
 QUICK = 120
 MAX_SEED = 2**63 - 1
+MAX_EVALUATIONS = 10**7  # currigen.curriculum.MAX_EVALUATIONS, restated: the oracle is independent
+MAX_BATCH_EVALUATIONS = 10**9
 NAME = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
 OFFLINE = {"expert", "random", "procedural", "procedural:v1", "procedural:v2"}
 LLM = {"llm", "llm-static", "hybrid"}
@@ -134,7 +136,7 @@ def campaign_data(draw, files):
         if draw(st.booleans()):
             settings[key] = _mostly(draw, _valid_count(low, high), _counts(low, high))
     if draw(st.booleans()):
-        settings["evaluations"] = _mostly(draw, _valid_count(1, 50), _counts(1, 10**9))
+        settings["evaluations"] = _mostly(draw, _valid_count(1, 50), _counts(1, MAX_EVALUATIONS))
     source = _mostly(draw, st.sampled_from(["seed", "seeds"]), st.sampled_from(["both", "none"]))
     if source in ("seed", "both"):
         settings["seed"] = _mostly(draw, st.integers(0, MAX_SEED), _counts(0, MAX_SEED))
@@ -227,7 +229,7 @@ def campaign_ok(data, files) -> bool:
     reps, stages = c.get("repetitions", 10), c.get("stages", 8)
     if not (_count_ok(reps, 1, 1000) and _count_ok(stages, 1, 100)):
         return False
-    if not _count_ok(c.get("evaluations", 10_000), 1, 10**9):
+    if not _count_ok(c.get("evaluations", 10_000), 1, MAX_EVALUATIONS):
         return False
     if ("seed" in c) == ("seeds" in c):
         return False
@@ -245,7 +247,7 @@ def campaign_ok(data, files) -> bool:
     if not isinstance(batch, dict) or set(batch) - {"enabled", "evaluations"}:
         return False
     b = batch.get("evaluations", "equal-episodes")
-    if b not in ("paper", "equal-episodes") and not _count_ok(b, 1, None):
+    if b not in ("paper", "equal-episodes") and not _count_ok(b, 1, MAX_BATCH_EVALUATIONS):
         return False
     defaults = data.get("defaults", {})
     if not isinstance(defaults, dict) or not _overrides_ok(defaults):
@@ -269,6 +271,9 @@ def campaign_ok(data, files) -> bool:
             return False
         for key in ("provider", "model"):
             if key in m and not isinstance(m[key], str):
+                return False
+            # Provider settings belong to the teachers that call a model (issue 28, item 18).
+            if key in m and m["teacher"].split(":", 1)[0] not in LLM:
                 return False
         if "prompt" in m:
             base = m["teacher"].split(":", 1)[0]
@@ -325,8 +330,9 @@ def run_config_ok(data) -> bool:
     """Whether a run configuration is valid by ``RunConfig``'s documented rules (the subset of
     fields the generator draws)."""
     ranges = {
-        "stages": (1, 100), "evaluations": (1, None), "seed": (0, None),
-        "repair_tries": (0, 10), "top_k": (1, None), "batch_evaluations": (1, None),
+        "stages": (1, 100), "evaluations": (1, MAX_EVALUATIONS), "seed": (0, MAX_SEED),
+        "repair_tries": (0, 10), "top_k": (1, None),
+        "batch_evaluations": (1, MAX_BATCH_EVALUATIONS),
         "candidates": (2, 16), "image_size": (640, 8192),
     }  # fmt: skip
     choices = {

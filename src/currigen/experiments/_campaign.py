@@ -31,6 +31,12 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from currigen.curriculum._config import (
+    MAX_BATCH_EVALUATIONS,
+    MAX_EVALUATIONS,
+    MAX_SEED,
+    MAX_STAGES,
+)
 from currigen.curriculum._protocols import Feedback
 from currigen.experiments._effects import DEFAULT_MARGIN
 from currigen.teachers._presets import builtin_presets
@@ -38,11 +44,10 @@ from currigen.teachers._presets import builtin_presets
 #: Evaluations of the paper's batch runs (its §4 says 40,000).
 PAPER_BATCH_EVALUATIONS = 40_000
 
-#: Bounds that keep a typo from hanging the loader or failing late: results tables store seeds
-#: as signed 64-bit integers, and the paper's design has 10 repetitions of 8 x 10,000.
-MAX_SEED = 2**63 - 1
+#: Bounds that keep a typo from hanging the loader or failing late; seeds, stages and
+#: evaluations have the bounds of a run (``currigen.curriculum.MAX_SEED`` ...), so a campaign
+#: accepts exactly what ``currigen run`` does. The paper's design has 10 repetitions.
 MAX_REPETITIONS = 1000
-MAX_EVALUATIONS = 10**9
 
 Seed = Annotated[int, Field(ge=0, le=MAX_SEED)]
 
@@ -178,6 +183,8 @@ class BatchSpec(_Strict):
     def _positive(cls, value: str | int) -> str | int:
         if isinstance(value, int) and value <= 0:
             raise ValueError(f"must be positive, got {value}")
+        if isinstance(value, int) and value > MAX_BATCH_EVALUATIONS:
+            raise ValueError(f"must be at most {MAX_BATCH_EVALUATIONS:,}, got {value:,}")
         return value
 
     def budget(self, *, stages: int, evaluations: int) -> int:
@@ -225,7 +232,7 @@ class CampaignSettings(_Strict):
     repetitions: int = Field(10, ge=1, le=MAX_REPETITIONS)
     seed: Seed | None = None
     seeds: list[Seed] | None = Field(None, max_length=MAX_REPETITIONS)
-    stages: int = Field(8, ge=1, le=100)
+    stages: int = Field(8, ge=1, le=MAX_STAGES)
     evaluations: int = Field(10_000, ge=1, le=MAX_EVALUATIONS)
     test_arenas: str | list[str] | None = None
     equivalence_margin: float = Field(DEFAULT_MARGIN, gt=0, le=1e6)
@@ -364,15 +371,13 @@ def _teacher_spec(spec: str) -> str:
         plugin = check_spec(spec)
     except TeacherError:
         return spec  # reported by the run checks
+    from currigen.curriculum import absolute_case_spec
+
     name, argument = split_spec(spec)
     if not plugin.path_argument or not argument:
         return spec
-    scheme, sep, rest = argument.partition(":")
-    if scheme == "builtin":  # a set the domain ships, not a path
-        return spec
-    if sep and "/" not in scheme:  # a case spec such as run:DIR keeps its scheme
-        return f"{name}:{scheme}:{Path(rest).resolve()}"
-    return f"{name}:{Path(argument).resolve()}"
+    # run:DIR keeps its scheme with the folder made absolute; builtin:NAME stays as it is.
+    return f"{name}:{absolute_case_spec(argument)}"
 
 
 def _prompt_path(prompt: str) -> str:
@@ -380,10 +385,45 @@ def _prompt_path(prompt: str) -> str:
     return prompt if prompt in builtin_presets() else str(Path(prompt).resolve())
 
 
-def _format_errors(path: Path, error: ValidationError) -> str:
-    from currigen.experiments._campaign_check import listing, schema_problems
+def _validated(
+    data: dict[str, Any], source: str | Path, *, check_runs: bool
+) -> tuple[Campaign | None, list[str]]:
+    """The campaign of ``data`` and every problem of it, found in one pass.
 
-    return listing(path, schema_problems(error))
+    A schema error stops pydantic before the checks that need the whole model (one seed
+    source, unique names) and before the run checks, so one pass would report only the first
+    kind. Instead the fields at fault are set aside (:func:`pruned`) and the rest is checked
+    again, until it validates; the run checks then run on what is left.
+    """
+    from currigen.experiments._campaign_check import (
+        error_locations,
+        pruned,
+        run_problems,
+        schema_problems,
+    )
+
+    problems: list[str] = []
+    set_aside: list[tuple] = []
+    attempt: Any = data
+    for _ in range(8):  # each round removes at least one field; a handful always suffice
+        try:
+            campaign = Campaign.model_validate(attempt)
+        except ValidationError as error:
+            for loc, problem in zip(error_locations(error), schema_problems(error), strict=True):
+                # A table's own check after one of its fields was set aside judges the
+                # default that took its place (repetitions = 10 for a bad count): not a problem.
+                stale = any(loc == gone[: len(loc)] and loc != gone for gone in set_aside)
+                if not stale and problem not in problems:
+                    problems.append(problem)
+            set_aside += error_locations(error)
+            attempt = pruned(attempt, error)
+            if attempt is None:
+                return None, problems
+            continue
+        if check_runs:
+            problems += [p for p in run_problems(campaign, source) if p not in problems]
+        return (None if problems else campaign), problems
+    return None, problems
 
 
 def parse_campaign(data: dict[str, Any], *, source: str | Path = "<campaign>") -> Campaign:
@@ -392,12 +432,19 @@ def parse_campaign(data: dict[str, Any], *, source: str | Path = "<campaign>") -
     Raises:
         CampaignError: naming ``source`` and every offending field.
     """
+    return _checked(data, source, check_runs=False)
+
+
+def _checked(data: dict[str, Any], source: str | Path, *, check_runs: bool) -> Campaign:
+    from currigen.experiments._campaign_check import listing
+
     try:
-        return Campaign.model_validate(data)
-    except ValidationError as error:
-        raise CampaignError(_format_errors(Path(source), error)) from None
+        campaign, problems = _validated(data, source, check_runs=check_runs)
     except RecursionError:
         raise CampaignError(f"{source}: tables nested too deeply; flatten them") from None
+    if campaign is None:
+        raise CampaignError(listing(source, problems))
+    return campaign
 
 
 def load_campaign(path: str | Path, *, check_runs: bool = True) -> Campaign:
@@ -417,7 +464,4 @@ def load_campaign(path: str | Path, *, check_runs: bool = True) -> Campaign:
     from currigen.experiments._campaign_check import read_campaign_toml
 
     path = Path(path)
-    campaign = parse_campaign(read_campaign_toml(path), source=path)
-    if check_runs:
-        campaign.check_run_configs(path)
-    return campaign
+    return _checked(read_campaign_toml(path), path, check_runs=check_runs)

@@ -130,6 +130,62 @@ def schema_problems(error: ValidationError) -> list[str]:
     return [f"{field_path(e['loc'])}: {e['msg']}" for e in error.errors()]
 
 
+def error_locations(error: ValidationError) -> list[tuple]:
+    """Where each error of ``error`` is, as a path of keys and indices."""
+    return [tuple(p for p in e["loc"] if isinstance(p, int | str)) for e in error.errors()]
+
+
+def pruned(data: Any, error: ValidationError) -> Any | None:
+    """A copy of ``data`` without the fields ``error`` faults, so that the rest can be checked
+    too; None when nothing more can be taken out.
+
+    A bad field goes (its default takes over); a missing one takes its list entry with it
+    (a method without a teacher); a whole-table fault of ``[campaign]`` (its seed source) is
+    mended: as many repetitions as seeds, or one base seed. The copy is only ever validated,
+    never run.
+    """
+    import copy
+
+    out = copy.deepcopy(data)
+    changed = False
+    drops: list[tuple] = []
+    for loc in error_locations(error):
+        if loc == ("campaign",) and isinstance(out.get("campaign"), dict):
+            table = out["campaign"]
+            seeds = table.get("seeds")
+            if isinstance(seeds, list) and seeds and "seed" not in table:
+                table["repetitions"] = len(seeds)  # so the seeds themselves are still checked
+            else:
+                table.pop("seeds", None)
+                table["seed"] = 0
+            changed = True
+            continue
+        drops.append(loc)
+    # Deepest first, and list entries from the back, so earlier indices stay valid.
+    for loc in sorted(drops, key=lambda loc: (len(loc), [str(p) for p in loc]), reverse=True):
+        changed |= _drop(out, loc)
+    return out if changed else None
+
+
+def _drop(data: Any, loc: tuple) -> bool:
+    """Remove ``loc`` from ``data``; a missing key removes the list entry holding it."""
+    parent, key, node = None, None, data
+    for part in loc:
+        inside = (isinstance(node, dict) and part in node) or (
+            isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node)
+        )
+        if not inside:  # a missing field: its entry goes (a method without a teacher)
+            if isinstance(parent, list):
+                del parent[key]
+                return True
+            return False
+        parent, key, node = node, part, node[part]
+    if parent is None:
+        return False
+    del parent[key]
+    return True
+
+
 def _exception_text(exc: BaseException) -> str:
     return str(exc) or type(exc).__name__
 
@@ -145,7 +201,7 @@ def _method_problems(m: MethodSpec, where: str, stages: int) -> tuple[list[str],
         plugin = check_spec(m.teacher)
     except TeacherError as exc:
         return [f"{where}.teacher: {exc}"], False
-    problems = []
+    problems = _llm_fields_of_an_offline_teacher(m, where, plugin)
     name, argument = split_spec(m.teacher)
     if plugin.path_argument and argument:
         problems += _path_argument_problems(name, argument, f"{where}.teacher", stages)
@@ -169,6 +225,34 @@ def _method_problems(m: MethodSpec, where: str, stages: int) -> tuple[list[str],
         except (TypeError, ValueError) as exc:
             problems.append(f"{where}.provider: {_exception_text(exc)}")
     return problems, True
+
+
+#: Method fields that only a teacher calling a language model reads.
+_LLM_FIELDS = ("provider", "model", "base_url", "api_key_env", "provider_options")
+
+
+def _llm_fields_of_an_offline_teacher(m: MethodSpec, where: str, plugin: Any) -> list[str]:
+    """Provider settings on a teacher that calls no model would be silently ignored, and a
+    typo in them (``provider = ""``, a file path) never noticed: refuse them."""
+    if plugin.uses_llm:
+        return []
+    given = [f for f in _LLM_FIELDS if getattr(m, f) not in (None, {})]
+    return [
+        f"{where}.{f}: the {m.teacher!r} teacher calls no language model, so it takes no {f}; "
+        "remove it (or use an LLM teacher: llm, llm-static, hybrid)"
+        for f in given
+    ]
+
+
+def _run_config_field(campaign: Campaign, m: MethodSpec, where: str, loc: tuple) -> str:
+    """Where a bad ``RunConfig`` field was written: the method's ``overrides``, the
+    ``[defaults]`` table, or (a field the campaign sets) the method itself."""
+    key = loc[0] if loc else None
+    if key in m.overrides:
+        return f"{where}.overrides.{field_path(loc)}"
+    if key in campaign.defaults:
+        return f"defaults.{field_path(loc)}"
+    return f"{where}: run config {field_path(loc)}"
 
 
 def _build_problems(spec: str, where: str, stages: int) -> list[str]:
@@ -252,7 +336,10 @@ def run_problems(campaign: Campaign, source: str | Path) -> list[str]:
         try:
             config = RunConfig.model_validate(campaign.run_config(m, seeds[0]))
         except ValidationError as exc:
-            problems += [f"{where}: run config {p}" for p in schema_problems(exc)]
+            problems += [
+                f"{_run_config_field(campaign, m, where, loc)}: {e['msg']}"
+                for loc, e in zip(error_locations(exc), exc.errors(), strict=True)
+            ]
             continue
         except (TypeError, ValueError) as exc:
             problems.append(f"{where}: run config: {_exception_text(exc)}")
