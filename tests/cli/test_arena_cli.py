@@ -19,12 +19,12 @@ def test_check_builtin_prints_one_ok_line_per_arena_and_exits_zero():
     assert len(lines) == 8 and all(line.startswith("OK builtin:expert: ") for line in lines)
 
 
-def test_check_bad_file_prints_every_problem_with_its_line_number_and_exits_one(tmp_path):
+def test_check_bad_file_prints_every_problem_with_its_line_number_and_exits_two(tmp_path):
     good = load_builtin("expert")[0]
     path = tmp_path / "bad.txt"
     path.write_text(dump_arenas([good]) + "# comment\nbroken eee|eee\n")
     result = run("check", str(path))
-    assert result.exit_code == 1
+    assert result.exit_code == 2
     assert f"{path}:3: arena 'broken' is invalid" in result.output
     assert f"{path}:3:   - the grid has 2 rows" in result.output
     assert "Traceback" not in result.output
@@ -32,7 +32,7 @@ def test_check_bad_file_prints_every_problem_with_its_line_number_and_exits_one(
 
 def test_check_missing_file_reports_what_was_tried_without_a_traceback(tmp_path):
     result = run("check", str(tmp_path / "none.txt"), "builtin:test")
-    assert result.exit_code == 1
+    assert result.exit_code == 2
     assert "does not exist (tried" in result.output
     assert "OK builtin:test: test_pillars" in result.output
     assert result.exception is None or isinstance(result.exception, SystemExit)
@@ -40,7 +40,7 @@ def test_check_missing_file_reports_what_was_tried_without_a_traceback(tmp_path)
 
 def test_check_unknown_builtin_lists_the_valid_names():
     result = run("check", "builtin:nope")
-    assert result.exit_code == 1
+    assert result.exit_code == 2
     assert "choose one of expert, classic, test" in result.output
 
 
@@ -57,7 +57,7 @@ def test_show_bad_file_fails_with_a_message_and_no_png(tmp_path):
     path.write_text("x eee\n")
     out = tmp_path / "x.png"
     result = run("show", str(path), "--out", str(out))
-    assert result.exit_code == 1 and "bad line" in result.output
+    assert result.exit_code == 2 and "bad line" in result.output
     assert not out.exists()
 
 

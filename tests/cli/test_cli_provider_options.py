@@ -68,7 +68,7 @@ def test_no_key_and_no_base_url_fails_before_any_optimizer_work_naming_the_varia
     monkeypatch.setattr("currigen.curriculum._runner.resolve_plugin", no_optimizer)
     out = tmp_path / "run"
     result = CliRunner().invoke(cli, ["run", "--teacher", teacher, "--out", str(out)])
-    assert result.exit_code == 1, result.output
+    assert result.exit_code == 2, result.output
     assert "ANTHROPIC_API_KEY" in result.output and "--base-url" in result.output
     assert "Traceback" not in result.output and not out.exists()
 
@@ -85,7 +85,7 @@ def test_no_key_and_no_base_url_fails_before_any_optimizer_work_naming_the_varia
 )  # fmt: skip
 def test_a_bad_combination_of_provider_options_is_a_clear_error(flags, message):
     result = CliRunner().invoke(cli, ["run", "--teacher", "llm", *flags, "--dry-run"])
-    assert result.exit_code == 1, result.output
+    assert result.exit_code == 2, result.output
     assert "invalid provider settings" in result.output and message in result.output
     assert "Traceback" not in result.output
 

@@ -103,3 +103,17 @@ def test_an_unfinished_run_or_a_folder_that_is_no_run_gets_one_line_naming_the_f
             assert fix in result.output
     assert "(1 of 3 stages done)" in _invoke("arena", "check", f"run:{unfinished}").output
     assert not (tmp_path / "x.txt").exists()
+
+
+def test_a_run_trains_the_builtin_set_a_file_teacher_names(tmp_path, monkeypatch):
+    from currigen.domains.navigation.arena import load_builtin
+
+    monkeypatch.chdir(tmp_path)  # builtin:expert must not be read as a path
+    out = tmp_path / "r"
+    args = ["run", "--teacher", "file:builtin:expert", "--stages", "2", "--evals", "3"]
+    result = CliRunner().invoke(cli, [*args, "--out", str(out), "--quiet", "--no-report"])
+    assert result.exit_code == 0, result.output
+    config = json.loads((out / "config.json").read_text())
+    assert config["teacher"] == "file:builtin:expert"
+    first = load_builtin("expert")[0]
+    assert json.loads((out / "stages/stage_01/case.json").read_text())["case"] == first.grid

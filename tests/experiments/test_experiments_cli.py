@@ -69,7 +69,7 @@ def test_a_campaign_directory_of_another_backend_is_refused(tmp_path, monkeypatc
     assert json.loads((out / "campaign.json").read_text())["backend"] == "synthetic (tests)"
     monkeypatch.undo()  # the real backend now
     result = CliRunner().invoke(cli, [*args, "--methods", "expert"])
-    assert result.exit_code == 1
+    assert result.exit_code == 2
     assert "'synthetic (tests)' backend" in result.output and "new --out" in result.output
 
 

@@ -73,3 +73,16 @@ def test_a_new_teacher_plugs_in_with_one_register_call():
             register_teacher("mine", "x:y")
     finally:
         del _REGISTRY["mine"]
+
+
+@pytest.mark.parametrize("spec", ["run:runs/demo", "builtin:expert"])
+def test_a_case_set_given_as_a_teacher_is_told_to_write_file_before_it(spec):
+    with pytest.raises(TeacherError, match=f"write file:{spec}"):
+        make_teacher(spec, TeacherOptions(feedback=None, n_stages=2, seed=0))
+
+
+def test_the_file_teacher_serves_a_builtin_set_named_after_its_scheme():
+    from currigen.teachers.file_teacher import make
+
+    teacher = make("builtin:expert", TeacherOptions(feedback=None, n_stages=2, seed=0))
+    assert str(teacher.path) == "builtin:expert"

@@ -4,6 +4,8 @@
   policy file, a run directory that cannot be used, a teacher spec that names nothing.
 * Runtime failures (exit 1): the input was fine but the work could not finish: the provider
   did not answer, a case stayed invalid with ``--on-invalid stop``, the disk is full.
+* Interrupted (exit 130): Ctrl-C (SIGINT) at any point; what was finished is kept.
+* Done (exit 0).
 
 The message keeps the error's own text (which names the file, line or field and the fix),
 capped at :data:`MAX_LINES` lines. Nothing else reaches the user as a traceback: an error of no
@@ -22,6 +24,8 @@ import click
 USAGE = 2
 RUNTIME = 1
 MAX_LINES = 12
+MAX_LINE_CHARS = 1000
+INTERRUPTED = 130
 
 
 class CommandError(click.ClickException):
@@ -33,11 +37,18 @@ class CommandError(click.ClickException):
 
 
 def capped(message: str, limit: int = MAX_LINES) -> str:
-    """``message`` with at most ``limit`` lines (the rest counted on the last one)."""
-    lines = [line.rstrip() for line in str(message).strip().splitlines()] or [""]
+    """``message`` with at most ``limit`` lines (the rest counted on the last one), each cut
+    at :data:`MAX_LINE_CHARS` (a value echoed back from a huge input stays readable)."""
+    lines = [_cut(line.rstrip()) for line in str(message).strip().splitlines()] or [""]
     if len(lines) <= limit:
         return "\n".join(lines)
     return "\n".join([*lines[: limit - 1], f"  ... and {len(lines) - limit + 1} more lines"])
+
+
+def _cut(line: str) -> str:
+    if len(line) <= MAX_LINE_CHARS:
+        return line
+    return f"{line[:MAX_LINE_CHARS]}... ({len(line) - MAX_LINE_CHARS:,} more characters)"
 
 
 def _usage_types() -> tuple[type[BaseException], ...]:
@@ -114,7 +125,7 @@ def run_main(command: click.Group) -> None:
         code = command(standalone_mode=False)
     except click.exceptions.Abort:
         click.echo("aborted", err=True)
-        sys.exit(130)
+        sys.exit(INTERRUPTED)
     except click.ClickException as error:
         error.show()
         sys.exit(error.exit_code)
@@ -122,7 +133,7 @@ def run_main(command: click.Group) -> None:
         sys.exit(stop.exit_code)
     except KeyboardInterrupt:
         click.echo("interrupted", err=True)
-        sys.exit(130)
+        sys.exit(INTERRUPTED)
     except Exception as exc:
         if os.environ.get("CURRIGEN_DEBUG"):
             raise

@@ -3,7 +3,8 @@
 FILE arguments take an arena file path, ``builtin:NAME`` (``builtin:expert``, ``builtin:classic``,
 ``builtin:test``, ``builtin:jgea-train`` ...) or ``run:DIR`` (the curriculum of a finished run, in
 order). A file may hold grids and arenas of segments. Bad input is reported as messages with line
-numbers, never as a traceback.
+numbers, never as a traceback, and ends with exit code 2 (the error rule of
+:mod:`currigen.cli._errors`); long listings are capped.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ from pathlib import Path
 
 import click
 
+from currigen.cli._errors import USAGE, CommandError
+from currigen.curriculum._config import MAX_SEED
 from currigen.domains.navigation.arena import (
     ARENA_KINDS,
     AnyArena,
@@ -30,15 +33,42 @@ from currigen.domains.navigation.arena import (
 
 _SPEC_HELP = "an arena file, builtin:NAME or run:DIR"
 
+#: Lines ``check`` prints for the bad lines of one file, and ``repair`` for its changes, before
+#: the rest is counted: one bad input never floods the terminal.
+MAX_LISTED = 30
+#: Characters of a name echoed back in a message.
+MAX_ECHO = 60
+
 
 def _load(spec: str) -> list[AnyArena]:
-    """Resolve a spec, turning every expected failure into a one-line click error."""
+    """Resolve a spec, turning every expected failure into a usage error (exit 2)."""
     try:
         return resolve_arenas(spec)
     except ArenaFileError:
         raise
     except (OSError, ValueError) as exc:  # missing file, unknown set, unreadable bytes
-        raise click.ClickException(str(exc)) from None
+        raise CommandError(str(exc), USAGE) from None
+
+
+def _short(text: str, limit: int = MAX_ECHO) -> str:
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text):,} characters)"
+
+
+def _problem_lines(exc: ArenaFileError) -> list[str]:
+    """Every problem of a bad arena file, one per line, capped at :data:`MAX_LISTED`."""
+    lines: list[str] = []
+    for shown, err in enumerate(exc.errors):
+        block = [f"{exc.source}:{err.line}: {err.message}"]
+        block += [f"{exc.source}:{err.line}:   - {p.message}" for p in err.problems]
+        if len(lines) + len(block) > MAX_LISTED:
+            rest = len(exc.errors) - shown
+            lines.append(
+                f"{exc.source}: ... and {rest} more bad line{'s' * (rest != 1)} (fix these and "
+                "check again)"
+            )
+            break
+        lines += block
+    return lines
 
 
 def _describe(arena: AnyArena) -> str:
@@ -72,8 +102,9 @@ def arena() -> None:
 def check(files: tuple[str, ...]) -> None:
     """Validate arena files; FILE is a path, builtin:NAME or run:DIR.
 
-    Prints one OK line per valid arena. Exits with status 1 if any line of any file is bad,
-    after printing every problem with its line number.
+    Prints one OK line per valid arena. Exits with status 2 if a file is missing, empty or has
+    a bad line (as every command that reads it would refuse it), after printing the problems
+    with their line numbers (the first lines of each file; the rest are counted).
     """
     failed = False
     for spec in files:
@@ -85,17 +116,16 @@ def check(files: tuple[str, ...]) -> None:
             continue
         except ArenaFileError as exc:
             failed = True
-            for err in exc.errors:
-                click.echo(f"{exc.source}:{err.line}: {err.message}")
-                for problem in err.problems:
-                    click.echo(f"{exc.source}:{err.line}:   - {problem.message}")
+            for line in _problem_lines(exc):
+                click.echo(line)
             continue
         if not arenas:
-            click.echo(f"{spec}: no arenas (only comments or blank lines)")
+            failed = True
+            click.echo(f"{spec}: no arenas (only comments or blank lines); add 'name grid' lines")
         for a in arenas:
-            click.echo(f"OK {spec}: {a.name}: {_describe(a)}")
+            click.echo(f"OK {spec}: {_short(a.name)}: {_describe(a)}")
     if failed:
-        raise SystemExit(1)
+        raise SystemExit(USAGE)
 
 
 @arena.command()
@@ -108,15 +138,13 @@ def show(file: str, out: str, ncols: int | None, dpi: int) -> None:
     try:
         arenas = _load(file)
     except ArenaFileError as exc:
-        raise click.ClickException(
-            f"{exc}\nrun 'currigen arena check {file}' for details"
-        ) from None
+        raise CommandError(f"{exc}\nrun 'currigen arena check {file}' for details", USAGE) from None
     if not arenas:
-        raise click.ClickException(f"{file} holds no arenas")
+        raise CommandError(f"{file} holds no arenas; add 'name grid' lines", USAGE)
     try:
         render_arenas(arenas, out, ncols=ncols, dpi=dpi)
     except OSError as exc:
-        raise click.ClickException(f"cannot write {out}: {exc}") from None
+        raise CommandError(f"cannot write {out}: {exc}; choose a writable --out", USAGE) from None
     click.echo(f"wrote {len(arenas)} arena{'s' * (len(arenas) != 1)} to {out}")
 
 
@@ -130,14 +158,30 @@ def list_() -> None:
             click.echo(f"  {a.name:<18} {_describe(a)}")
 
 
+def _name_option(ctx: click.Context, param: click.Parameter, value: str | None) -> str | None:
+    from currigen.domains.navigation.arena._files import MAX_NAME_CHARS
+
+    # A prefix gets "_<k>" appended (k up to 10,000), and the name must still be readable.
+    limit = MAX_NAME_CHARS - (6 if param.name == "prefix" else 0)
+    if value is not None and len(value) > limit:
+        raise click.BadParameter(f"{_short(value)} is too long; give at most {limit} characters")
+    return value
+
+
 @arena.command()
 @click.argument("grid")
-@click.option("--name", default="", help="Name of the repaired arena.")
+@click.option("--name", default="", callback=_name_option, help="Name of the repaired arena.")
 def repair(grid: str, name: str) -> None:
-    """Repair a malformed GRID string minimally and print the changes and the result."""
+    """Repair a malformed GRID string minimally and print the changes and the result.
+
+    At most 30 changes are listed; the rest are counted.
+    """
     repaired, changes = minimal_repair(grid, name=name)
-    for change in changes or ["nothing to repair: the grid is valid"]:
-        click.echo(f"- {change}")
+    changes = list(changes) or ["nothing to repair: the grid is valid"]
+    for change in changes[:MAX_LISTED]:
+        click.echo(f"- {_short(change, 200)}")
+    if len(changes) > MAX_LISTED:
+        click.echo(f"- ... and {len(changes) - MAX_LISTED} more changes")
     click.echo(f"{repaired.name} {repaired.grid}".strip())
 
 
@@ -163,7 +207,7 @@ _KIND_HELP = "\n".join(f"  {k}: {describe_kind(k)}" for k in (*ARENA_KINDS, "any
     help="0 is the gentlest version of the motif, 1 the hardest.",
 )
 @click.option("--n", "count", type=click.IntRange(1, 10_000), default=8, show_default=True)
-@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True)
+@click.option("--seed", type=click.IntRange(0, MAX_SEED), default=0, show_default=True)
 @click.option(
     "--out",
     type=click.Path(dir_okay=False),
@@ -171,7 +215,10 @@ _KIND_HELP = "\n".join(f"  {k}: {describe_kind(k)}" for k in (*ARENA_KINDS, "any
     help="Arena file to write (atomically); default: print to standard output.",
 )
 @click.option(
-    "--prefix", default=None, help="Arena names are PREFIX_1, PREFIX_2, ... (default: the kind)."
+    "--prefix",
+    default=None,
+    callback=_name_option,
+    help="Arena names are PREFIX_1, PREFIX_2, ... (default: the kind).",
 )
 def random_(
     kind: str, difficulty: float, count: int, seed: int, out: str | None, prefix: str | None
@@ -200,7 +247,7 @@ def random_(
     try:
         save_arenas(arenas, out, header=header)
     except OSError as exc:
-        raise click.ClickException(f"cannot write {out}: {exc}") from None
+        raise CommandError(f"cannot write {out}: {exc}; choose a writable --out", USAGE) from None
     click.echo(
         f"wrote {count} {kind} arena{'s' * (count != 1)} (difficulty {difficulty:g}) to {out}"
     )
@@ -233,11 +280,11 @@ def export(run_dir: str, out: str) -> None:
     try:
         text, count = run_arena_file(run_dir)
     except RunCasesError as exc:
-        raise click.ClickException(str(exc)) from None
+        raise CommandError(str(exc), USAGE) from None
     try:
         atomic_write_text(Path(out), text)
     except OSError as exc:
-        raise click.ClickException(
-            f"cannot write {out} ({exc.strerror or exc}); choose a writable --out path"
+        raise CommandError(
+            f"cannot write {out} ({exc.strerror or exc}); choose a writable --out path", USAGE
         ) from None
     click.echo(f"wrote the {count} arenas of {run_dir} to {out}")

@@ -139,8 +139,10 @@ def campaign(
             analyse=not no_analysis,
             progress=not quiet,
         )
-    except (ValueError, ImportError) as error:  # CampaignError is a ValueError
-        raise click.ClickException(str(error)) from None
+    except (ValueError, ImportError) as error:
+        # Raised before any run starts (a run's own failure is recorded in the state, and
+        # counted below): a directory of another campaign, a missing extra, a bad option.
+        raise CommandError(str(error), USAGE) from None
     click.echo(_totals_line(outcome, out_dir))
     if not no_analysis:
         from currigen.report import ReportError, write_report

@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from currigen.curriculum._config import RunConfig
+from currigen.cli._errors import USAGE, CommandError
 from currigen.curriculum._protocols import FEEDBACK_HELP, FEEDBACK_MODALITIES
 
 
@@ -30,7 +31,7 @@ def _book(domain, preset: str, feedback: str, stages: int):
         loaded.check(("system", "context", "feedback", "repair", "static"), domain=domain.name)
         return PromptBook(description, n_stages=stages, feedback=feedback, preset=loaded)
     except PromptError as exc:
-        raise click.ClickException(str(exc)) from None
+        raise CommandError(str(exc), USAGE) from None
 
 
 def _example_problem(domain):
@@ -140,10 +141,10 @@ def copy(preset: str, folder: Path) -> None:
     """Copy the templates of PRESET into FOLDER, to edit and use with --prompt FOLDER."""
     from currigen.teachers._presets import PromptError, load_preset, save_preset
 
-    if folder.exists() and any(folder.iterdir()):
-        raise click.ClickException(f"{folder} is not empty; choose a new folder")
+    if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
+        raise CommandError(f"{folder} is not an empty folder; choose a new folder", USAGE)
     try:
         save_preset(load_preset(preset), folder)
     except PromptError as exc:
-        raise click.ClickException(str(exc)) from None
+        raise CommandError(str(exc), USAGE) from None
     click.echo(f"{folder}: {', '.join(sorted(p.name for p in folder.iterdir()))}")

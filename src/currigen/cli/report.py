@@ -24,10 +24,11 @@ def report(directory: Path, no_analysis: bool) -> None:
 
     Example: currigen report runs/smoke
     """
+    from currigen.cli._errors import USAGE, CommandError
     from currigen.report import ReportError, write_report
 
     try:
         path = write_report(directory, analyse=not no_analysis)
-    except ReportError as error:
-        raise click.ClickException(str(error)) from None
+    except ReportError as error:  # not a run or campaign directory: bad input
+        raise CommandError(str(error), USAGE) from None
     click.echo(str(path))

@@ -91,7 +91,7 @@ def _validated(provider: dict):
         return ProviderSettings(**provider)
     except ValidationError as exc:
         problems = "; ".join(e["msg"].removeprefix("Value error, ") for e in exc.errors())
-        raise click.ClickException(f"invalid provider settings: {problems}") from None
+        raise CommandError(f"invalid provider settings: {problems}", USAGE) from None
 
 
 def _check_key(provider: dict, spec: str) -> None:
@@ -103,12 +103,13 @@ def _check_key(provider: dict, spec: str) -> None:
         resolve_api_key(settings)
     except MissingAPIKey:
         var = settings.key_env_var
-        raise click.ClickException(
+        raise CommandError(
             f"the {spec!r} teacher calls the {settings.provider} model {settings.model!r}, but "
             f"the environment variable {var} is unset or empty. Set it (export {var}=...), "
             "name another variable with --api-key-env, or talk to a local OpenAI-compatible "
             "server with --provider openai --base-url http://localhost:11434/v1 --model NAME. "
-            "--dry-run estimates the cost without a key."
+            "--dry-run estimates the cost without a key.",
+            USAGE,  # the environment, not the work, is at fault: fixed before anything runs
         ) from None
 
 

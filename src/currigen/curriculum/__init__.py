@@ -80,8 +80,6 @@ from currigen.curriculum._run_cases import (
     RunCase,
     RunCases,
     RunCasesError,
-    absolute_case_spec,
-    case_scheme,
     read_run_cases,
     run_dir_of,
 )
@@ -104,8 +102,6 @@ __all__ = [
     "RunCase",
     "RunCases",
     "RunCasesError",
-    "absolute_case_spec",
-    "case_scheme",
     "read_run_cases",
     "run_dir_of",
     "RUN_FORMAT",

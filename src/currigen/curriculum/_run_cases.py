@@ -66,28 +66,6 @@ def run_dir_of(spec: str) -> str:
     return spec[len(RUN_PREFIX) :] if spec.startswith(RUN_PREFIX) else spec
 
 
-def case_scheme(spec: str) -> str | None:
-    """The scheme of a case spec (``"builtin"`` of ``builtin:expert``, ``"run"`` of
-    ``run:DIR``), or None for a plain path. A scheme is a word before the first ``:`` with no
-    path separator in it (``a/b:c`` is a path)."""
-    scheme, sep, _ = spec.partition(":")
-    if not sep or not scheme or "/" in scheme or "\\" in scheme:
-        return None
-    return scheme
-
-
-def absolute_case_spec(spec: str) -> str:
-    """``spec`` as it reads from any directory: a path or the folder of ``run:DIR`` made
-    absolute, a domain's own scheme (``builtin:NAME``) kept as it is (campaign workers and
-    ``currigen resume`` may run elsewhere)."""
-    scheme = case_scheme(spec)
-    if scheme is None:
-        return str(Path(spec).expanduser().resolve())
-    if spec.startswith(RUN_PREFIX):
-        return RUN_PREFIX + str(Path(run_dir_of(spec)).expanduser().resolve())
-    return spec
-
-
 def read_run_cases(run_dir: str | Path) -> RunCases:
     """The curriculum of the complete run in ``run_dir``.
 

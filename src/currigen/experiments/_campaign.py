@@ -371,13 +371,15 @@ def _teacher_spec(spec: str) -> str:
         plugin = check_spec(spec)
     except TeacherError:
         return spec  # reported by the run checks
-    from currigen.curriculum import absolute_case_spec
-
     name, argument = split_spec(spec)
     if not plugin.path_argument or not argument:
         return spec
-    # run:DIR keeps its scheme with the folder made absolute; builtin:NAME stays as it is.
-    return f"{name}:{absolute_case_spec(argument)}"
+    scheme, sep, rest = argument.partition(":")
+    if scheme == "builtin":  # a set the domain ships, not a path
+        return spec
+    if sep and "/" not in scheme:  # a case spec such as run:DIR keeps its scheme
+        return f"{name}:{scheme}:{Path(rest).resolve()}"
+    return f"{name}:{Path(argument).resolve()}"
 
 
 def _prompt_path(prompt: str) -> str:

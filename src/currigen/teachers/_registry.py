@@ -123,7 +123,11 @@ def check_spec(spec: str) -> TeacherPlugin:
         for n in _names():
             plugin = teacher_plugin(n)
             known.append(f"{n}:ARG" if plugin and plugin.argument == "required" else n)
-        raise TeacherError(f"unknown teacher {spec!r}; choose one of: {', '.join(known)}")
+        hint = ""
+        if arg is not None and "file" in _names():
+            # run:DIR, builtin:NAME: a set of cases, which the file teacher serves in order
+            hint = f" (to train on the cases of {spec!r} in order, write file:{spec.strip()})"
+        raise TeacherError(f"unknown teacher {spec!r}; choose one of: {', '.join(known)}{hint}")
     if entry.argument == "required" and not arg:
         raise TeacherError(f"teacher {name!r} needs an argument: write it as '{name}:VALUE'")
     if entry.argument == "none" and arg is not None:

@@ -39,6 +39,9 @@ from currigen.domains.navigation.arena._segment_text import KEYWORD
 MAX_LISTED_LINES = 20
 """Bad lines shown in an error message; the rest are counted (``errors`` keeps them all)."""
 
+MAX_NAME_CHARS = 100
+"""Longest arena name: names are printed in tables, plot legends and prompts."""
+
 _LINE_BREAK = re.compile(r"\r\n|\r|\n")
 _BYTE_LINE_BREAK = re.compile(rb"\r\n|\r|\n")
 _BOM = "\ufeff"
@@ -120,7 +123,7 @@ def parse_arena_text(
                 )
             )
             continue
-        if (bad := _invisible(name)) is not None:
+        if (bad := _invisible(name) or _too_long(name)) is not None:
             errors.append(LineError(number, bad))
             continue
         name = name or f"{stem}_{len(arenas) + len(errors) + 1:02d}"
@@ -147,6 +150,15 @@ def parse_arena_text(
 
 def _short(text: str, limit: int = 40) -> str:
     return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _too_long(name: str) -> str | None:
+    if len(name) <= MAX_NAME_CHARS:
+        return None
+    return (
+        f"the name {_short(name)!r} has {len(name):,} characters; shorten it to at most "
+        f"{MAX_NAME_CHARS} (names are printed in tables, plots and prompts)"
+    )
 
 
 def _invisible(name: str) -> str | None:
