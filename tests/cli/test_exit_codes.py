@@ -113,6 +113,9 @@ CASES: list[tuple[str, int]] = [
     ("run --teacher llm --thinking-budget 8000 --dry-run", 2),
     ("run --out FULL", 2),
     ("run --stages 1", 2),  # no --out
+    ("run --out TMP/r --profile nosuch", 2),
+    ("train --arenas builtin:expert --profile nosuch --out TMP/t", 2),
+    ("evaluate FINISHED --arenas builtin:expert --profile nosuch", 2),
     ("resume TMP/missing", 2),
     ("resume TMP", 2),
     ("resume DAMAGED", 2),
@@ -122,6 +125,7 @@ CASES: list[tuple[str, int]] = [
     ("campaign BAD_TOML --dry-run", 2),
     ("campaign campaigns/smoke.toml --dry-run --methods nosuch", 2),
     ("campaign campaigns/smoke.toml", 2),  # no --out
+    ("campaign campaigns/smoke.toml --plan TMP", 2),  # not a finished campaign
     ("report TMP", 2),
     ("report TMP/missing", 2),
     ("prompt show nosuch", 2),

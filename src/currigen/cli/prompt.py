@@ -6,8 +6,8 @@ from pathlib import Path
 
 import click
 
-from currigen.curriculum._config import RunConfig
 from currigen.cli._errors import USAGE, CommandError
+from currigen.curriculum._config import RunConfig
 from currigen.curriculum._protocols import FEEDBACK_HELP, FEEDBACK_MODALITIES
 
 
