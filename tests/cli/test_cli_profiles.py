@@ -66,3 +66,14 @@ def test_an_unknown_profile_is_bad_input_that_lists_the_known_ones(tmp_path):
         assert result.exit_code == 2, (args, result.output)
         assert "paper, jgea, jgea-jan29" in result.output, result.output
         assert "Traceback" not in result.output
+
+
+def test_a_jgea_policy_files_formula_is_its_tree_in_jgea_syntax(tmp_path):
+    from currigen.gp import load_policy
+    from currigen.gp._jgea_syntax import to_jgea_string
+
+    out = tmp_path / "t"
+    args = ["train", "--profile", "jgea", "--arenas", "builtin:jgea-train", "--evals", 30]
+    assert run(*args, "--out", out).exit_code == 0
+    written = json.loads((out / "best.json").read_text())
+    assert written["formula"] == to_jgea_string(load_policy(out / "best.json").tree)

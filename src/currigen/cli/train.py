@@ -162,6 +162,9 @@ def _write_outputs(out_dir: Path, result, summary: dict, arenas, trajectories) -
     # The policy file holds only what the seed determines, so the same command writes the same
     # bytes; the timing is in result.json (docs/architecture.md, "Reproducible artifacts").
     facts = {k: v for k, v in summary.items() if k not in TIMING_FIELDS}
+    from currigen.domains.navigation import DEFAULT_PROFILE, policy_record
+
+    facts.update(policy_record(facts.get("profile", DEFAULT_PROFILE), result.best))
     save_policy(out_dir / "best.json", result.best, source="currigen train", **facts)
     # result.json last: its presence means every other file is complete.
     atomic_write_text(out_dir / "result.json", json.dumps(summary, indent=1))

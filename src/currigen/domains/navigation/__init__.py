@@ -24,6 +24,7 @@ _LAZY = {
     "EXTRAS": "_optimizer",
     "PROFILES": "_profile",
     "make_evaluator": "_optimizer",
+    "policy_record": "_profile",
     "profile_named": "_profile",
     "profile_record": "_profile",
     "QUALITY_SCALE": "_domain",

@@ -29,9 +29,9 @@ import numpy as np
 from currigen.curriculum import Progression
 from currigen.domains.navigation._profile import (
     DEFAULT_PROFILE,
+    policy_record,
     profile_defaults,
     profile_named,
-    profile_record,
 )
 from currigen.domains.navigation.arena import Arena
 from currigen.domains.navigation.sim import EpisodeBatch, Evaluator, SimConfig
@@ -207,7 +207,7 @@ class NavigationProblem:
     ) -> None:
         """s* as a policy file, written by :func:`currigen.gp.save_policy` like ``train``."""
         meta = {
-            **profile_record(self.options.profile),
+            **policy_record(self.options.profile, elite.solution),
             "fitness": elite.fitness,
             "case_names": list(case_names),
             "case_fitness": elite.case_fitness.tolist(),

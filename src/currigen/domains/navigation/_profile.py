@@ -117,6 +117,17 @@ def profile_record(name: str) -> dict[str, str]:
     return {} if name == DEFAULT_PROFILE else {"profile": name}
 
 
+def policy_record(name: str, tree: Any) -> dict[str, str]:
+    """What a policy file of profile ``name`` says besides the tree: nothing for the default;
+    otherwise the profile, and the tree in JGEA's syntax as its ``formula`` (the paper's
+    formula would name the paper's inputs, which are not this profile's)."""
+    if name == DEFAULT_PROFILE:
+        return {}
+    from currigen.gp._jgea_syntax import to_jgea_string
+
+    return {"profile": name, "formula": to_jgea_string(tree)}
+
+
 def profile_of(options: dict[str, Any] | None) -> str:
     """The profile name a run's plug-in options give (the default when they name none)."""
     return str((options or {}).get("profile", DEFAULT_PROFILE))
@@ -134,6 +145,7 @@ __all__ = [
     "Profile",
     "profile_defaults",
     "profile_named",
+    "policy_record",
     "profile_of",
     "profile_record",
 ]
