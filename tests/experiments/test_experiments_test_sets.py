@@ -8,6 +8,7 @@ from currigen.curriculum import RunConfig, run_curriculum, set_label
 from currigen.domains import make_plugin
 from currigen.experiments import parse_campaign
 from currigen.experiments._comparisons import flips
+from currigen.report import write_report
 
 SETS = ["builtin:test", "builtin:test-wide"]
 
@@ -99,3 +100,5 @@ def test_the_assessor_scores_each_set_and_pools_their_cases(tmp_path):
     assert m.f_val_test == pytest.approx(
         sum(n * s.f_val_test for n, s in zip(sizes, m.test_sets, strict=True)) / sum(sizes)
     )
+    html = write_report(tmp_path / "run").read_text()
+    assert "<th>test set</th>" in html and "<td>classic</td>" in html

@@ -108,6 +108,22 @@ def _stage(
             ],
         )
     )
+    if m.get("test_sets"):  # several test sets: each on its own (the row above pools them)
+        parts.append(
+            table(
+                [
+                    [
+                        t["name"],
+                        len(t["cases"]),
+                        t["f_test"],
+                        t["archive_best_test"],
+                        t.get("f_val_test"),
+                    ]
+                    for t in m["test_sets"]
+                ],
+                ["test set", "cases", "f test", "archive best test", "s_v test"],
+            )
+        )
     parts.append(
         '<div class="figures">'
         + _scores(m.get("train", []), "training cases")
