@@ -273,14 +273,16 @@ class ScheduleFlags:
         metavar="NAME",
         help=PROFILE_HELP + " Recorded as the optimizer option 'profile' when given.",
     )
-    test_arenas: str = flag(
+    test_arenas: tuple[str, ...] = flag(
         "--test-arenas",
         "--test-cases",
-        default="builtin:test",
+        multiple=True,
+        default=("builtin:test",),
         show_default=True,
         metavar="FILE",
         help="Held-out cases for the test metrics (never shown to the teacher): an arena file, "
-        "builtin:NAME or run:DIR (the curriculum of a finished run).",
+        "builtin:NAME or run:DIR (the curriculum of a finished run). Repeat it for several "
+        "sets: each is scored on its own, then all are pooled.",
     )
     administration: str = flag(
         "--administration",

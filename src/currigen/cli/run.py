@@ -279,7 +279,7 @@ def _run_config(
     preset = _prompt(teaching.prompt, spec)
     if teaching.manual_timeout is not None and spec.split(":", 1)[0] != "manual":
         raise click.UsageError("--manual-timeout applies to --teacher manual only")
-    test_cases = schedule.test_arenas
+    test_cases = [_absolute(t) if t.startswith("run:") else t for t in schedule.test_arenas]
     config = RunConfig(
         teacher=spec,
         feedback=teaching.feedback,
@@ -293,7 +293,7 @@ def _run_config(
         evaluations=schedule.evals,
         seed=schedule.seed,
         domain=schedule.domain,
-        test_cases=_absolute(test_cases) if test_cases.startswith("run:") else test_cases,
+        test_cases=test_cases,
         administration=schedule.administration,
         batch_evaluations=schedule.batch_evals,
         repair_tries=schedule.repair_tries,
