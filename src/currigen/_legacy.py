@@ -68,3 +68,42 @@ def upgrade_archive(data: dict[str, Any]) -> dict[str, Any]:
         "case_names": list(data.get("case_names", ())),
         "elites": elites,
     }
+
+
+#: Run-configuration fields that currigen 0.1.0 kept at the top level of ``config.json`` (run
+#: format 2 as main wrote it until the teachers got their own options) and that are now options
+#: of the teacher, in ``teacher_options``: old key -> option name.
+MOVED_TEACHER_FIELDS: dict[str, str] = {
+    "provider": "provider",
+    "prompt": "prompt",
+    "candidates": "candidates",
+    "manual_timeout_s": "timeout_s",
+}
+
+#: The value each moved field held when it meant "the teacher's default" (or, for a teacher
+#: without that option, nothing at all): such a value is dropped, not moved.
+MOVED_FIELD_DEFAULTS: dict[str, Any] = {
+    "provider": None,
+    "prompt": "paper",
+    "candidates": None,
+    "manual_timeout_s": None,
+}
+
+
+def upgrade_run_config(data: Any) -> Any:
+    """A run configuration with the moved teacher fields inside ``teacher_options``.
+
+    ``{"teacher": "hybrid", "candidates": 6, "prompt": "paper", ...}`` becomes
+    ``{"teacher": "hybrid", "teacher_options": {"candidates": 6}, ...}``: a field that held its
+    default is dropped (the teacher's own default is the same), any other value moves under
+    its option name. A ``teacher_options`` entry that is already there wins.
+    """
+    if not isinstance(data, dict) or not any(k in data for k in MOVED_TEACHER_FIELDS):
+        return data
+    out = {k: v for k, v in data.items() if k not in MOVED_TEACHER_FIELDS}
+    options = dict(out.get("teacher_options") or {})
+    for old, option in MOVED_TEACHER_FIELDS.items():
+        if old in data and data[old] != MOVED_FIELD_DEFAULTS[old]:
+            options.setdefault(option, data[old])
+    out["teacher_options"] = options
+    return out

@@ -24,7 +24,9 @@ def _campaign_settings(method: dict) -> ProviderSettings:
     campaign = parse_campaign(
         {"campaign": {"name": "c", "repetitions": 1, "seed": 1}, "methods": [method]}
     )
-    return ProviderSettings(**campaign.run_config(campaign.methods[0], 1)["provider"])
+    return ProviderSettings(
+        **campaign.run_config(campaign.methods[0], 1)["teacher_options"]["provider"]
+    )
 
 
 def test_provider_flags_give_the_same_settings_as_a_campaigns_provider_options(built):
@@ -35,7 +37,7 @@ def test_provider_flags_give_the_same_settings_as_a_campaigns_provider_options(b
     for flags in (anthropic, openai):
         result = CliRunner().invoke(cli, ["run", "--teacher", "llm", *flags, "--dry-run"])
         assert result.exit_code == 0, result.output
-    from_cli = [ProviderSettings(**config.provider) for config in built]
+    from_cli = [ProviderSettings(**config.teacher_options["provider"]) for config in built]
     from_file = [
         _campaign_settings({"name": "a", "teacher": "llm", "model": "claude-sonnet-4-5",
                             "provider_options": {"thinking_budget": 2000, "max_tokens": 6000,
@@ -53,7 +55,9 @@ def test_provider_flags_give_the_same_settings_as_a_campaigns_provider_options(b
 def test_an_llm_teacher_defaults_to_the_papers_model(built):
     result = CliRunner().invoke(cli, ["run", "--teacher", "llm-static", "--dry-run"])
     assert result.exit_code == 0, result.output
-    assert built[0].provider == {"provider": "anthropic", "model": "claude-sonnet-4-5"}
+    assert built[0].teacher_options == {
+        "provider": {"provider": "anthropic", "model": "claude-sonnet-4-5"}
+    }
 
 
 @pytest.mark.parametrize("teacher", ["llm", "llm-static", "hybrid"])
@@ -100,11 +104,12 @@ def test_manual_timeout_reaches_the_manual_teacher_and_only_it(tmp_path):
     from currigen.teachers.manual import make
 
     options = TeacherOptions(feedback="n", n_stages=2, seed=1, run_dir=tmp_path,
-                             manual_timeout_s=5.0)  # fmt: skip
+                             teacher_options={"timeout_s": 5.0})  # fmt: skip
     assert make(None, options).answerer.timeout_s == 5.0
     result = CliRunner().invoke(cli, ["run", "--teacher", "random", "--manual-timeout", "5",
                                       "--out", str(tmp_path / "r")])  # fmt: skip
-    assert result.exit_code == 2 and "--teacher manual only" in result.output
+    assert result.exit_code == 2 and "teacher 'random' has no option 'timeout_s'" in result.output
+    assert "--manual-timeout sets option 'timeout_s'" in result.output
 
 
 def test_base_url_help_explains_both_formats():

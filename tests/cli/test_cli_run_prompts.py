@@ -79,7 +79,7 @@ def test_a_paper_run_sends_the_papers_text_and_pictures_with_complete_legends(fa
         assert behaviour.size[0] == 300 * min(panels, 4)  # one 300 px panel per arena
         assert progression.size == (720, 400)
     config = json.loads((out / "summary.json").read_text())["config"]
-    assert config["prompt"] == "paper"
+    assert config["teacher_options"]["prompt"] == "paper"
     entries = [json.loads(line) for line in (out / "transcript.jsonl").read_text().splitlines()]
     sent = [e for e in entries if e["images"]]
     for entry in sent:
@@ -118,7 +118,9 @@ def test_a_prompt_folder_of_ones_own_is_used_and_kept_with_the_run(fake_llm, tmp
     result = _run(fake_llm, out, "--prompt", str(mine), "--feedback", "n", stages=1)
     assert result.exit_code == 0, result.output
     assert user_turns(fake_llm.requests[0])[0][0].startswith("# MY OWN: designing")
-    assert json.loads((out / "config.json").read_text())["prompt"] == str(mine.resolve())
+    assert json.loads((out / "config.json").read_text())["teacher_options"]["prompt"] == str(
+        mine.resolve()
+    )
     assert (out / "prompt/context.md").read_text() == (mine / "context.md").read_text()
 
 
@@ -138,7 +140,8 @@ def test_a_prompt_folder_missing_a_placeholder_fails_before_the_run_starts(fake_
 def test_prompt_is_refused_for_an_offline_teacher(tmp_path):
     args = ["run", "--teacher", "random", "--prompt", "guided", "--out", str(tmp_path / "r")]
     result = CliRunner().invoke(cli, args)
-    assert result.exit_code != 0 and "--prompt applies to the teachers" in result.output
+    assert result.exit_code == 2 and "teacher 'random' has no option 'prompt'" in result.output
+    assert "--prompt sets option 'prompt'" in result.output
 
 
 def test_run_help_for_the_manual_teacher_explains_the_loop_step_by_step():

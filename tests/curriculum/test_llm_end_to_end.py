@@ -44,7 +44,7 @@ def _config(server: FakeLLMServer, name: str, feedback: str, stages: int) -> Run
 def _run(server, tmp: Path, name: str, feedback: str, stages: int):
     """Run with a teacher built here, so its answer latencies can be read afterwards."""
     cfg = _config(server, name, feedback, stages)
-    opts = TeacherOptions(feedback, stages, 0, provider=cfg.provider, run_dir=tmp)
+    opts = TeacherOptions(feedback, stages, 0, run_dir=tmp, teacher_options=cfg.teacher_options)
     teacher = make_teacher("llm", opts)
     started = time.perf_counter()
     summary = run_curriculum(cfg, tmp, teacher=teacher)
@@ -127,7 +127,7 @@ def test_the_llm_takes_a_small_share_of_the_wall_time(npb_run):
 
 def test_replaying_the_recorded_run_rebuilds_it_without_any_server(npb_run, tmp_path):
     replay = npb_run["cfg"].model_copy(
-        update={"teacher": f"replay:{npb_run['dir']}", "provider": None}
+        update={"teacher": f"replay:{npb_run['dir']}", "teacher_options": {}}
     )
     summary = run_curriculum(replay, tmp_path / "replayed")
     recorded = npb_run["summary"]

@@ -151,7 +151,9 @@ def test_run_config_carries_design_seed_and_provider_settings():
         "seed": 11,
         "test_cases": "builtin:test",
         "administration": "progressive",
-        "provider": {"provider": "anthropic", "model": "m", "max_tokens": 9000},
+        "teacher_options": {
+            "provider": {"provider": "anthropic", "model": "m", "max_tokens": 9000}
+        },
         "pictures": "sent",
     }
 

@@ -206,6 +206,8 @@ def _teacher_ok(method: dict, stages: int, files) -> bool:
     teacher = method["teacher"]
     if not isinstance(teacher, str):
         return False
+    if teacher not in LLM and {"provider", "model"} & set(method):
+        return False  # provider settings apply to the teachers that call a model (issue 25)
     if teacher in OFFLINE or teacher in ("manual", "procedural:w_gap=2"):
         return True
     if teacher in LLM:
@@ -333,7 +335,7 @@ def run_config_ok(data) -> bool:
         "stages": (1, 100), "evaluations": (1, MAX_EVALUATIONS), "seed": (0, MAX_SEED),
         "repair_tries": (0, 10), "top_k": (1, None),
         "batch_evaluations": (1, MAX_BATCH_EVALUATIONS),
-        "candidates": (2, 16), "image_size": (640, 8192),
+        "image_size": (640, 8192),
     }  # fmt: skip
     choices = {
         # None is what an offline teacher's run records (it is sent no feedback).
@@ -344,20 +346,20 @@ def run_config_ok(data) -> bool:
     for key, value in data.items():
         if key in ranges:
             low, high = ranges[key]
-            nullable = key in ("batch_evaluations", "candidates", "image_size")
+            nullable = key in ("batch_evaluations", "image_size")
             if not (nullable and value is None) and not _count_ok(value, low, high):
                 return False
         elif key in choices:
             if value not in choices[key]:
                 return False
-        elif key in ("teacher", "prompt"):
+        elif key == "teacher":
             if not isinstance(value, str) or not value.strip():
                 return False
-        elif key == "provider":
-            if value is not None and not isinstance(value, dict):
-                return False
+        elif key in ("candidates", "prompt"):
+            pass  # a teacher option since issue 25: the teacher validates it, not RunConfig
+        elif key == "provider":  # a teacher option too, but a secret never reaches the record
             secret = {"api_key", "apikey", "key", "token", "secret", "password"}
-            if value and any(k.lower() in secret and v for k, v in value.items()):
+            if isinstance(value, dict) and any(k.lower() in secret and v for k, v in value.items()):
                 return False
         else:
             return False

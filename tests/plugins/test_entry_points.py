@@ -124,7 +124,8 @@ def test_currigen_run_takes_the_installed_domain_teacher_and_provider(
     summary = json.loads((out / "summary.json").read_text())
     assert [s["case"] for s in summary["stages"]] == answers
     config = json.loads((out / "config.json").read_text())
-    assert config["domain"] == "function" and config["provider"]["provider"] == "example-local"
+    assert config["domain"] == "function"
+    assert config["teacher_options"]["provider"]["provider"] == "example-local"
     assert len(fake_llm.requests) == 3
 
 

@@ -190,7 +190,9 @@ def test_an_offline_run_says_which_settings_its_teacher_ignores(tmp_path):
     table = config_table(config, {"currigen_version": "9"})
     assert "top_k" in table and "scores candidate cases" in table
     assert "this teacher is sent no plots or images" in table
-    assert "calls no language model" in table and "it sends no prompts" in table
+    # The teacher's own options, and no row for those of other teachers (model, prompt).
+    assert "teacher option n_fresh" in table and "fresh candidates per stage" in table
+    assert "teacher option provider" not in table and "teacher option prompt" not in table
     assert "not used: no images are sent" in table and "the domain&#x27;s defaults" in table
     assert "written by currigen 9" in table
     sent = config_table({**config, "pictures": "sent"}, {})

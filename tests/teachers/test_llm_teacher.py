@@ -265,7 +265,10 @@ def test_a_missing_api_key_fails_before_the_run_directory_is_created(
 
 def test_the_llm_teacher_refuses_batch_administration(fake_llm):
     cfg = RunConfig(
-        teacher="llm", provider=config(fake_llm).provider, administration="batch", stages=2
+        teacher="llm",
+        teacher_options=config(fake_llm).teacher_options,
+        administration="batch",
+        stages=2,
     )
     from currigen.curriculum import RunDirectoryError, resolve_teacher
 

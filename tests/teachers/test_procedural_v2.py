@@ -131,8 +131,19 @@ def test_the_registry_builds_v2_by_default_and_v1_on_request():
     assert custom.weights.regret == 1.0  # the other weights keep their defaults
     with pytest.raises(TeacherError, match="cannot read option 'v7'"):
         make_teacher("procedural:v7", options)
-    with pytest.raises(TeacherError, match="n_fresh needs a number"):
+    with pytest.raises(TeacherError, match="option 'n_fresh': Input should be a valid integer"):
         make_teacher("procedural:n_fresh=many", options)
+
+
+def test_teacher_options_set_what_the_spec_argument_sets_but_not_both_at_once():
+    given = {"validation_size": 0, "w_gap": 2, "n_fresh": 12}
+    teacher = make_teacher("procedural", TeacherOptions("npb", 8, seed=1, teacher_options=given))
+    assert (teacher.validation_size, teacher.n_fresh, teacher.weights.gap) == (0, 12, 2.0)
+    both = TeacherOptions("npb", 8, seed=1, teacher_options={"n_fresh": 3})
+    with pytest.raises(TeacherError, match="n_fresh given both in the teacher spec and"):
+        make_teacher("procedural:n_fresh=12", both)
+    with pytest.raises(TeacherError, match="procedural:v1 takes no options"):
+        make_teacher("procedural:v1", both)
 
 
 def test_min_distance_sets_how_close_a_candidate_may_come_to_a_training_case():
@@ -145,3 +156,7 @@ def test_min_distance_sets_how_close_a_candidate_may_come_to_a_training_case():
 def test_the_lab_options_that_beat_nothing_are_gone(lab):
     with pytest.raises(TeacherError, match=f"cannot read option '{lab}'"):
         make_teacher(f"procedural:{lab}", TeacherOptions("npb", 8, seed=1))
+    key, value = lab.split("=")
+    lab_option = TeacherOptions("npb", 8, seed=1, teacher_options={key: value})
+    with pytest.raises(TeacherError, match=f"teacher 'procedural' has no option '{key}'"):
+        make_teacher("procedural", lab_option)

@@ -17,7 +17,7 @@ def _key(monkeypatch):
 
 
 def _replay_config(recorded: RunConfig, spec: str, **kw) -> RunConfig:
-    return recorded.model_copy(update={"teacher": spec, "provider": None, **kw})
+    return recorded.model_copy(update={"teacher": spec, "teacher_options": {}, **kw})
 
 
 def _record(fake_llm, tmp_path, **kw):

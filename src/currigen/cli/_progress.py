@@ -28,9 +28,14 @@ from currigen.cli import _columns as col
 from currigen.cli._eta import RunEta
 from currigen.curriculum import CaseProposal, NullProgress, RunConfig, StageRecord, Usage, set_specs
 
-# Teachers whose wait is a person typing: no spinner may redraw over their prompt.
-_INTERACTIVE_TEACHERS = ("manual",)
 _REASONING_CHARS = 240
+
+
+def _asks_a_person(name: str) -> bool:
+    from currigen.teachers import teacher_plugin
+
+    plugin = teacher_plugin(name)
+    return plugin is not None and plugin.asks_a_person
 
 
 def usage_text(usage: Usage) -> str:
@@ -166,7 +171,7 @@ class RunProgress(NullProgress):
     def teacher_asked(self, stage: int) -> None:
         self._asked_at = self.now()
         name = self.config.teacher.split(":", 1)[0]
-        if name in _INTERACTIVE_TEACHERS:
+        if _asks_a_person(name):  # a person is typing: no spinner may redraw over the prompt
             return
         self._waiting_for = f"asking {name}"
         self._show(self._stage(min(stage, self.n)), total=None)

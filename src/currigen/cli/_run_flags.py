@@ -107,20 +107,30 @@ class TeacherFlags:
         show_default=True,
         help=FEEDBACK_HELP,
     )
+    teacher_option: tuple[str, ...] = flag(
+        "--teacher-option",
+        multiple=True,
+        metavar="KEY=VALUE",
+        help="An option of the teacher, e.g. candidates=6 for hybrid, validation_size=0 for "
+        "procedural (repeatable; a value starting with { or [ is JSON). Unknown options are "
+        "refused with the list of the teacher's own.",
+    )
     prompt: str | None = flag(
         "--prompt",
         default=None,
         metavar="paper|guided|DIR",
-        help="Prompt preset of the llm, llm-static and manual teachers: paper (default: the "
-        "paper's prompts, nothing added), guided (richer: curriculum length, robot details, "
-        "advice), or a folder of your own templates (see docs/prompts.md).",
+        help="Prompt preset of the llm, llm-static, hybrid and manual teachers: paper (default: "
+        "the paper's prompts, nothing added), guided (richer: curriculum length, robot details, "
+        "advice), or a folder of your own templates (see docs/prompts.md). Teacher option "
+        "prompt.",
     )
     manual_timeout: float | None = flag(
         "--manual-timeout",
         default=None,
         type=click.FloatRange(0, min_open=True),
         metavar="SECONDS",
-        help="manual teacher: how long to wait for one pasted or saved reply (default 6 h).",
+        help="manual teacher: how long to wait for one pasted or saved reply (default 6 h). "
+        "Teacher option timeout_s.",
     )
     candidates: int | None = flag(
         "--candidates",
@@ -128,8 +138,20 @@ class TeacherFlags:
         type=click.IntRange(2, 16),
         metavar="K",
         help="hybrid teacher: candidates the LLM proposes per answer, screened on the live "
-        "archive (default 4).",
+        "archive (default 4). Teacher option candidates.",
     )
+
+    #: The flags that are sugar for a teacher option: option -> flag.
+    SUGAR = {"prompt": "--prompt", "timeout_s": "--manual-timeout", "candidates": "--candidates"}
+
+    def sugar(self) -> dict:
+        """The teacher options the sugar flags give."""
+        given = {
+            "prompt": self.prompt,
+            "timeout_s": self.manual_timeout,
+            "candidates": self.candidates,
+        }
+        return {k: v for k, v in given.items() if v is not None}
 
 
 @dataclass(frozen=True)
@@ -207,6 +229,14 @@ class ProviderFlags:
         callback=_prices,
         help="USD per million input and output tokens, for a model the price table does not "
         "know or when prices changed (e.g. 3,15; the table: list prices as of 2025-10).",
+    )
+
+    provider_option: tuple[str, ...] = flag(
+        "--provider-option",
+        multiple=True,
+        metavar="KEY=VALUE",
+        help="Any other provider setting, e.g. max_retries=2 or a provider's own option "
+        "(repeatable; docs/options.md lists them).",
     )
 
     def options(self) -> dict:

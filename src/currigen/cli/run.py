@@ -26,6 +26,7 @@ from currigen.cli._run_flags import (
     TeacherFlags,
 )
 from currigen.cli._run_summary import complete_message, summary_table, totals_line
+from currigen.cli._run_teacher import absolute, teacher_config, validated
 from currigen.curriculum import (
     CurriculumStopped,
     RunConfig,
@@ -45,60 +46,11 @@ def _config_error(exc: ValidationError) -> click.ClickException:
     return CommandError("invalid run settings: " + "; ".join(parts), USAGE)
 
 
-def _provider(provider, model, base_url, api_key_env, options: dict) -> dict | None:
-    """``RunConfig.provider`` from the provider flags (None when no provider flag is given).
-
-    --model, --base-url and --api-key-env belong to a named provider; the options
-    (--thinking-budget, ...) alone mean the default provider and the paper's model.
-    """
-    if provider is None:
-        if model or base_url or api_key_env:
-            raise click.UsageError("--model, --base-url and --api-key-env need --provider")
-        given = {k: v for k, v in options.items() if v is not None}
-        return given or None  # completed by _llm_settings once the teacher is known
-    if not model:
-        raise click.UsageError(f"--provider {provider} needs --model NAME")
-    return {"provider": provider, "model": model, "base_url": base_url,
-            "api_key_env": api_key_env, **options}  # fmt: skip
-
-
-def _llm_settings(raw: dict | None, spec: str) -> dict | None:
-    """The provider settings of an LLM teacher (anthropic and the paper's model by default);
-    provider flags for a teacher that calls no model are an error."""
-    from currigen.llm import DEFAULT_PROVIDER, PAPER_MODEL, option_fields
-    from currigen.teachers import teacher_uses_llm
-
-    if not teacher_uses_llm(spec):
-        if raw is not None:
-            raise click.UsageError(
-                f"the provider flags (--provider, --model, --base-url, --thinking-budget, ...) "
-                f"apply to the teachers that call a language model, not to {spec!r}"
-            )
-        return None
-    raw = dict(raw or {})
-    if raw.get("provider") is None:
-        raw["provider"], raw["model"] = DEFAULT_PROVIDER, PAPER_MODEL
-    fixed = {k: raw.pop(k, None) for k in ("provider", "model", "base_url", "api_key_env")}
-    settings = {k: v for k, v in fixed.items() if v is not None}
-    return {**settings, **option_fields(**raw)}
-
-
-def _validated(provider: dict):
-    """``ProviderSettings`` of ``provider``, or an error naming every problem."""
-    from currigen.llm import ProviderSettings
-
-    try:
-        return ProviderSettings(**provider)
-    except ValidationError as exc:
-        problems = "; ".join(e["msg"].removeprefix("Value error, ") for e in exc.errors())
-        raise CommandError(f"invalid provider settings: {problems}", USAGE) from None
-
-
 def _check_key(provider: dict, spec: str) -> None:
     """Fail now, before any optimizer work, when the model cannot be reached for want of a key."""
     from currigen.llm import MissingAPIKey, ProviderSettings, resolve_api_key
 
-    settings: ProviderSettings = _validated(provider)
+    settings: ProviderSettings = validated(provider)
     try:
         resolve_api_key(settings)
     except MissingAPIKey:
@@ -113,63 +65,49 @@ def _check_key(provider: dict, spec: str) -> None:
         ) from None
 
 
-def _prompt(prompt: str | None, spec: str) -> str | None:
-    """``RunConfig.prompt``: a preset name, or a template folder as an absolute path."""
-    from currigen.teachers._presets import BUILTIN_PRESETS, PROMPTED_TEACHERS
-
-    name = spec.split(":", 1)[0]
-    if prompt is None:
-        return None
-    if name not in PROMPTED_TEACHERS:
-        raise click.UsageError(
-            f"--prompt applies to the teachers that talk to a language model "
-            f"({', '.join(sorted(PROMPTED_TEACHERS))}), not to {name!r}"
-        )
-
-    if prompt in BUILTIN_PRESETS:
-        return prompt
-    # Absolute, so that `currigen resume` works from any directory.
-    return str(Path(prompt).expanduser().resolve())
-
-
 _COLUMNS_HELP = col.help_epilog(
     col.MEAN_FINAL_DISTANCE, col.F_TRAIN, col.F_TEST, col.ARCHIVE_BEST_TEST, col.F
 )
 
 
 class _RunCommand(click.Command):
-    """``run --teacher manual --help`` adds the step-by-step guide of the manual teacher."""
+    """``run --teacher NAME --help`` adds the teacher's guide, if it has one (the manual
+    teacher's copy-and-paste loop), and the teacher's options."""
 
     def format_epilog(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         super().format_epilog(ctx, formatter)
-        if str(ctx.params.get("teacher") or "").split(":", 1)[0] == "manual":
-            from currigen.teachers.manual import GUIDE
+        spec = ctx.params.get("teacher")
+        if not spec:
+            return
+        from currigen.teachers import split_spec, teacher_guide
 
+        guide = teacher_guide(split_spec(str(spec))[0])
+        if guide:
             formatter.write_paragraph()
-            formatter.write_text(GUIDE)
+            formatter.write_text(guide)
+        options = _options_help(str(spec))
+        if options:
+            formatter.write_paragraph()
+            formatter.write_text(options)
 
 
-def _teacher_spec(teacher: str | None, provider: dict | None) -> str:
-    if teacher is None:
-        return "llm" if provider else "procedural"
-    from currigen.teachers import check_spec, split_spec
+def _options_help(spec: str) -> str:
+    """``Options of teacher 'hybrid' (--teacher-option KEY=VALUE): candidates (int, 4): ...``"""
+    from currigen.teachers import check_spec, options_model, split_spec
 
-    plugin = check_spec(teacher)
-    name, arg = split_spec(teacher)
-    if plugin.path_argument and arg:
-        # Absolute, so that `currigen resume` works from any directory.
-        return f"{name}:{_absolute(arg)}"
-    return teacher
-
-
-def _absolute(spec: str) -> str:
-    """A path, or the folder of a ``run:DIR`` spec, made absolute."""
-    from currigen.curriculum import RUN_PREFIX, run_dir_of
-
-    if spec.startswith("builtin:"):  # a set the domain ships, not a path
-        return spec
-    prefix = RUN_PREFIX if spec.startswith(RUN_PREFIX) else ""
-    return prefix + str(Path(run_dir_of(spec)).expanduser().resolve())
+    try:
+        fields = options_model(check_spec(spec)).model_fields
+    except (TeacherError, ImportError):
+        return ""  # an unknown teacher is reported when the command runs
+    if not fields:
+        return ""
+    items = []
+    for name, field in fields.items():
+        default = field.get_default(call_default_factory=True)
+        about = f": {field.description}" if field.description else ""
+        items.append(f"{name} (default {default!r}){about}")
+    name = split_spec(spec)[0]
+    return f"Options of teacher {name!r} (--teacher-option KEY=VALUE): " + "; ".join(items) + "."
 
 
 def _check_before_start(config: RunConfig) -> None:
@@ -273,22 +211,14 @@ def _run_config(
     teaching: TeacherFlags, llm: ProviderFlags, schedule: ScheduleFlags
 ) -> tuple[RunConfig, dict | None]:
     """The run's configuration from the flags, and the provider settings it holds (if any)."""
-    raw = _provider(llm.provider, llm.model, llm.base_url, llm.api_key_env, llm.options())
-    spec = _teacher_spec(teaching.teacher, raw)
-    settings = _llm_settings(raw, spec)
-    preset = _prompt(teaching.prompt, spec)
-    if teaching.manual_timeout is not None and spec.split(":", 1)[0] != "manual":
-        raise click.UsageError("--manual-timeout applies to --teacher manual only")
-    test_cases = [_absolute(t) if t.startswith("run:") else t for t in schedule.test_arenas]
+    spec, options, settings = teacher_config(teaching, llm)
+    test_cases = [absolute(t) if t.startswith("run:") else t for t in schedule.test_arenas]
     config = RunConfig(
         teacher=spec,
+        teacher_options=options,
         feedback=teaching.feedback,
-        provider=settings,
-        manual_timeout_s=teaching.manual_timeout,
-        **({"prompt": preset} if preset else {}),
         image_size=schedule.image_size,
         pictures=schedule.pictures,
-        candidates=teaching.candidates,
         stages=schedule.stages,
         evaluations=schedule.evals,
         seed=schedule.seed,
@@ -300,8 +230,6 @@ def _run_config(
         repair_fallback=schedule.on_invalid,
         optimizer={} if schedule.profile is None else {"profile": schedule.profile},
     )
-    if settings is not None:
-        _validated(settings)  # a bad combination fails here, not in the teacher
     return config, settings
 
 

@@ -6,6 +6,7 @@ from typing import Any, Literal
 
 from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from currigen._legacy import upgrade_run_config
 from currigen.curriculum._protocols import Feedback
 from currigen.curriculum._selection import SELECTION_SIZE
 from currigen.curriculum._test_sets import check_set_labels
@@ -34,8 +35,21 @@ MAX_BATCH_EVALUATIONS = MAX_EVALUATIONS * MAX_STAGES
 #: one value continues with another (see ``RunDirectory.check``).
 RESULT_NEUTRAL_FIELDS = frozenset({"pictures", "select"})
 
-# Keys that must never reach disk, whatever provider settings hold.
+# Keys that must never reach disk, whatever a teacher's options (its provider settings) hold.
 _SECRET_KEYS = frozenset({"api_key", "apikey", "key", "token", "secret", "password"})
+
+
+def _secrets(value: Any, path: str = "") -> list[str]:
+    """The dotted paths of secret-named keys with a value, at any depth of ``value``."""
+    if not isinstance(value, dict):
+        return []
+    found = []
+    for key, item in value.items():
+        where = f"{path}{key}"
+        if str(key).lower() in _SECRET_KEYS and item:
+            found.append(where)
+        found += _secrets(item, where + ".")
+    return found
 
 
 class RunConfig(BaseModel):
@@ -43,16 +57,17 @@ class RunConfig(BaseModel):
 
     Attributes:
         teacher: Teacher spec (``"procedural"``, ``"llm"``, ``"file:cur.txt"``, ...).
+        teacher_options: The teacher's own options, opaque to the loop: the teacher declares
+            and validates them (``currigen.teachers.TeacherPlugin.options``), e.g. ``prompt``
+            and ``provider`` (the LLM provider settings) for the teachers that talk to a
+            language model, ``candidates`` for ``hybrid``. Only the options given are kept;
+            the rest take the teacher's defaults. Secrets are never stored; name an
+            environment variable instead (``api_key_env``).
         feedback: Feedback modality: ``n``, ``np`` (+ progression plot) or ``npb``
             (+ behaviour image); a trailing ``v`` (``nv``, ``npv``, ``npbv``) adds the
             validation signal (see ``validation_size``); None for a teacher that is
             sent no feedback in any modality (the offline teachers; ``run_curriculum`` records
             None for them).
-        provider: LLM provider settings, opaque to the loop (None for offline teachers).
-            Secrets are never stored; name an environment variable instead.
-        prompt: Prompt preset of the teachers that talk to a language model: ``paper`` (the
-            paper's prompts, the default), ``guided`` (a richer text) or the path of a folder
-            of templates. Offline teachers ignore it.
         domain: Domain plug-in name.
         stages: Number of stages, and of cases in the curriculum.
         evaluations: Fitness evaluations per stage (progressive administration).
@@ -73,8 +88,6 @@ class RunConfig(BaseModel):
             own size; at least 640). For providers that bill images by their pixels; text
             keeps its size.
         top_k: How many archive elites adaptive teachers may probe candidates with.
-        candidates: Candidates per answer of a teacher that proposes several (``hybrid``);
-            None for the teacher's default.
         validation_size: Cases in the validation bag of modality ``v``, drawn by the domain.
         validation_seed: Seed of that bag; None derives it from ``seed`` (its own stream).
             Never the test cases, never trained on.
@@ -96,9 +109,8 @@ class RunConfig(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     teacher: str = "procedural"
+    teacher_options: dict[str, Any] = Field(default_factory=dict)
     feedback: Feedback | None = "npb"
-    provider: dict[str, Any] | None = None
-    prompt: str = "paper"
     domain: str = "navigation"
     stages: int = Field(8, ge=1, le=MAX_STAGES)
     evaluations: int = Field(10_000, ge=1, le=MAX_EVALUATIONS)
@@ -112,9 +124,7 @@ class RunConfig(BaseModel):
     repair_fallback: Literal["repair", "stop"] = "repair"
     optimizer: dict[str, Any] = Field(default_factory=dict)
     top_k: int = Field(8, ge=1)
-    candidates: int | None = Field(None, ge=2, le=16)
     image_size: int | None = Field(None, ge=640, le=8192)
-    manual_timeout_s: float | None = Field(None, gt=0)
     validation_size: int = Field(12, ge=1, le=64)
     validation_seed: int | None = Field(None, ge=0, le=MAX_SEED)
     pictures: Literal["all", "sent"] = "all"
@@ -136,22 +146,20 @@ class RunConfig(BaseModel):
         check_set_labels(value)
         return value[0] if len(value) == 1 else list(value)
 
-    @field_validator("prompt")
+    @model_validator(mode="before")
     @classmethod
-    def _prompt_not_empty(cls, value: str) -> str:
-        if not value.strip():
-            raise ValueError("prompt is empty; use 'paper', 'guided' or a folder of templates")
-        return value.strip()
+    def _moved_teacher_fields(cls, data: Any) -> Any:
+        # provider, prompt, candidates and manual_timeout_s were fields before they became
+        # teacher options; old run directories and campaign files still name them.
+        return upgrade_run_config(data)
 
-    @field_validator("provider")
+    @field_validator("teacher_options")
     @classmethod
-    def _no_secrets(cls, value: dict[str, Any] | None) -> dict[str, Any] | None:
-        if value is None:
-            return None
-        leaked = sorted(k for k, v in value.items() if k.lower() in _SECRET_KEYS and v)
+    def _no_secrets(cls, value: dict[str, Any]) -> dict[str, Any]:
+        leaked = sorted(_secrets(value))
         if leaked:
             raise ValueError(
-                f"provider settings hold a secret ({', '.join(leaked)}); pass the name of an "
+                f"teacher options hold a secret ({', '.join(leaked)}); pass the name of an "
                 "environment variable instead (api_key_env)"
             )
         return value

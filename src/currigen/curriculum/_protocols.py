@@ -178,24 +178,17 @@ class TeacherOptions:
         feedback: The feedback modality of the run.
         n_stages: Number of cases the curriculum needs.
         seed: The teacher's own seed (derived from the run seed).
-        provider: Provider settings for LLM teachers, opaque to the loop (None offline).
         run_dir: The run directory (e.g. for a manual teacher's prompt files), or None.
-        prompt: Prompt preset of teachers that talk to a language model (``paper``,
-            ``guided`` or a folder of templates); opaque to the loop.
-        candidates: Cases a teacher that proposes several per answer (``hybrid``) asks for;
-            None for its own default.
-        manual_timeout_s: How long a teacher waiting for a person waits for one reply
-            (``manual``); None for its own default.
+        teacher_options: The teacher's own options (``RunConfig.teacher_options``), opaque to
+            the loop. ``make_teacher`` validates a mapping with the options model the
+            teacher's registration declares, so the factory gets an instance of that model.
     """
 
     feedback: Feedback | None
     n_stages: int
     seed: int
-    provider: Mapping[str, Any] | None = None
     run_dir: Path | None = None
-    prompt: str = "paper"
-    candidates: int | None = None
-    manual_timeout_s: float | None = None
+    teacher_options: Any = field(default_factory=dict)
 
 
 class ReplyListener(Protocol):

@@ -14,6 +14,7 @@ directory written by another backend (a test fake, say) is refused.
 from __future__ import annotations
 
 import hashlib
+import importlib
 import json
 import os
 from pathlib import Path
@@ -24,6 +25,7 @@ from pydantic import BaseModel, ValidationError
 from currigen import __version__
 from currigen import _safe_json as safe_json
 from currigen._atomic import atomic_write_bytes, atomic_write_json
+from currigen._legacy import upgrade_run_config
 from currigen.curriculum._config import RESULT_NEUTRAL_FIELDS, RunConfig
 from currigen.curriculum._records import RUN_FORMAT, RunSummary
 
@@ -34,6 +36,9 @@ RecordT = TypeVar("RecordT", bound=BaseModel)
 
 #: The backend name this loop records; a run directory written by any other is refused.
 BACKEND = "currigen"
+
+# Where a teacher's options are resolved; looked up by name, as the runner does.
+_TEACHERS_MODULE = "currigen.teachers"
 
 #: Keys of ``config.json`` that record who wrote the run rather than how it runs.
 PROVENANCE_KEYS = ("format", "currigen_version", "backend")
@@ -126,17 +131,28 @@ def split_config_document(data: dict[str, Any]) -> tuple[dict[str, Any], dict[st
     return provenance, {k: v for k, v in data.items() if k not in PROVENANCE_KEYS}
 
 
+def _comparable(config: dict[str, Any]) -> dict[str, Any]:
+    """A configuration as two runs are compared: without the fields that change no result, and
+    with the teacher's options in full (the given ones and the teacher's defaults), so that
+    ``--prompt paper`` and no ``--prompt`` are the same run, as is a directory written before
+    the teacher fields moved into ``teacher_options`` (see :mod:`currigen._legacy`)."""
+    config = upgrade_run_config(config)
+    teachers = importlib.import_module(_TEACHERS_MODULE)
+    options = teachers.resolved_options(
+        config.get("teacher", ""), config.get("teacher_options", {})
+    )
+    out = {k: v for k, v in config.items() if k not in RESULT_NEUTRAL_FIELDS}
+    return {**out, "teacher_options": options}
+
+
 def _same_run(recorded: dict[str, Any], config: dict[str, Any]) -> bool:
-    """Whether two configurations are the same run.
+    """Whether two configurations are the same run (see :func:`_comparable`).
 
     A missing feedback modality (``None``) matches any: only teachers that read no feedback
     record none, and their runs do not depend on it. So a run directory written before such
-    teachers stopped recording ``npb`` still continues. Fields that change no result
-    (``RESULT_NEUTRAL_FIELDS``, e.g. which pictures are drawn) are not compared.
+    teachers stopped recording ``npb`` still continues.
     """
-    recorded, config = (
-        {k: v for k, v in c.items() if k not in RESULT_NEUTRAL_FIELDS} for c in (recorded, config)
-    )
+    recorded, config = _comparable(recorded), _comparable(config)
     if recorded == config:
         return True
     if None not in (recorded.get("feedback"), config.get("feedback")):

@@ -39,11 +39,8 @@ def resolve_teacher(config: RunConfig, run_dir: Path | None = None) -> Teacher:
         feedback=config.feedback,
         n_stages=config.stages,
         seed=teacher_seed(config.seed),
-        provider=config.provider,
         run_dir=run_dir,
-        prompt=config.prompt,
-        candidates=config.candidates,
-        manual_timeout_s=config.manual_timeout_s,
+        teacher_options=config.teacher_options,
     )
     teacher = teachers.make_teacher(config.teacher, options)
     if config.administration == "batch" and getattr(teacher, "needs_feedback", False):

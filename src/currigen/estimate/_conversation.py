@@ -139,14 +139,17 @@ def predict_requests(config: RunConfig, provider: str, thinking_budget: int | No
         provider: The provider's name, for its image rule.
         thinking_budget: Extended-thinking budget, counted in full as output (a ceiling).
     """
+    from currigen.teachers import check_spec, teacher_options
     from currigen.teachers._prompts import PromptBook
 
     plugin = _plugin(config.domain, json.dumps(config.optimizer, sort_keys=True))
     d = plugin.domain.describe()
-    kind = config.teacher.split(":", 1)[0]
-    k = (config.candidates or 4) if kind == "hybrid" else 1
+    own = teacher_options(config.teacher, config.teacher_options)
+    # Several cases per answer are screened, and the screen's table goes into the feedback.
+    k = own.cases_per_answer() if hasattr(own, "cases_per_answer") else 1
+    preset = getattr(own, "prompt", "paper")
     book = PromptBook(
-        d, n_stages=config.stages, feedback=config.feedback, preset=config.prompt, candidates=k
+        d, n_stages=config.stages, feedback=config.feedback, preset=preset, candidates=k
     )
     thinking = thinking_budget or 0
     cases = _stand_in_cases(plugin, config.stages * k)
@@ -166,14 +169,14 @@ def predict_requests(config: RunConfig, provider: str, thinking_budget: int | No
         return request
 
     sent: list[tuple[int, int]] = []
-    if kind == "llm-static":
+    if check_spec(config.teacher).asks_once:
         return [ask(book.static(), [], _reply(d, cases[: config.stages]), sent)]
     png = b"(an image)"  # the prompt book passes images on; only their sizes count here
     requests = [ask(book.context(), [], _reply(d, cases[:k]), sent)]
     for stage in range(
         1, config.stage_count if config.administration == "batch" else config.stages
     ):
-        screen = _screen(stage, k) if kind == "hybrid" else None
+        screen = _screen(stage, k) if k > 1 else None
         text, _ = book.feedback(_feedback(config, stage, png, names), screen=screen)
         sizes = feedback_image_sizes(config, stage, plugin.view)
         answer = _reply(d, cases[stage * k : (stage + 1) * k])

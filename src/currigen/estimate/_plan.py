@@ -98,11 +98,18 @@ def run_episodes(config: RunConfig) -> int:
 
 def _llm(config: RunConfig):
     from currigen.llm import ProviderSettings
-    from currigen.teachers import teacher_uses_llm
+    from currigen.teachers import teacher_options, teacher_uses_llm
 
-    if not teacher_uses_llm(config.teacher) or not config.provider:
+    if not teacher_uses_llm(config.teacher):
         return None
-    return ProviderSettings(**dict(config.provider))
+    provider = getattr(teacher_options(config.teacher, config.teacher_options), "provider", None)
+    return None if not provider else ProviderSettings(**dict(provider))
+
+
+def _asks_a_person(config: RunConfig) -> bool:
+    from currigen.teachers import check_spec
+
+    return check_spec(config.teacher).asks_a_person
 
 
 def estimate_run(
@@ -127,7 +134,7 @@ def estimate_run(
             0,
             0,
             0,
-            None if config.teacher == "manual" else 0.0,
+            None if _asks_a_person(config) else 0.0,  # what a person's chat costs is unknown
             None,
             episodes,
             optimizer_s,

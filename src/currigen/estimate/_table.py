@@ -172,7 +172,7 @@ def campaign_estimates(
                 "administration": "batch",
                 "batch_evaluations": budget,
                 "teacher": "expert",
-                "provider": None,
+                "teacher_options": {},
             }
             batch.append(estimate_run(RunConfig.model_validate(fields), calibration=timing))
     if batch:

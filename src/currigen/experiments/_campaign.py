@@ -20,6 +20,12 @@ Example::
     [[methods]]
     name = "expert"
     teacher = "expert"
+
+    [[methods]]
+    name = "hybrid-6"
+    teacher = "hybrid"
+    model = "claude-sonnet-4-5"
+    teacher_options = { candidates = 6 }
 """
 
 from __future__ import annotations
@@ -31,6 +37,7 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from currigen._legacy import upgrade_run_config
 from currigen.curriculum._config import (
     MAX_BATCH_EVALUATIONS,
     MAX_EVALUATIONS,
@@ -39,7 +46,6 @@ from currigen.curriculum._config import (
 )
 from currigen.curriculum._protocols import Feedback
 from currigen.experiments._effects import DEFAULT_MARGIN
-from currigen.teachers._presets import builtin_presets
 
 #: Evaluations of the paper's batch runs (its §4 says 40,000).
 PAPER_BATCH_EVALUATIONS = 40_000
@@ -83,7 +89,12 @@ class MethodSpec(_Strict):
         profile: The domain's semantics profile for this method (navigation: ``paper``,
             ``jgea``, ``jgea-jan29``); overrides the campaign's. It reaches the run as the
             optimizer option ``profile``; the domain checks the name.
-        overrides: Any further ``RunConfig`` fields, passed through unchanged.
+        teacher_options: The teacher's own options (``RunConfig.teacher_options``), validated
+            by the teacher: e.g. ``{ candidates = 6 }`` for ``hybrid``. ``prompt`` and the
+            provider fields above are sugar for its ``prompt`` and ``provider`` options; an
+            option given here wins.
+        overrides: Any further ``RunConfig`` fields, passed through unchanged (the teacher
+            fields of earlier versions, such as ``candidates``, become teacher options).
     """
 
     name: str = Field(pattern=r"^[a-z0-9][a-z0-9_-]*$")
@@ -97,28 +108,8 @@ class MethodSpec(_Strict):
     provider_options: dict[str, Any] = Field(default_factory=dict)
     prompt: str | None = None
     profile: str | None = Field(None, min_length=1)
+    teacher_options: dict[str, Any] = Field(default_factory=dict)
     overrides: dict[str, Any] = Field(default_factory=dict)
-
-    @model_validator(mode="after")
-    def _prompt_for_llm_teachers(self) -> MethodSpec:
-        if self.prompt is None:
-            return self
-        from currigen.curriculum import TeacherError
-
-        try:
-            uses_llm = self.uses_llm
-        except TeacherError:
-            return self  # an unknown teacher is reported by the run checks, with the known ones
-        if not uses_llm and self.teacher.split(":", 1)[0] != "manual":
-            raise ValueError(
-                f"prompt applies to llm, llm-static and manual teachers, not {self.teacher!r}"
-            )
-        presets = builtin_presets()
-        if self.prompt not in presets and not Path(self.prompt).is_dir():
-            raise ValueError(
-                f"prompt {self.prompt!r} is neither a preset ({', '.join(presets)}) nor a folder"
-            )
-        return self
 
     @property
     def display(self) -> str:
@@ -134,10 +125,15 @@ class MethodSpec(_Strict):
         return teacher_uses_llm(self.teacher)
 
     def provider_settings(self) -> dict[str, Any] | None:
-        """``RunConfig.provider`` for an LLM teacher (provider defaults to anthropic), else None."""
+        """The provider settings the method's provider fields give (provider defaults to
+        anthropic), or its ``teacher_options.provider``; None for a teacher that calls no
+        language model and is given none."""
         from currigen.llm import DEFAULT_PROVIDER
 
-        if not self.uses_llm:
+        if "provider" in self.teacher_options:
+            return self.teacher_options["provider"]
+        given = (self.provider, self.model, self.base_url, self.api_key_env)
+        if not self.uses_llm and all(v is None for v in given) and not self.provider_options:
             return None
         settings = {
             "provider": self.provider or DEFAULT_PROVIDER,
@@ -156,13 +152,14 @@ class MethodSpec(_Strict):
         from currigen.llm import provider_class
 
         settings = self.provider_settings()
-        if settings is None:
+        if settings is None or not self.uses_llm:
             return None
         env = os.environ if environ is None else environ
         kind = provider_class(settings["provider"])
-        if self.api_key_env is None and not kind.needs_key(settings):
+        key_env = settings.get("api_key_env")
+        if key_env is None and not kind.needs_key(settings):
             return None  # e.g. a local OpenAI-compatible server
-        var = self.api_key_env or kind.default_key_env
+        var = key_env or kind.default_key_env
         return None if env.get(var) else var
 
 
@@ -302,15 +299,15 @@ class Campaign(_Strict):
     def run_config(self, method: MethodSpec, seed: int) -> dict[str, Any]:
         """The ``RunConfig`` fields of one progressive repetition, as a plain dict.
 
-        LLM settings become ``RunConfig.provider`` (``currigen.llm.ProviderSettings`` fields).
-        Unset optional fields are left out, so ``RunConfig``'s own defaults apply.
+        The teacher's options gather, in this order (a later one wins): the ``[defaults]``
+        options that the method's teacher takes, the method's ``prompt`` and provider fields,
+        its ``overrides`` and its ``teacher_options`` table. Unset optional fields are left
+        out, so ``RunConfig``'s own defaults apply.
         """
         s = self.campaign
         fields: dict[str, Any] = {
             "teacher": _teacher_spec(method.teacher),
             "feedback": method.feedback,
-            "provider": method.provider_settings(),
-            "prompt": None if method.prompt is None else _prompt_path(method.prompt),
             "stages": s.stages,
             "evaluations": s.evaluations,
             "seed": seed,
@@ -321,7 +318,17 @@ class Campaign(_Strict):
         # A campaign's runs draw only what their teachers are sent (the rest costs about a
         # tenth of a run, and `currigen report RUN` draws it from the saved states when
         # wanted); `pictures = "all"` in [defaults] or a method brings back every picture.
-        merged = {"pictures": "sent", **self.defaults, **config, **method.overrides}
+        defaults, overrides = (
+            upgrade_run_config(dict(t)) for t in (self.defaults, method.overrides)
+        )
+        merged = {"pictures": "sent", **defaults, **config, **overrides}
+        merged["teacher_options"] = _teacher_options(
+            config["teacher"],
+            defaults.get("teacher_options", {}),
+            _sugar(method),
+            overrides.get("teacher_options", {}),
+            method.teacher_options,
+        )
         profile = self.profile_of(method)
         if profile is not None:
             merged["optimizer"] = {**dict(merged.get("optimizer") or {}), "profile": profile}
@@ -382,9 +389,40 @@ def _teacher_spec(spec: str) -> str:
     return f"{name}:{Path(argument).resolve()}"
 
 
-def _prompt_path(prompt: str) -> str:
-    """A preset name as it is; a template folder as an absolute path (workers may chdir)."""
-    return prompt if prompt in builtin_presets() else str(Path(prompt).resolve())
+def _sugar(method: MethodSpec) -> dict[str, Any]:
+    """The teacher options the method's ``prompt`` and provider fields give."""
+    sugar: dict[str, Any] = {}
+    if method.prompt is not None:
+        sugar["prompt"] = method.prompt
+    try:
+        settings = method.provider_settings()
+    except RuntimeError:  # an unknown teacher (TeacherError): the run checks report it
+        settings = None
+    if settings is not None:
+        sugar["provider"] = settings
+    return sugar
+
+
+def _teacher_options(spec: str, defaults: dict, *layers: dict) -> dict[str, Any]:
+    """The teacher options of one method: the defaults its teacher takes, then ``layers``.
+
+    Validated by the teacher and kept as :func:`currigen.teachers.recorded` keeps them (a
+    template folder made absolute, since workers may run elsewhere); left as given when the
+    teacher or an option is wrong, for the run checks to report.
+    """
+    from currigen.teachers import check_spec, options_model, recorded, teacher_options
+
+    try:
+        own = options_model(check_spec(spec)).model_fields
+    except (RuntimeError, TypeError, ImportError):  # TeacherError, PluginError, a bad model
+        own = {}
+    merged = {k: v for k, v in defaults.items() if k in own}
+    for layer in layers:
+        merged.update(layer)
+    try:
+        return recorded(teacher_options(spec, merged))
+    except (RuntimeError, TypeError, ImportError):
+        return merged
 
 
 def _validated(

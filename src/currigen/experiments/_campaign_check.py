@@ -191,39 +191,20 @@ def _exception_text(exc: BaseException) -> str:
 
 
 def _method_problems(m: MethodSpec, where: str, stages: int) -> tuple[list[str], bool]:
-    """The teacher spec, its path argument and the provider settings of one method, and
-    whether the spec names a registered teacher at all."""
+    """The teacher spec, its argument and the provider settings of one method, and whether the
+    spec names a registered teacher at all."""
     from currigen.curriculum import TeacherError
     from currigen.teachers import check_spec
-    from currigen.teachers._registry import split_spec
 
     try:
         plugin = check_spec(m.teacher)
     except TeacherError as exc:
         return [f"{where}.teacher: {exc}"], False
     problems = _llm_fields_of_an_offline_teacher(m, where, plugin)
-    name, argument = split_spec(m.teacher)
-    if plugin.path_argument and argument:
-        problems += _path_argument_problems(name, argument, f"{where}.teacher", stages)
-    elif argument is not None and not plugin.uses_llm and name != "manual":
-        problems += _build_problems(m.teacher, f"{where}.teacher", stages)
+    problems += _argument_problems(plugin, m.teacher, f"{where}.teacher", stages)
     settings = m.provider_settings()
-    if settings is not None:
-        from currigen.llm import ProviderSettings
-
-        try:
-            ProviderSettings.model_validate(settings)
-        except ValidationError as exc:
-            for e in exc.errors():
-                loc = [p for p in e["loc"] if p != "__root__"]
-                field = ".".join(str(p) for p in loc)
-                label = field if field in ("provider", "model") else f"provider_options.{field}"
-                if not field:
-                    label = "provider"
-                message = e["msg"].removeprefix("Value error, ")
-                problems.append(f"{where}.{label}: {message}")
-        except (TypeError, ValueError) as exc:
-            problems.append(f"{where}.provider: {_exception_text(exc)}")
+    if settings is not None and plugin.uses_llm:
+        problems += _provider_problems(settings, where)
     return problems, True
 
 
@@ -255,9 +236,62 @@ def _run_config_field(campaign: Campaign, m: MethodSpec, where: str, loc: tuple)
     return f"{where}: run config {field_path(loc)}"
 
 
+def _provider_problems(settings: dict[str, Any], where: str) -> list[str]:
+    """The provider settings' problems, each under the method field that gave the setting."""
+    from currigen.llm import ProviderSettings
+
+    problems = []
+    try:
+        ProviderSettings.model_validate(settings)
+    except ValidationError as exc:
+        for e in exc.errors():
+            loc = [p for p in e["loc"] if p != "__root__"]
+            field = ".".join(str(p) for p in loc)
+            label = field if field in ("provider", "model") else f"provider_options.{field}"
+            if not field:
+                label = "provider"
+            message = e["msg"].removeprefix("Value error, ")
+            problems.append(f"{where}.{label}: {message}")
+    except (TypeError, ValueError) as exc:
+        problems.append(f"{where}.provider: {_exception_text(exc)}")
+    return problems
+
+
+def _argument_problems(plugin: Any, spec: str, where: str, stages: int) -> list[str]:
+    """What is wrong with the spec's argument: the teacher's own ``check`` says, or, for an
+    offline teacher without one, building it does."""
+    from currigen.curriculum import TeacherError
+    from currigen.teachers import check_argument, split_spec
+
+    argument = split_spec(spec)[1]
+    if argument is None:
+        return []
+    if plugin.check is not None:
+        try:
+            check_argument(spec)
+        except (TeacherError, ValueError, OSError) as exc:
+            return [f"{where}: {_exception_text(exc)}"]
+        return []
+    if plugin.path_argument or plugin.uses_llm or plugin.asks_a_person:
+        return []  # the teacher's to check when it starts
+    return _build_problems(spec, where, stages)
+
+
+def _options_problems(config: Any, where: str, *, skip: tuple[str, ...] = ()) -> list[str]:
+    """Options the run's teacher does not take (the teacher validates them itself)."""
+    from currigen.teachers import TeacherOptionError, teacher_options
+
+    given = {k: v for k, v in config.teacher_options.items() if k not in skip}
+    try:
+        teacher_options(config.teacher, given)
+    except TeacherOptionError as exc:
+        return [f"{where}: {exc}"]
+    return []
+
+
 def _build_problems(spec: str, where: str, stages: int) -> list[str]:
-    """Build an offline teacher whose spec has an argument (``procedural:KEY=VALUE``), which
-    only its factory can judge; offline teachers are cheap to build and touch nothing."""
+    """Build an offline teacher whose spec has an argument, which only its factory can judge;
+    offline teachers are cheap to build and touch nothing."""
     from currigen.curriculum import TeacherError, TeacherOptions
     from currigen.teachers import make_teacher
 
@@ -266,30 +300,6 @@ def _build_problems(spec: str, where: str, stages: int) -> list[str]:
     except (TeacherError, ValueError, TypeError, KeyError) as exc:
         return [f"{where}: {_exception_text(exc)}"]
     return []
-
-
-def _path_argument_problems(name: str, argument: str, where: str, stages: int) -> list[str]:
-    path = Path(argument)
-    if name == "replay":
-        from currigen.curriculum import TeacherError
-        from currigen.teachers.replay import read_recording
-
-        try:
-            read_recording(path)
-        except TeacherError as exc:
-            return [f"{where}: {exc}"]
-        except (OSError, UnicodeDecodeError) as exc:
-            return [f"{where}: replay: cannot read the recording in {path} ({exc})"]
-        return []
-    if name == "file" and ":" in argument.split("/", 1)[0]:
-        return []  # a case spec such as run:DIR: the domain resolves it (checked with the cases)
-    if name == "file" and not path.is_file():
-        what = "a folder" if path.is_dir() else "missing"
-        return [
-            f"{where}: no case file at {str(path)!r} ({what}; looked in {path.resolve()}); "
-            "give file:PATH of a case file"
-        ]
-    return []  # other path arguments (an installed teacher's) are the teacher's to check
 
 
 def _case_problems(domain: Any, spec: str, where: str, *, need: int = 0) -> list[str]:
@@ -348,20 +358,25 @@ def run_problems(campaign: Campaign, source: str | Path) -> list[str]:
         key = (config.domain, repr(config.test_cases), repr(sorted(config.optimizer.items())))
         if key not in plugins:
             plugins[key] = _plugin_or_problems(config, test_field, where)
+        # Provider problems are listed above, under the fields that gave them.
+        skip = ("provider",) if m.provider_settings() is not None else ()
+        problems += _options_problems(config, f"{where}.teacher_options", skip=skip)
         plugin, found = plugins[key]
         problems += [p for p in found if p not in problems]
-        name, argument = _split(config.teacher)
-        if plugin is not None and name == "file" and argument and not teacher_problems:
-            problems += _case_problems(
-                plugin.domain, argument, f"{where}.teacher", need=config.stages
-            )
+        if plugin is not None and not teacher_problems:
+            problems += _cases_argument_problems(plugin, config, f"{where}.teacher")
     return problems
 
 
-def _split(spec: str) -> tuple[str, str | None]:
-    from currigen.teachers._registry import split_spec
+def _cases_argument_problems(plugin: Any, config: Any, where: str) -> list[str]:
+    """Whether the domain loads the cases that the teacher's argument names (``file:``), and
+    enough of them, for a teacher whose argument is cases."""
+    from currigen.teachers import check_spec, split_spec
 
-    return split_spec(spec)
+    argument = split_spec(config.teacher)[1]
+    if not argument or not check_spec(config.teacher).cases_argument:
+        return []
+    return _case_problems(plugin.domain, argument, where, need=config.stages)
 
 
 def _test_cases_field(campaign: Campaign, m: MethodSpec, where: str) -> str:
@@ -396,9 +411,9 @@ def _plugin_or_problems(config: Any, test_field: str, where: str) -> tuple[Any, 
 def run_config_problems(
     config: Any, *, teacher_field: str = "--teacher", tests_field: str = "--test-arenas"
 ) -> list[str]:
-    """What would stop one run right after it starts: its teacher spec and the files it names,
-    the domain with its test cases and optimizer options (``currigen run`` checks these
-    before it creates the run directory)."""
+    """What would stop one run right after it starts: its teacher spec, the files it names and
+    the teacher's options, the domain with its test cases and optimizer options (``currigen
+    run`` checks these before it creates the run directory)."""
     from currigen.curriculum import TeacherError
     from currigen.teachers import check_spec
 
@@ -406,14 +421,10 @@ def run_config_problems(
         entry = check_spec(config.teacher)
     except TeacherError as exc:
         return [f"{teacher_field}: {exc}"]
-    problems: list[str] = []
-    name, argument = _split(config.teacher)
-    if entry.path_argument and argument:
-        problems += _path_argument_problems(name, argument, teacher_field, config.stages)
-    elif argument is not None and not entry.uses_llm and name != "manual":
-        problems += _build_problems(config.teacher, teacher_field, config.stages)
+    problems = _argument_problems(entry, config.teacher, teacher_field, config.stages)
+    problems += _options_problems(config, f"{teacher_field} options")
     plugin, found = _plugin_or_problems(config, tests_field, "--domain/optimizer")
     problems += found
-    if plugin is not None and name == "file" and argument and not problems:
-        problems += _case_problems(plugin.domain, argument, teacher_field, need=config.stages)
+    if plugin is not None and not problems:
+        problems += _cases_argument_problems(plugin, config, teacher_field)
     return problems

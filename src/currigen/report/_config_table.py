@@ -46,9 +46,9 @@ def _plain(value: Any) -> str:
     return f"{value:,}" if isinstance(value, int) else str(value)
 
 
-def _provider(value: Any, _config: Mapping[str, Any]) -> str:
+def _provider(value: Any) -> str:
     if not value:
-        return "none: this teacher calls no language model"
+        return "none given"
     settings = dict(value)
     parts = [str(settings.pop("name", settings.pop("provider", "?")))]
     if settings.get("model"):
@@ -77,15 +77,7 @@ def _reads_feedback(config: Mapping[str, Any]) -> bool:
     return plugin is None or plugin.feedback_modality
 
 
-def _prompted(config: Mapping[str, Any]) -> bool:
-    from currigen.teachers._presets import PROMPTED_TEACHERS
-
-    return str(config.get("teacher", "")).split(":", 1)[0] in PROMPTED_TEACHERS
-
-
-def _prompt(value: Any, config: Mapping[str, Any]) -> str:
-    if not _prompted(config):
-        return "not used by this teacher (it sends no prompts)"
+def _prompt(value: Any) -> str:
     return {"paper": "paper: the paper's prompts", "guided": "guided: the richer preset"}.get(
         value, f"templates in {value}"
     )
@@ -108,22 +100,10 @@ def _top_k(value: Any, config: Mapping[str, Any]) -> str:
     )
 
 
-def _candidates(value: Any, config: Mapping[str, Any]) -> str:
-    if not str(config.get("teacher", "")).startswith("hybrid"):
-        return "not used by this teacher"
-    return "the teacher's default" if value is None else f"{value} cases per answer"
-
-
 def _image_size(value: Any, config: Mapping[str, Any]) -> str:
     if not _reads_feedback(config) or config.get("feedback") in (None, "n"):
         return "not used: no images are sent"
     return "the renderer's own size (1200 px wide sheets)" if value is None else f"{value} px"
-
-
-def _manual_timeout(value: Any, config: Mapping[str, Any]) -> str:
-    if not str(config.get("teacher", "")).startswith("manual"):
-        return "not used by this teacher"
-    return "the manual teacher's default wait" if value is None else f"{value:g} s per reply"
 
 
 def _pictures(value: Any, config: Mapping[str, Any]) -> str:
@@ -141,8 +121,6 @@ def _pictures(value: Any, config: Mapping[str, Any]) -> str:
 _ROWS: dict[str, tuple[str, Callable[[Any, Mapping[str, Any]], str]]] = {
     "teacher": ("teacher", lambda v, c: str(v)),
     "feedback": ("feedback modality", _feedback),
-    "provider": ("language model", _provider),
-    "prompt": ("prompt preset", _prompt),
     "domain": ("domain", lambda v, c: str(v)),
     "stages": ("stages", lambda v, c: _count(v, "stages, one new case each")),
     "evaluations": ("evaluations", lambda v, c: _count(v, "fitness evaluations per stage")),
@@ -157,9 +135,7 @@ _ROWS: dict[str, tuple[str, Callable[[Any, Mapping[str, Any]], str]]] = {
     "repair_fallback": ("after the tries", lambda v, c: _FALLBACKS.get(v, str(v))),
     "optimizer": ("optimizer options", _optimizer),
     "top_k": ("top_k (probe)", _top_k),
-    "candidates": ("candidates", _candidates),
     "image_size": ("image size", _image_size),
-    "manual_timeout_s": ("manual reply timeout", _manual_timeout),
     "pictures": ("stage pictures", _pictures),
 }
 
@@ -173,10 +149,48 @@ def _default(name: str) -> Any:
     return None if field is None else field.get_default(call_default_factory=True)
 
 
+#: How the value of a teacher option reads, for the options that have words of their own.
+_OPTION_WORDS: dict[str, Callable[[Any], str]] = {"provider": _provider, "prompt": _prompt}
+
+
+def _row(label: str, shown: str, mark: str) -> str:
+    return f'<tr><th scope="row">{esc(label)}</th><td>{esc(shown)}</td><td>{mark}</td></tr>'
+
+
+_DEFAULT = '<span class="default">default</span>'
+
+
+def _teacher_rows(config: Mapping[str, Any]) -> list[str]:
+    """One row per option of the run's teacher: the given ones, then its defaults.
+
+    The teacher's options model gives the labels and the defaults; for a teacher this version
+    does not know, the recorded options are shown as they are.
+    """
+    from currigen.teachers import check_spec, options_model
+
+    given = dict(config.get("teacher_options") or {})
+    try:
+        fields = options_model(check_spec(str(config.get("teacher", "")))).model_fields
+    except Exception:  # noqa: BLE001 - an unknown or broken teacher: show what was recorded
+        fields = {}
+    rows = []
+    for name in [*fields, *(k for k in given if k not in fields)]:
+        field = fields.get(name)
+        value = given[name] if name in given else field.get_default(call_default_factory=True)
+        shown = _OPTION_WORDS.get(name, _plain)(value)
+        if field is not None and field.description:
+            shown += f" ({field.description})"
+        rows.append(_row(f"teacher option {name}", shown, "set" if name in given else _DEFAULT))
+    return rows
+
+
 def config_table(config: Mapping[str, Any], provenance: Mapping[str, Any]) -> str:
     """The configuration table; ``provenance`` (format, version) goes in its caption."""
+    from currigen._legacy import upgrade_run_config
+
+    config = upgrade_run_config(dict(config))
     rows = []
-    names = [*_ROWS, *(k for k in config if k not in _ROWS)]
+    names = [*_ROWS, *(k for k in config if k not in _ROWS and k != "teacher_options")]
     for name in names:
         if name not in config:
             continue
@@ -184,12 +198,12 @@ def config_table(config: Mapping[str, Any], provenance: Mapping[str, Any]) -> st
         label, reads = _ROWS.get(name, (name.replace("_", " "), lambda v, c: _plain(v)))
         shown = reads(value, config)
         is_default = name in RunConfig.model_fields and value == _default(name)
-        mark = '<span class="default">default</span>' if is_default else "set"
+        mark = _DEFAULT if is_default else "set"
         if shown.startswith(_UNUSED):  # whether the user set it does not matter
             mark = '<span class="default">-</span>'
-        rows.append(
-            f'<tr><th scope="row">{esc(label)}</th><td>{esc(shown)}</td><td>{mark}</td></tr>'
-        )
+        rows.append(_row(label, shown, mark))
+        if name == "teacher":
+            rows += _teacher_rows(config)
     written = []
     if provenance.get("currigen_version"):
         written.append(f"currigen {provenance['currigen_version']}")

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from currigen._legacy import upgrade_run_config
 from currigen.curriculum import (
     DomainView,
     RunConfig,
@@ -30,7 +31,7 @@ from currigen.report._conversation import (
 )
 from currigen.report._headline import run_headline
 from currigen.report._html import case_html, esc, img, img_file, status, table, toc
-from currigen.teachers._presets import PROMPTED_TEACHERS
+from currigen.teachers import resolved_options
 
 
 def _scores(rows: list[dict], caption: str) -> str:
@@ -204,6 +205,7 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
         )
     else:
         provenance, config = {}, summary.get("config", {})
+    config = upgrade_run_config(config)
     stages = summary.get("stages", [])
     transcript = read_transcript(run_dir)
     run_status = str(summary.get("status", "running"))
@@ -248,8 +250,9 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
     title = f"Run {run_dir.name}"
     teacher = str(config.get("teacher", "?"))
     prompt = ""
-    if teacher.split(":", 1)[0] in PROMPTED_TEACHERS and config.get("prompt"):
-        prompt = f", prompt {Path(str(config['prompt'])).name}"
+    preset = resolved_options(teacher, config.get("teacher_options", {})).get("prompt")
+    if preset:
+        prompt = f", prompt {Path(str(preset)).name}"
     feedback = f", feedback {config['feedback']}" if _sent_feedback(config) else ""
     subtitle = (
         f"teacher {teacher}{feedback}{prompt}, seed {config.get('seed', '?')}, "

@@ -7,7 +7,9 @@ teacher implements :class:`currigen.curriculum.Teacher`. The offline ones (``pro
 
 Writing a teacher:
     Subclass :class:`TeacherBase` (or implement :class:`currigen.curriculum.Teacher`), give it a
-    ``name`` and a factory ``make(argument, options) -> Teacher``, and register it: from a
+    ``name`` and a factory ``make(argument, options) -> Teacher``; declare its own options, if
+    any, as an :class:`OptionsModel` (the factory gets them validated, in
+    ``options.teacher_options``; ``--teacher-option KEY=VALUE`` sets them), and register it: from a
     separate package with a ``currigen.teachers`` entry point naming a :class:`TeacherPlugin`
     (docs/extending.md walks through it), or in-process with :func:`register_teacher`. The
     built-ins are listed by module path in ``_registry.py``.
@@ -32,26 +34,50 @@ Writing a teacher:
 """
 
 from currigen.teachers._base import TeacherBase
+from currigen.teachers._options import (
+    OptionsModel,
+    TeacherOptionError,
+    options_model,
+    parse_pairs,
+    recorded,
+)
 from currigen.teachers._registry import (
+    DEFAULT_LLM_TEACHER,
+    DEFAULT_TEACHER,
     TeacherPlugin,
     available_teachers,
+    check_argument,
     check_spec,
     make_teacher,
     register_teacher,
+    resolved_options,
     split_spec,
+    teacher_guide,
+    teacher_options,
     teacher_plugin,
     teacher_reads_feedback,
     teacher_uses_llm,
 )
 
 __all__ = [
+    "DEFAULT_LLM_TEACHER",
+    "DEFAULT_TEACHER",
+    "OptionsModel",
     "TeacherBase",
+    "TeacherOptionError",
     "TeacherPlugin",
     "available_teachers",
+    "check_argument",
     "check_spec",
     "make_teacher",
+    "options_model",
+    "parse_pairs",
+    "recorded",
     "register_teacher",
+    "resolved_options",
     "split_spec",
+    "teacher_guide",
+    "teacher_options",
     "teacher_plugin",
     "teacher_reads_feedback",
     "teacher_uses_llm",

@@ -61,10 +61,6 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-PROMPTED_TEACHERS = frozenset({"llm", "llm-static", "hybrid", "manual"})
-"""Teachers whose messages come from a prompt preset (``RunConfig.prompt``)."""
-
-
 class PromptError(ValueError):
     """A prompt preset cannot be used; the message names the file, the value and the fix."""
 

@@ -88,3 +88,17 @@ def make(argument: str | None, options: TeacherOptions) -> FileTeacher:
             "file:builtin:NAME, file:run:DIR)"
         )
     return FileTeacher(path, seed=options.seed)
+
+
+def check(argument: str) -> None:
+    """Registry check of ``file:PATH``: a case file that exists. A case spec with a scheme
+    (``file:run:DIR``) is the domain's to resolve; it is checked with the cases."""
+    if ":" in argument.split("/", 1)[0]:
+        return
+    path = Path(argument)
+    if not path.is_file():
+        what = "a folder" if path.is_dir() else "missing"
+        raise TeacherError(
+            f"no case file at {str(path)!r} ({what}; looked in {path.resolve()}); give "
+            "file:PATH of a case file"
+        )

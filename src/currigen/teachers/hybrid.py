@@ -25,6 +25,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from pydantic import Field
 
 from currigen.curriculum import (
     CaseError,
@@ -39,6 +40,7 @@ from currigen.curriculum import (
     TeacherOptions,
 )
 from currigen.teachers._chat import Answer, Answerer, ChatTeacher, Turn
+from currigen.teachers._chat_options import LLMOptions
 from currigen.teachers._parse import ParsedResponse, parse_case_list
 from currigen.teachers._prompts import case_name, quality, row_separator
 from currigen.teachers._screen import Candidate, Screen, ScreenWeights
@@ -264,22 +266,28 @@ def _reason(pick, screen: Screen) -> str:
     )
 
 
+class HybridOptions(LLMOptions):
+    """Options of the hybrid teacher: those of an LLM teacher, and the candidates per answer."""
+
+    candidates: int = Field(
+        DEFAULT_CANDIDATES,
+        ge=2,
+        le=16,
+        description="cases the LLM proposes per answer, screened on the live archive",
+    )
+
+    def cases_per_answer(self) -> int:
+        return self.candidates
+
+
 def make(argument: str | None, options: TeacherOptions) -> HybridTeacher:
-    """Registry factory for ``hybrid`` (``hybrid:K`` asks for K candidates per answer)."""
-    candidates = DEFAULT_CANDIDATES
-    if argument:
-        try:
-            candidates = int(argument)
-        except ValueError:
-            raise TeacherError(
-                f"hybrid:{argument}: the argument is the number of candidates, e.g. hybrid:4"
-            ) from None
-    candidates = int(getattr(options, "candidates", None) or candidates)
+    """Registry factory for ``hybrid``."""
+    own = HybridOptions.of(options, "hybrid")
     provider, settings = build_provider(options, "hybrid")
     return HybridTeacher(
         ProviderAnswerer(provider, settings),
-        candidates=candidates,
+        candidates=own.candidates,
         seed=options.seed,
         run_dir=options.run_dir,
-        prompt=options.prompt,
+        prompt=own.prompt,
     )

@@ -6,8 +6,9 @@ modality (design §1): numbers (``n``), plus the progression plot (``np``), plus
 problem. Every message is recorded in the run's transcript, so ``restore`` continues the same
 conversation after a crash without asking anything twice.
 
-The provider comes from the run's provider settings (``--provider`` and ``--model`` on the command
-line), through :func:`currigen.llm.make_provider`; the API key is read from the environment only.
+The provider comes from the teacher's ``provider`` option (``--provider`` and ``--model`` on the
+command line; :class:`~currigen.teachers._chat_options.LLMOptions`), through
+:func:`currigen.llm.make_provider`; the API key is read from the environment only.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from currigen.llm import (
     make_provider,
 )
 from currigen.teachers._chat import Answer, ChatTeacher, Turn
+from currigen.teachers._chat_options import LLMOptions
 
 
 class ProviderAnswerer:
@@ -81,8 +83,9 @@ class LLMTeacher(ChatTeacher):
 
 
 def provider_settings(options: TeacherOptions, teacher: str) -> ProviderSettings:
-    """Validated provider settings from the run options, or an error that says what to pass."""
-    raw: Mapping[str, Any] | None = options.provider
+    """Validated provider settings from the teacher's options, or an error that says what to
+    pass."""
+    raw: Mapping[str, Any] | None = LLMOptions.of(options, teacher).provider
     if not raw:
         raise TeacherError(
             f"the {teacher!r} teacher needs a language model: pass --provider and --model "
@@ -114,4 +117,5 @@ def make(argument: str | None, options: TeacherOptions) -> LLMTeacher:
     """Registry factory for ``llm``."""
     provider, settings = build_provider(options, "llm")
     answerer = ProviderAnswerer(provider, settings)
-    return LLMTeacher(answerer, run_dir=options.run_dir, source="llm", prompt=options.prompt)
+    prompt = LLMOptions.of(options, "llm").prompt
+    return LLMTeacher(answerer, run_dir=options.run_dir, source="llm", prompt=prompt)

@@ -20,6 +20,7 @@ from currigen.curriculum import (
     Usage,
 )
 from currigen.teachers._chat import Answer, Answerer, ChatTeacher, Turn, rejection_reason
+from currigen.teachers._chat_options import LLMOptions
 from currigen.teachers._parse import ParsedResponse, parse_case_list
 from currigen.teachers._prompts import case_name, row_separator
 from currigen.teachers.llm import ProviderAnswerer, build_provider
@@ -130,4 +131,6 @@ def make(argument: str | None, options: TeacherOptions) -> StaticLLMTeacher:
     """Registry factory for ``llm-static``."""
     provider, settings = build_provider(options, "llm-static")
     answerer = ProviderAnswerer(provider, settings)
-    return StaticLLMTeacher(answerer, run_dir=options.run_dir, prompt=options.prompt)
+    return StaticLLMTeacher(
+        answerer, run_dir=options.run_dir, prompt=LLMOptions.of(options, "llm-static").prompt
+    )

@@ -23,10 +23,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TextIO
 
+from pydantic import Field
+
 from currigen._atomic import atomic_write_bytes, atomic_write_text
 from currigen.curriculum import TeacherError, TeacherOptions
 from currigen.llm import Message
 from currigen.teachers._chat import Answer, ChatTeacher, Turn
+from currigen.teachers._chat_options import ChatOptions
 
 DEFAULT_TIMEOUT_S = 6 * 3600.0
 END_MARK = "END"
@@ -219,6 +222,16 @@ class FileAnswerer:
         return bool(ready)
 
 
+class ManualOptions(ChatOptions):
+    """Options of the manual teacher: the prompt preset, and how long to wait for a reply."""
+
+    timeout_s: float = Field(
+        DEFAULT_TIMEOUT_S,
+        gt=0,
+        description="seconds to wait for one pasted or saved reply (--manual-timeout)",
+    )
+
+
 class ManualTeacher(ChatTeacher):
     """The interactive protocol with a person relaying the messages."""
 
@@ -241,6 +254,8 @@ def make(argument: str | None, options: TeacherOptions) -> ManualTeacher:
             "the manual teacher writes its prompts into the run directory; run it "
             "through run_curriculum or `currigen run --out DIR`"
         )
-    timeout = {} if options.manual_timeout_s is None else {"timeout_s": options.manual_timeout_s}
-    answerer = FileAnswerer(Path(options.run_dir) / "manual", stdin=_terminal_input(), **timeout)
-    return ManualTeacher(answerer, run_dir=options.run_dir, source="manual", prompt=options.prompt)
+    own = ManualOptions.of(options, "manual")
+    answerer = FileAnswerer(
+        Path(options.run_dir) / "manual", stdin=_terminal_input(), timeout_s=own.timeout_s
+    )
+    return ManualTeacher(answerer, run_dir=options.run_dir, source="manual", prompt=own.prompt)

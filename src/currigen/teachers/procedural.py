@@ -57,6 +57,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+from pydantic import Field
 
 from currigen.curriculum import (
     CaseGenerator,
@@ -67,6 +68,7 @@ from currigen.curriculum import (
     case_name,
 )
 from currigen.teachers._base import TeacherBase
+from currigen.teachers._options import OptionsModel, validate_model
 from currigen.teachers._screen import Candidate, Screen, ScreenWeights
 
 __all__ = ["ProceduralTeacher", "ScreenWeights"]
@@ -251,47 +253,84 @@ class ProceduralTeacher(TeacherBase):
         )
 
 
-_INT_OPTIONS = ("n_fresh", "n_edits", "n_replay", "validation_size")
-_FLOAT_OPTIONS = ("first_difficulty", "min_distance")
-_WEIGHTS = tuple(f"w_{name}" for name in ScreenWeights.__dataclass_fields__)
+class ProceduralOptions(OptionsModel):
+    """The options of the procedural teacher (v2); ``procedural:KEY=VALUE,...`` sets them too."""
+
+    n_fresh: int = Field(24, ge=0, description="fresh candidates per stage")
+    n_edits: int = Field(8, ge=0, description="edits of the cases s* does worst on")
+    n_replay: int = Field(8, ge=0, description="re-edits of the two best screened candidates")
+    validation_size: int = Field(
+        24, ge=0, description="cases in the teacher's validation bag (0: relevance and gap off)"
+    )
+    first_difficulty: float = Field(0.3, ge=0, le=1, description="difficulty of the first case")
+    min_distance: float = Field(
+        0.2, ge=0, description="candidates closer than this to a bag case are near-copies"
+    )
+    w_regret: float = Field(1.0, ge=0, description="weight of the regret score")
+    w_learnability: float = Field(1.0, ge=0, description="weight of the learnability score")
+    w_novelty: float = Field(0.5, ge=0, description="weight of the novelty score")
+    w_relevance: float = Field(0.5, ge=0, description="weight of the relevance score")
+    w_gap: float = Field(0.5, ge=0, description="weight of the gap score")
+
+    def teacher_kwargs(self) -> dict:
+        """Keyword arguments of :class:`ProceduralTeacher` for the options given."""
+        given = {k: getattr(self, k) for k in self.model_fields_set}
+        weights = {k[2:]: v for k, v in given.items() if k.startswith("w_")}
+        kwargs = {k: v for k, v in given.items() if not k.startswith("w_")}
+        if weights:
+            kwargs["weights"] = ScreenWeights(**weights)
+        return kwargs
 
 
-def _options(argument: str) -> dict:
-    """``"validation_size=0,w_gap=1"`` -> keyword arguments of :class:`ProceduralTeacher`."""
-    kwargs: dict = {}
-    weights: dict[str, float] = {}
+_VERSIONS = ("v1", "v2")
+
+
+def _argument_options(argument: str) -> dict[str, str]:
+    """``"validation_size=0,w_gap=1"`` -> ``{"validation_size": "0", "w_gap": "1"}``."""
+    known = ", ".join(ProceduralOptions.model_fields)
+    given = {}
     for item in filter(None, (part.strip() for part in argument.split(","))):
         key, sep, value = item.partition("=")
         key = key.strip().replace("-", "_")
-        if not sep or key not in (*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS):
-            known = ", ".join((*_INT_OPTIONS, *_FLOAT_OPTIONS, *_WEIGHTS))
+        if not sep or key not in ProceduralOptions.model_fields:
             raise TeacherError(
                 f"procedural: cannot read option {item!r}; write KEY=VALUE with KEY one of {known}"
                 " (or use 'procedural:v1' for the first version)"
             )
-        try:
-            number = int(value) if key in _INT_OPTIONS else float(value)
-        except ValueError:
-            raise TeacherError(f"procedural: {key} needs a number, got {value!r}") from None
-        if number < 0:
-            raise TeacherError(f"procedural: {key} must not be negative, got {value}")
-        if key.startswith("w_"):
-            weights[key[2:]] = number
-        else:
-            kwargs[key] = number
-    if weights:
-        kwargs["weights"] = ScreenWeights(**weights)
-    return kwargs
+        given[key] = value.strip()
+    return given
+
+
+def _options(argument: str | None, own: ProceduralOptions) -> ProceduralOptions:
+    """The options of the spec's argument and of ``teacher_options``, validated together."""
+    spec = {} if argument is None or argument.strip() in _VERSIONS else _argument_options(argument)
+    both = sorted(set(spec) & own.model_fields_set)
+    if both:
+        raise TeacherError(
+            f"procedural: {', '.join(both)} given both in the teacher spec and in the teacher "
+            "options; give each once"
+        )
+    merged = {**spec, **own.model_dump(exclude_unset=True)}
+    return validate_model("procedural", ProceduralOptions, merged)
+
+
+def check(argument: str) -> None:
+    """Registry check of ``procedural:ARG``: a version or options the teacher takes."""
+    _options(argument, ProceduralOptions())
 
 
 def make(argument: str | None, options: TeacherOptions):
     """Registry factory: ``procedural`` (v2), ``procedural:v1`` (the first version), or
     ``procedural:KEY=VALUE,...`` with v2 options (``validation_size=0`` switches its validation
-    bag off; ``w_gap=1`` sets a score weight)."""
-    if argument is None or argument.strip() in ("", "v2"):
-        return ProceduralTeacher(seed=options.seed)
-    if argument.strip() == "v1":
+    bag off; ``w_gap=1`` sets a score weight), which ``teacher_options`` may give instead."""
+    own = ProceduralOptions.of(options, "procedural")
+    if argument is not None and argument.strip() == "v1":
+        if own.model_fields_set:
+            raise TeacherError(
+                "procedural:v1 takes no options; they are options of the current version "
+                "(--teacher procedural)"
+            )
         from currigen.teachers.procedural_v1 import ProceduralTeacherV1
 
         return ProceduralTeacherV1(seed=options.seed)
-    return ProceduralTeacher(seed=options.seed, **_options(argument))
+    return ProceduralTeacher(seed=options.seed, **_options(argument, own).teacher_kwargs())

@@ -140,3 +140,11 @@ def make(argument: str | None, options: TeacherOptions) -> ChatTeacher:
     answerer = RecordingAnswerer(answers, path)
     cls = StaticReplayTeacher if static else ReplayTeacher
     return cls(answerer, run_dir=options.run_dir, source="replay")
+
+
+def check(argument: str) -> None:
+    """Registry check of ``replay:PATH``: the recording must be readable."""
+    try:
+        read_recording(Path(argument))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise TeacherError(f"replay: cannot read the recording in {argument} ({exc})") from None
