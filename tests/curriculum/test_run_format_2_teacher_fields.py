@@ -17,6 +17,9 @@ from currigen.report import write_report
 
 OLD = Path(__file__).parents[1] / "data" / "run_format_2_teacher_fields"
 
+#: Stage metrics added after the fixture was written (issue 27: s_v's fitness).
+ADDED_METRICS = ("f_val", "f_val_test")
+
 
 @pytest.fixture
 def old_run(tmp_path) -> Path:
@@ -57,7 +60,8 @@ def test_an_interrupted_old_run_resumes_to_what_that_version_computed(old_run):
     assert summary.status == "complete" and len(summary.stages) == 2
     for mine, theirs in zip(summary.stages, expected["stages"], strict=True):
         assert mine.case == theirs["case"] and mine.evaluations == theirs["evaluations"]
-        assert mine.metrics.model_dump(mode="json") == theirs["metrics"]
+        metrics = mine.metrics.model_dump(mode="json")
+        assert {k: v for k, v in metrics.items() if k not in ADDED_METRICS} == theirs["metrics"]
     best = json.loads((OLD / "expected_complete_best.json").read_text())
     assert load_policy(old_run / "best.json").tree.to_dict() == best["tree"]
     assert write_report(old_run).is_file()

@@ -132,11 +132,15 @@ def split_config_document(data: dict[str, Any]) -> tuple[dict[str, Any], dict[st
 
 
 def _comparable(config: dict[str, Any]) -> dict[str, Any]:
-    """A configuration as two runs are compared: without the fields that change no result, and
-    with the teacher's options in full (the given ones and the teacher's defaults), so that
-    ``--prompt paper`` and no ``--prompt`` are the same run, as is a directory written before
-    the teacher fields moved into ``teacher_options`` (see :mod:`currigen._legacy`)."""
-    config = upgrade_run_config(config)
+    """A configuration as two runs are compared: as ``resume`` reads it (fields an older
+    version did not write take their defaults; the teacher fields it kept at the top level are
+    teacher options, see :mod:`currigen._legacy`), without the fields that change no result,
+    and with the teacher's options in full (the given ones and the teacher's defaults), so that
+    ``--prompt paper`` and no ``--prompt`` are the same run."""
+    try:
+        config = RunConfig.model_validate(config).to_json_dict()
+    except ValidationError:
+        config = upgrade_run_config(config)  # compared as it is; it matches no valid config
     teachers = importlib.import_module(_TEACHERS_MODULE)
     options = teachers.resolved_options(
         config.get("teacher", ""), config.get("teacher_options", {})
