@@ -41,7 +41,7 @@ CORE_PRESETS = ("guided",)
 """Presets shipped in ``currigen/prompts/``: their wording is no domain's."""
 
 DEFAULT_PRESET = "paper"
-"""The preset of a run that names none (``RunConfig.prompt``): the paper's, which the
+"""The preset of a run that names none (the teacher option ``prompt``): the paper's, which the
 navigation plug-in ships."""
 
 
