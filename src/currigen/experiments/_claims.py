@@ -22,12 +22,13 @@ seed), Holm-corrected over the methods of the claim. All claims are about ``f(s*
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.stats import bootstrap
+from scipy.stats import DegenerateDataWarning, bootstrap
 
 from currigen.experiments._stats import batch_vs_progressive
 
@@ -88,10 +89,9 @@ def _roles(
             missing.pop(role, None)
         else:
             missing[role] = skipped.get(m["name"], "it has no complete run yet")
-    for role, (teacher, feedback) in ROLES.items():
+    for role in ROLES:
         if role not in roles and role not in missing:
-            what = f"teacher {teacher}" + (f", feedback {feedback}" if feedback else "")
-            missing[role] = f"the campaign has no such method ({what})"
+            missing[role] = "no method of this role in the campaign"
     return roles, missing
 
 
@@ -235,14 +235,16 @@ def _median_intervals(x: np.ndarray) -> tuple[tuple[float, float], tuple[float, 
     """95 % and 90 % BCa intervals of the median of ``x``."""
     out = []
     for level in (0.95, 0.90):
-        res = bootstrap(
-            (x,),
-            np.median,
-            confidence_level=level,
-            method="BCa",
-            n_resamples=9_999,
-            random_state=np.random.default_rng(2027),
-        )
+        with warnings.catch_warnings():  # a degenerate distribution is handled below
+            warnings.simplefilter("ignore", DegenerateDataWarning)
+            res = bootstrap(
+                (x,),
+                np.median,
+                confidence_level=level,
+                method="BCa",
+                n_resamples=9_999,
+                random_state=np.random.default_rng(2027),
+            )
         low, high = res.confidence_interval.low, res.confidence_interval.high
         if math.isnan(low):  # a degenerate distribution (e.g. all runs equal): the range
             low, high = x.min(), x.max()

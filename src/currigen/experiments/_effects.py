@@ -42,10 +42,11 @@ difference and spreads are kept), and searching the smallest ``n`` whose power r
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-from scipy.stats import bootstrap, mannwhitneyu
+from scipy.stats import DegenerateDataWarning, bootstrap, mannwhitneyu
 
 #: The campaign default of ``equivalence_margin`` (in the metric's own unit).
 DEFAULT_MARGIN = 0.03
@@ -90,7 +91,9 @@ def shift_intervals(
     if np.unique(np.concatenate([x, y])).size == 1:
         return (0.0, 0.0), (0.0, 0.0), "all values tied"
     common = {"paired": paired, "vectorized": True, "method": "BCa"}
-    with np.errstate(invalid="ignore", divide="ignore"):
+    # A degenerate bootstrap distribution gives NaN bounds, which are handled below.
+    with np.errstate(invalid="ignore", divide="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", DegenerateDataWarning)
         wide = bootstrap(
             (x, y),
             _median_shift,
