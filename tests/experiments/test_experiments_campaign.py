@@ -15,7 +15,10 @@ def _minimal(**campaign):
     }
 
 
-@pytest.mark.parametrize("name", ["paper.toml", "smoke.toml", "teachers.toml", "teachers-2k.toml"])
+@pytest.mark.parametrize(
+    "name",
+    ["paper.toml", "smoke.toml", "teachers.toml", "teachers-2k.toml", "teachers-validation.toml"],
+)
 def test_shipped_campaign_files_validate_against_run_config(name):
     campaign = load_campaign(CAMPAIGNS / name)  # check_runs: every method through RunConfig
     assert campaign.methods
@@ -30,18 +33,24 @@ def test_paper_campaign_has_the_paper_design_and_equal_episode_batch():
     assert c.batch_budget() == 45_000
 
 
-def test_the_teacher_campaigns_compare_the_same_methods_at_two_budgets():
+def test_the_teacher_campaigns_compare_the_same_teachers_at_two_budgets():
     full, short = (load_campaign(CAMPAIGNS / f) for f in ("teachers.toml", "teachers-2k.toml"))
+    # teachers.toml is issue 27's rerun: 30 repetitions on three test sets, issue 7's seed.
     assert (full.campaign.repetitions, full.campaign.stages, full.campaign.evaluations) == (
-        10, 8, 10_000)  # fmt: skip
+        30, 8, 10_000)  # fmt: skip
+    assert full.campaign.test_arenas == ["builtin:test", "builtin:test-wide", "builtin:jgea-test"]
+    assert full.campaign.seed == 7007
     assert (short.campaign.stages, short.campaign.evaluations) == (8, 2_000)
     teachers = {m.name: m.teacher for m in full.methods}
-    assert teachers == {m.name: m.teacher for m in short.methods}
+    assert teachers.keys() == {"expert", "random", "procedural-v1", "procedural"}
+    assert teachers.items() <= {m.name: m.teacher for m in short.methods}.items()
     assert teachers["procedural-v1"] == "procedural:v1" and teachers["procedural"] == "procedural"
-    assert teachers["procedural-noval"] == "procedural:validation_size=0"
-    feedback = {m.name: m.feedback for m in full.methods}
+    # The methods the rerun leaves out keep a file of their own, paired with issue 7's runs.
+    rest = load_campaign(CAMPAIGNS / "teachers-validation.toml")
+    assert rest.campaign.seed == 7007 and rest.campaign.test_arenas == "builtin:test"
+    feedback = {m.name: m.feedback for m in rest.methods}
     assert (feedback["hybrid"], feedback["hybrid-v"]) == ("npb", "npbv")
-    assert full.campaign.test_arenas == "builtin:test"
+    assert rest.method("procedural-noval").teacher == "procedural:validation_size=0"
 
 
 def test_unknown_key_error_names_the_file_and_the_field(tmp_path):
