@@ -1,6 +1,6 @@
 """One error rule for every command: a typed error becomes a few lines and an exit code.
 
-* Usage errors (exit 2): what the user handed us is wrong: a flag, a campaign or arena file, a
+* Usage errors (exit 2): what the user handed us is wrong: a flag, a campaign or case file, a
   policy file, a run directory that cannot be used, a teacher spec that names nothing.
 * Runtime failures (exit 1): the input was fine but the work could not finish: the provider
   did not answer, a case stayed invalid with ``--on-invalid stop``, the disk is full.
@@ -56,15 +56,16 @@ def _usage_types() -> tuple[type[BaseException], ...]:
 
     from currigen._plugins import PluginError
     from currigen._safe_json import JSONInputError
-    from currigen.curriculum import RunDirectoryError
-    from currigen.domains.navigation.arena import ArenaError, ArenaFileError, UnknownArenaSetError
+    from currigen.curriculum import CaseInputError, RunDirectoryError
     from currigen.experiments import CampaignError
     from currigen.gp import TreeFormatError
     from currigen.teachers._presets import PromptError
 
+    # CaseInputError: any domain's bad case text, case file or case set name (navigation's
+    # arena errors derive from it).
     return (
-        ArenaError, ArenaFileError, UnknownArenaSetError, CampaignError, TreeFormatError,
-        RunDirectoryError, PromptError, PluginError, JSONInputError, ValidationError,
+        CaseInputError, CampaignError, TreeFormatError, RunDirectoryError, PromptError,
+        PluginError, JSONInputError, ValidationError,
     )  # fmt: skip
 
 

@@ -1,7 +1,10 @@
 """Entry point of the ``currigen`` command.
 
 Each command group lives in its own module and is registered here lazily, so ``currigen --help``
-stays fast and a command's heavy imports (numba, matplotlib, SDKs) load only when it runs.
+stays fast and a command's heavy imports (numba, matplotlib, SDKs) load only when it runs. The
+core's commands are listed here; a built-in domain plug-in adds its own (navigation: ``arena``,
+``bench``, ``train``, ``evaluate``, ``policy``) through the domain registry
+(:func:`currigen.domains.domain_commands`). A core command's name wins over a plug-in's.
 """
 
 from __future__ import annotations
@@ -11,12 +14,7 @@ import importlib
 import click
 
 # command name -> (module, attribute). Modules are imported only when the command is used.
-_COMMANDS: dict[str, tuple[str, str]] = {
-    "train": ("currigen.cli.train", "train"),
-    "evaluate": ("currigen.cli.evaluate", "evaluate"),
-    "arena": ("currigen.cli.arena", "arena"),
-    "policy": ("currigen.cli.policy", "policy"),
-    "bench": ("currigen.cli.bench", "bench"),
+_CORE: dict[str, tuple[str, str]] = {
     "run": ("currigen.cli.run", "run"),
     "resume": ("currigen.cli.run", "resume"),
     "campaign": ("currigen.cli.campaign", "campaign"),
@@ -25,12 +23,7 @@ _COMMANDS: dict[str, tuple[str, str]] = {
     "selftest": ("currigen.cli.selftest", "selftest"),
 }
 
-_SHORT_HELP: dict[str, str] = {
-    "train": "Optimize one MAP-Elites stage on a bag of arenas.",
-    "evaluate": "Evaluate a saved policy on arenas.",
-    "arena": "Check, draw, list, repair, generate and export arena files.",
-    "policy": "Print a saved policy as a formula, LaTeX or Python.",
-    "bench": "Measure simulator and optimizer speed.",
+_CORE_HELP: dict[str, str] = {
     "run": "Run a curriculum with a teacher.",
     "resume": "Continue an interrupted curriculum run.",
     "campaign": "Run an experiment campaign from a TOML file.",
@@ -40,14 +33,27 @@ _SHORT_HELP: dict[str, str] = {
 }
 
 
+def _commands() -> dict[str, tuple[str, str, str]]:
+    """Every command: name -> (module, attribute, one-line help), the plug-ins' then the core's."""
+    from currigen.domains import domain_commands
+
+    found = {}
+    for name, (target, short) in domain_commands().items():
+        module, _, attr = target.partition(":")
+        found[name] = (module, attr, short)
+    found.update({name: (*where, _CORE_HELP[name]) for name, where in _CORE.items()})
+    return found
+
+
 class _LazyGroup(click.Group):
     def list_commands(self, ctx: click.Context) -> list[str]:
-        return sorted(_COMMANDS)
+        return sorted(_commands())
 
     def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
-        if cmd_name not in _COMMANDS:
+        found = _commands().get(cmd_name)
+        if found is None:
             return None
-        module_name, attr = _COMMANDS[cmd_name]
+        module_name, attr, _ = found
         module = importlib.import_module(module_name)
         return getattr(module, attr)
 
@@ -57,7 +63,8 @@ class _LazyGroup(click.Group):
         return invoke_translating(lambda: super(_LazyGroup, self).invoke(ctx))
 
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
-        rows = [(name, _SHORT_HELP[name]) for name in self.list_commands(ctx)]
+        commands = _commands()
+        rows = [(name, commands[name][2]) for name in sorted(commands)]
         with formatter.section("Commands"):
             formatter.write_dl(rows)
 

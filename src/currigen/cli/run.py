@@ -66,7 +66,7 @@ def _check_key(provider: dict, spec: str) -> None:
 
 
 _COLUMNS_HELP = col.help_epilog(
-    col.MEAN_FINAL_DISTANCE, col.F_TRAIN, col.F_TEST, col.ARCHIVE_BEST_TEST, col.F
+    col.MEAN_QUALITY, col.F_TRAIN, col.F_TEST, col.ARCHIVE_BEST_TEST, col.F
 )
 
 

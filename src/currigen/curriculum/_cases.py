@@ -11,6 +11,9 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
+# Defined with the light helpers, so that a domain's parser can raise them cheaply.
+from currigen._input_errors import CaseInputError, CaseSetError  # noqa: F401
+
 if TYPE_CHECKING:
     from currigen.curriculum._protocols import StageFeedback
 
@@ -30,7 +33,7 @@ class CaseProblem:
     location: str | None = None
 
 
-class CaseError(ValueError):
+class CaseError(CaseInputError):
     """A case text was rejected. ``problems`` says why, one entry per problem."""
 
     def __init__(self, problems: Sequence[CaseProblem]):

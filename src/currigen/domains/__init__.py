@@ -8,7 +8,8 @@ docs/extending.md), and :func:`register_domain` adds one in-process. No change t
 
 This module is the one place outside a plug-in that names its modules, as ``"module:attr"``
 strings resolved by ``importlib`` when they are first needed: the plug-in factory, and the
-prompt presets a built-in plug-in ships (:func:`domain_presets`).
+prompt presets a built-in plug-in ships (:func:`domain_presets`) and the commands it adds to
+``currigen`` (:func:`domain_commands`).
 """
 
 from __future__ import annotations
@@ -17,10 +18,13 @@ import importlib
 from collections.abc import Mapping
 from importlib import resources
 from importlib.resources.abc import Traversable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from currigen._plugins import DOMAINS, PluginError, installed, load
-from currigen.curriculum import DomainPlugin, DomainView, GenericView, PluginFactory
+
+if TYPE_CHECKING:  # the loop's contracts are imported when a plug-in is built, not before:
+    # ``currigen --help`` reads the command table below without loading them.
+    from currigen.curriculum import DomainPlugin, DomainView, PluginFactory
 
 _REGISTRY: dict[str, str | PluginFactory] = {
     "navigation": "currigen.domains.navigation._plugin:make_plugin",
@@ -32,6 +36,11 @@ _PRESETS: dict[str, str] = {
     "paper": "currigen.domains.navigation:prompts/paper",
 }
 
+# The commands a built-in plug-in adds to ``currigen``: "module:attr" of a table
+# {command: ("module:attr" of the click command, one-line help)} in a module that imports
+# nothing (the commands themselves load when they run).
+_COMMANDS: tuple[str, ...] = ("currigen.domains.navigation.cli:COMMANDS",)
+
 
 def domain_presets() -> dict[str, Traversable]:
     """The prompt presets that the built-in plug-ins ship (their wording is the domain's), by
@@ -40,6 +49,15 @@ def domain_presets() -> dict[str, Traversable]:
     for name, where in _PRESETS.items():
         package, _, folder = where.partition(":")
         found[name] = resources.files(package).joinpath(folder)
+    return found
+
+
+def domain_commands() -> dict[str, tuple[str, str]]:
+    """The commands the built-in plug-ins add, by name: ("module:attr", one-line help)."""
+    found: dict[str, tuple[str, str]] = {}
+    for where in _COMMANDS:
+        module_name, _, attr = where.partition(":")
+        found.update(getattr(importlib.import_module(module_name), attr))
     return found
 
 
@@ -91,10 +109,19 @@ def domain_view(name: str, options: Mapping[str, Any] | None = None) -> DomainVi
     here, or options it no longer takes) gets :class:`~currigen.curriculum.GenericView`, so
     that its records can still be read.
     """
+    from currigen.curriculum import GenericView
+
     try:
         return make_plugin(name, None, options).view
     except (ValueError, TypeError, PluginError):
         return GenericView(name)
 
 
-__all__ = ["available_domains", "domain_presets", "domain_view", "make_plugin", "register_domain"]
+__all__ = [
+    "available_domains",
+    "domain_commands",
+    "domain_presets",
+    "domain_view",
+    "make_plugin",
+    "register_domain",
+]

@@ -392,10 +392,10 @@ def _plugin_or_problems(config: Any, test_field: str, where: str) -> tuple[Any, 
     optimizer options) and the problems found. When only the test cases are at fault, the
     plug-in is built with the domain's own default test set, so that the optimizer options
     and the teacher's case file are still checked."""
+    from currigen.curriculum import CaseSetError
     from currigen.domains import make_plugin
-    from currigen.domains.navigation.arena import ArenaFileError, UnknownArenaSetError
 
-    unreadable = (OSError, UnicodeDecodeError, ArenaFileError, UnknownArenaSetError)
+    unreadable = (OSError, UnicodeDecodeError, CaseSetError)
     try:
         return make_plugin(config.domain, config.test_cases, config.optimizer), []
     except unreadable as exc:

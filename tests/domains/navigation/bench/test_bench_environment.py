@@ -10,7 +10,6 @@ from importlib import metadata
 import pytest
 from click.testing import CliRunner
 
-from currigen.cli.bench import _environment_line
 from currigen.cli.main import cli
 from currigen.domains.navigation.bench._environment import (
     PACKAGES,
@@ -18,6 +17,7 @@ from currigen.domains.navigation.bench._environment import (
     environment,
     source_commit,
 )
+from currigen.domains.navigation.cli.bench import _environment_line
 
 
 def test_environment_names_the_versions_this_process_imports():

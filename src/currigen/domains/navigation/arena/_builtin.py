@@ -11,6 +11,7 @@ from __future__ import annotations
 from importlib import resources
 from pathlib import Path
 
+from currigen._input_errors import CaseSetError
 from currigen.domains.navigation.arena._files import load_arenas, parse_arena_text
 from currigen.domains.navigation.arena._parse import AnyArena
 from currigen.domains.navigation.arena._runs import is_run_spec, load_run_arenas
@@ -32,7 +33,7 @@ TEST_SETS = frozenset({"test", "test-wide", "jgea-test", "jgea-test-alt"})
 """Built-in sets for measuring generalization only: never served by a teacher, never tuned on."""
 
 
-class UnknownArenaSetError(KeyError, ValueError):
+class UnknownArenaSetError(KeyError, CaseSetError):
     """An unknown built-in arena set name (both a ``KeyError`` and a ``ValueError``)."""
 
     def __str__(self) -> str:

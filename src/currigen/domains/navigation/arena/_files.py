@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from currigen._atomic import atomic_write_text
+from currigen._input_errors import CaseSetError
 from currigen.domains.navigation.arena._grid import SEPARATOR, ArenaError, GridProblem
 from currigen.domains.navigation.arena._parse import AnyArena, parse_arena
 from currigen.domains.navigation.arena._segment_text import KEYWORD
@@ -62,7 +63,7 @@ class LineError:
     problems: list[GridProblem] = field(default_factory=list)
 
 
-class ArenaFileError(ValueError):
+class ArenaFileError(CaseSetError):
     """An arena file (or text) has bad lines; every bad line is reported, not just the first.
 
     Attributes:

@@ -10,6 +10,8 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 
+from currigen._input_errors import CaseInputError
+
 SIZE = 15
 """Rows and columns of every arena grid."""
 
@@ -62,7 +64,7 @@ class GridProblem:
         return self.message
 
 
-class ArenaError(ValueError):
+class ArenaError(CaseInputError):
     """A grid string is not a valid arena.
 
     Attributes:

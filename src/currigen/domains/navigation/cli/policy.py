@@ -13,9 +13,9 @@ import textwrap
 
 import click
 
-from currigen.cli._common import CliError, console, friendly_errors
-from currigen.cli._policy_source import TREE_HELP, policy_and_profile
 from currigen.domains.navigation._profile import DEFAULT_PROFILE
+from currigen.domains.navigation.cli._common import CliError, console, friendly_errors
+from currigen.domains.navigation.cli._policy_source import TREE_HELP, policy_and_profile
 
 _INPUTS_HELP = (
     "Where the formula must equal the tree: any (every double, NaN included), finite (every "
@@ -234,7 +234,12 @@ def stats(
     time, the median node counts of the tree, after exact rewriting and as shown, and how
     often SymPy's form was the smaller one.
     """
-    from currigen.cli._policy_stats import find_policies, measure, summary_rows, write_json
+    from currigen.domains.navigation.cli._policy_stats import (
+        find_policies,
+        measure,
+        summary_rows,
+        write_json,
+    )
 
     records = []
     err = console(stderr=True)

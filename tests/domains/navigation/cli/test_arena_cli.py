@@ -2,8 +2,8 @@
 
 from click.testing import CliRunner
 
-from currigen.cli.arena import arena
 from currigen.domains.navigation.arena import dump_arenas, load_builtin, parse_grid
+from currigen.domains.navigation.cli.arena import arena
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 

@@ -2,7 +2,7 @@
 
 Per arena: ``f`` (the fitness, ``0.9 d(600) + 0.1 mean_k d(k)``; the design's ``f_single``), the
 final distance ``d(600)`` in metres, and whether it reached the target (``d(600) < 0.05``); then the
-means. The column names are those of every other table (:mod:`currigen.cli._columns`).
+means. The column names are those of every other table (:mod:`._columns`).
 ``--json`` prints one JSON object and nothing else on stdout, for scripts.
 
 The policy is a policy file, or (``--tree``) a tree in JGEA's syntax, so that anyone can check
@@ -17,15 +17,15 @@ import json
 
 import click
 
-from currigen.cli import _columns as col
-from currigen.cli._common import (
+from currigen.domains.navigation.cli import _columns as col
+from currigen.domains.navigation.cli._common import (
     PROFILE_HELP,
     console,
     friendly_errors,
     load_bag,
     navigation_options,
 )
-from currigen.cli._policy_source import TREE_HELP, policy_and_profile
+from currigen.domains.navigation.cli._policy_source import TREE_HELP, policy_and_profile
 
 
 @click.command(epilog=col.help_epilog(col.F, col.FINAL_DISTANCE, col.REACHED))

@@ -17,7 +17,7 @@ from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from currigen.cli._common import CliError
+from currigen.domains.navigation.cli._common import CliError
 
 KINDS = ("final", "stage", "elite", "policy")
 

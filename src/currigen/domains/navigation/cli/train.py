@@ -16,8 +16,8 @@ from pathlib import Path
 import click
 import numpy as np
 
-from currigen.cli import _columns as col
-from currigen.cli._common import (
+from currigen.domains.navigation.cli import _columns as col
+from currigen.domains.navigation.cli._common import (
     PROFILE_HELP,
     CliError,
     atomic_write_bytes,

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from currigen.cli._common import CliError, load_policy_file
+from currigen.domains.navigation.cli._common import CliError, load_policy_file
 
 TREE_HELP = (
     "A policy written in JGEA's tree syntax (Tree.toString(), e.g. '+(x1;*(0.5;x0))'; inputs "
