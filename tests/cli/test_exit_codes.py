@@ -15,7 +15,7 @@ import pytest
 from click.testing import CliRunner
 
 from currigen.cli._errors import run_main
-from currigen.cli.main import _COMMANDS, cli
+from currigen.cli.main import cli
 
 MAX_OUTPUT_LINES = 50
 HUGE = "9" * 30  # more than 2^63 - 1, as an evaluation budget or a seed
@@ -167,7 +167,8 @@ def test_one_bad_input_gets_the_rules_exit_code_a_short_message_and_no_traceback
 
 def test_every_command_has_a_bad_input_case():
     covered = {line.split(" ")[0] for line, _ in CASES}
-    assert set(_COMMANDS) <= covered, set(_COMMANDS) - covered
+    commands = set(cli.list_commands(click.Context(cli)))  # the core's and the plug-in's
+    assert commands <= covered, commands - covered
 
 
 @pytest.mark.parametrize(

@@ -16,6 +16,7 @@ from pathlib import Path
 import click
 import numpy as np
 
+from currigen.curriculum._config import MAX_SEED
 from currigen.domains.navigation.cli import _columns as col
 from currigen.domains.navigation.cli._common import (
     PROFILE_HELP,
@@ -29,7 +30,6 @@ from currigen.domains.navigation.cli._common import (
     navigation_options,
     stage_progress,
 )
-from currigen.curriculum._config import MAX_SEED
 
 #: Fields of result.json that measure time, so they differ between identical runs.
 TIMING_FIELDS = ("wall_time_s",)
