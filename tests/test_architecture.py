@@ -1,5 +1,6 @@
 """The layout keeps its promises: the core reaches navigation only through the plug-in
-interface, decides nothing by a domain's name, and each package imports only what
+interface, decides nothing by a domain's or a teacher's name (a teacher's options and facts are
+its own, asked of the teacher registry), and each package imports only what
 docs/architecture.md allows.
 
 The plug-in interface is the domain registry, ``currigen/domains/__init__.py``: its
@@ -174,13 +175,42 @@ def _strings(node: ast.AST):
             yield from _strings(arg)
 
 
-def compared_names(names: set[str], skip: Path):
+def _named_collections(names: set[str]) -> dict[tuple[str, str], set[str]]:
+    """Module-level constants whose literal value holds some of ``names`` (a frozenset of
+    teacher names, say), by ``(module, constant)``."""
+    found: dict[tuple[str, str], set[str]] = {}
+    for path, tree in _modules():
+        for node in tree.body:
+            if isinstance(node, ast.Assign | ast.AnnAssign) and node.value is not None:
+                held = {s for s in _strings(node.value) if s in names}
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                for target in targets:
+                    if held and isinstance(target, ast.Name):
+                        found[(_dotted(path), target.id)] = held
+    return found
+
+
+def _visible(path: Path, tree: ast.AST) -> dict[str, tuple[str, str]]:
+    """Names a module can use for module constants: its own, and those it imports by name."""
+    here = _dotted(path)
+    seen = {node.id: (here, node.id) for node in ast.walk(tree) if isinstance(node, ast.Name)}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            for alias in node.names:
+                seen[alias.asname or alias.name] = (node.module, alias.name)
+    return seen
+
+
+def compared_names(names: set[str], skip: Path) -> list[str]:
     """``path:line: name`` of every comparison (``==``, ``!=``, ``in``, ``not in``, a ``match``
-    case) of a string in ``names`` in the modules outside the folder ``skip``."""
+    case) with a string in ``names``, or with a module constant that holds one, in the modules
+    outside the folder ``skip``."""
+    collections = _named_collections(names)
     found = []
     for path, tree in _modules():
         if skip in path.parents:
             continue
+        visible = _visible(path, tree)
         for node in ast.walk(tree):
             if isinstance(node, ast.Compare):
                 operands = [node.left, *node.comparators]
@@ -188,8 +218,11 @@ def compared_names(names: set[str], skip: Path):
                 operands = [node.value]
             else:
                 continue
-            for name in (s for op in operands for s in _strings(op) if s in names):
-                found.append(f"{path.relative_to(SRC)}:{node.lineno}: {name!r}")
+            hits = {s for op in operands for s in _strings(op) if s in names}
+            for op in operands:
+                if isinstance(op, ast.Name) and op.id in visible:
+                    hits |= collections.get(visible[op.id], set())
+            found += [f"{path.relative_to(SRC)}:{node.lineno}: {n!r}" for n in sorted(hits)]
     return found
 
 
@@ -200,6 +233,14 @@ def test_no_domain_name_is_compared_outside_its_own_plug_in():
     assert "navigation" in built_in
     for domain in built_in:
         assert compared_names({domain}, skip=PACKAGE / "domains" / domain) == [], domain
+
+
+def test_no_teacher_name_is_compared_outside_the_teachers_package():
+    from currigen.teachers import available_teachers
+
+    names = {n for n in available_teachers() if n != "stepping-stones"}  # the example's
+    assert {"procedural", "expert", "llm", "hybrid", "manual", "replay", "file"} <= names
+    assert compared_names(names, skip=PACKAGE / "teachers") == []
 
 
 def test_the_core_prompt_presets_hold_no_navigation_wording():
