@@ -17,8 +17,11 @@ V1 = Path(__file__).parents[1] / "data" / "run_format_v1"
 
 
 def _as_format_1(metrics: StageMetrics) -> StageMetrics:
-    """Only what format 1 kept: the extras beyond the final distance are new."""
+    """Only what format 1 kept: the extras beyond the final distance are new, and so is s_v,
+    the policy chosen on the selection bag (``f_val``, ``f_val_test``), which a resumed stage
+    now also records."""
     data = metrics.model_dump()
+    data["f_val"] = data["f_val_test"] = None
     for row in data["train"] + data["test"]:
         row["extras"] = {"final_distance": row["extras"]["final_distance"]}
     return StageMetrics.model_validate(data)
