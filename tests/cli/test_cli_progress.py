@@ -102,3 +102,101 @@ def test_quiet_prints_nothing_even_in_a_terminal():
     progress.case_accepted(1, "s0", CaseProposal("g", "u", "why", "llm"), "teacher")
     progress.stop()
     assert buffer.getvalue() == ""
+
+
+class _CompilingView:
+    """A domain view whose first stage compiles its kernels, as a first run's does."""
+
+    quality_label = "d(600)"
+
+    def one_time_setup_s(self) -> float:
+        return 90.0
+
+
+def _piped() -> tuple[Console, io.StringIO]:
+    buffer = io.StringIO()
+    return Console(file=buffer, force_terminal=False, width=80, color_system=None), buffer
+
+
+def _record(stage: int, seconds: float):
+    from types import SimpleNamespace
+
+    case = SimpleNamespace(name=f"s{stage - 1}", quality=0.2)
+    metrics = SimpleNamespace(f_train=0.3, f_test=0.4, train=[case], quality_mean=0.2)
+    return SimpleNamespace(stage=stage, wall_time_s=seconds, metrics=metrics)
+
+
+def _first_run(clock, console):
+    progress = RunProgress(
+        RunConfig(stages=3, evaluations=100), console=console, now=clock, heartbeat_s=None
+    )
+    progress._view = _CompilingView()
+    progress.run_started("run", 3, 1)
+    return progress
+
+
+def test_a_first_runs_first_stage_says_it_compiles_and_no_eta_comes_before_a_compiled_stage():
+    console, buffer = _piped()
+    clock = FakeClock()
+    progress = _first_run(clock, console)
+    progress.stage_started(1, ["s0"], 100)
+    clock.t += 40
+    progress.optimizer_progress(1, 50, 100, [0.3])
+    assert progress.eta_s() is None  # the compiling stage's pace predicts nothing
+    clock.t += 40
+    progress.stage_finished(_record(1, 80.0))
+    assert progress.eta_s() is None
+    text = buffer.getvalue()
+    assert "stage 1 of 3 includes a one-time compilation of the simulator (about 90 s" in text
+    assert "ETA after the next stage (this one compiled the simulator)" in text
+    progress.stage_started(2, ["s0", "s1"], 100)
+    clock.t += 2
+    progress.optimizer_progress(2, 50, 100, [0.3])
+    assert progress.eta_s() is not None and progress.eta_s() < 20  # from stage 2's pace
+    progress.stop()
+
+
+def test_piped_progress_prints_a_line_at_least_every_30_s_during_a_silent_stage():
+    console, buffer = _piped()
+    clock = FakeClock()
+    progress = _first_run(clock, console)
+    progress.stage_started(1, ["s0"], 100)
+    before = len(buffer.getvalue().splitlines())
+    for _ in range(10):  # 100 s of compiling: no optimizer callback at all
+        clock.t += 10
+        progress.beat()
+    lines = buffer.getvalue().splitlines()[before:]
+    assert len(lines) == 3, lines  # at 30, 60 and 90 s
+    assert all(
+        "stage 1 of 3: 0 of 100 evaluations (compiling the kernels, once)" in x for x in lines
+    )
+    progress.stage_finished(_record(1, 100.0))
+    progress.teacher_asked(2)
+    clock.t += 31
+    progress.beat()
+    assert "asking procedural, 31 s" in buffer.getvalue().splitlines()[-1]
+    progress.stop()
+
+
+def test_a_terminal_gets_no_heartbeat_lines_its_live_line_ticks_instead():
+    console, buffer = _terminal()
+    clock = FakeClock()
+    progress = RunProgress(RunConfig(stages=2), console=console, now=clock, heartbeat_s=None)
+    progress.run_started("run", 2, 1)
+    progress.stage_started(1, ["s0"], 100)
+    clock.t += 100
+    progress.beat()
+    progress.stop()
+    assert "..." not in buffer.getvalue()
+
+
+def test_a_teachers_explanation_is_shown_whole_up_to_what_it_picked_and_why():
+    console, buffer = _piped()
+    reasoning = "Screened 40 candidates on s* and the top 8 elites. " * 6 + (
+        "Picked an edit of candidate 12 because s* fails it by 0.3 m."
+    )
+    progress = RunProgress(RunConfig(), console=console, heartbeat_s=None)
+    progress.run_started("run", 8, 1)
+    progress.case_accepted(2, "s1", CaseProposal("g", "u", reasoning, "procedural"), "teacher")
+    progress.stop()
+    assert "Picked an edit of candidate 12 because s* fails it by 0.3 m." in buffer.getvalue()

@@ -17,7 +17,7 @@ def _invoke(*args):
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--stages", "0"], "stages: Input should be greater than or equal to 1"),
+        (["--stages", "0"], "Invalid value for '--stages': 0 is not in the range 1<=x<=100"),
         (["--teacher", "oracle"], "unknown teacher 'oracle'"),
         (["--teacher", "file"], "'file:VALUE'"),
         (["--teacher", "file:/no/such.txt"], "no case file"),
@@ -72,8 +72,22 @@ def test_a_quiet_tiny_run_prints_only_the_results_and_resume_says_it_is_complete
     assert (out / "summary.json").read_bytes() == before
     assert (out / "report.html").stat().st_mtime_ns == report_before
     assert json.loads(before)["status"] == "complete"
+    same = _invoke(*args, "--out", str(out))  # the very same run, already complete
+    assert same.exit_code == 0, same.output
+    assert "nothing ran" in same.output and "wall time" not in same.output
+    assert (out / "summary.json").read_bytes() == before
     different = _invoke(*args, "--seed", "9", "--out", str(out))
     assert "currigen resume" in different.output
+
+
+def test_the_totals_of_a_resumed_run_say_which_stages_this_session_ran():
+    from currigen.cli._run_summary import totals_line
+    from currigen.curriculum import RunSummary
+
+    summary = RunSummary(status="complete", config={"stages": 8})
+    line = totals_line(summary, elapsed_s=39.0, first_stage=5)
+    assert "over all stages; this session ran stages 5-" in line and "0:00:39" in line
+    assert "wall time (" not in line  # no session time next to the run's optimizer time
 
 
 def test_pictures_sent_with_no_report_draws_nothing_and_the_report_draws_them_later(tmp_path):

@@ -48,3 +48,25 @@ def test_a_disabled_campaign_progress_prints_nothing():
     progress = CampaignProgress(Console(file=buffer), enabled=False, total_work=1.0, runs=1)
     progress.job_finished(_job("a/rep_01"), JobResult("a/rep_01", "failed", "x"))
     assert buffer.getvalue() == ""
+
+
+def test_a_piped_campaign_prints_its_status_at_least_every_30_seconds():
+    clock, buffer = FakeClock(), io.StringIO()
+    console = Console(file=buffer, width=100, force_terminal=False)
+    progress = CampaignProgress(console, enabled=True, total_work=400.0, runs=4, now=clock)
+    for _ in range(130):  # 65 s of polling at the runner's 0.5 s, no run finished
+        clock.t += 0.5
+        progress.update(10.0, running=2, waiting=2)
+    lines = buffer.getvalue().splitlines()
+    assert len(lines) == 2, lines
+    assert lines[0].startswith("  ... campaign: 0 of 4 runs done, 2 running, 2 waiting · 0:00:30")
+
+
+def test_the_campaign_totals_add_up_to_the_whole_command():
+    from currigen.cli.campaign import _totals_line
+    from currigen.experiments._runner import CampaignOutcome
+
+    outcome = CampaignOutcome(results={"a": JobResult("a", "complete")})
+    outcome.wall_time_s, outcome.analysis_s = 41.0, 20.0
+    line = _totals_line(outcome, "out", total_s=70.0, report_s=9.0)
+    assert "runs 0:00:41, analysis 0:00:20, report 0:00:09 · 0:01:10 in all" in line

@@ -122,8 +122,13 @@ def invoke_translating(invoke: Callable[[], Any]) -> Any:
 def run_main(command: click.Group) -> None:
     """The ``currigen`` process: any error no layer caught becomes one line, never a
     traceback (unless ``CURRIGEN_DEBUG=1``)."""
+    from currigen import _interrupt
+
+    _interrupt.install()
     try:
         code = command(standalone_mode=False)
+        if _interrupt.requested():  # swallowed somewhere, e.g. by a finaliser: not a success
+            raise KeyboardInterrupt
     except click.exceptions.Abort:
         click.echo("aborted", err=True)
         sys.exit(INTERRUPTED)

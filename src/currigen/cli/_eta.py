@@ -5,8 +5,9 @@ every case of the bag together, and a stage has fixed costs (pictures, the test 
 estimate fits ``t(k) = a + b k`` to the stages timed in this process (the running stage counts
 too, projected from its own pace once it is a tenth done), and adds the teacher's mean time for
 every case still to ask for. With a single timed stage it can only assume time grows with the
-episodes, ``t(k) = t1 k / k1``, which overestimates; the first stages and JIT compilation make
-the early ETA rough, later ones sharpen it.
+episodes, ``t(k) = t1 k / k1``, which overestimates; the first stages make the early ETA rough,
+later ones sharpen it. A stage that includes a one-time compilation (the first stage of a
+first run) is never a sample: until a compiled stage has been timed there is no ETA at all.
 """
 
 from __future__ import annotations
@@ -31,6 +32,11 @@ class RunEta:
         self._timed: list[tuple[int, float]] = []  # (bag size, seconds) of finished stages
         self._teacher: list[float] = []
         self._running: tuple[float, int, int, float] | None = None  # start, evals, budget, now
+        self._setup_stage: int | None = None  # the stage that compiles: its time predicts nothing
+
+    def stage_includes_setup(self, stage: int) -> None:
+        """``stage`` includes one-time work (a JIT compilation): it is not timed."""
+        self._setup_stage = stage
 
     def teacher_answered(self, seconds: float) -> None:
         self._teacher.append(seconds)
@@ -44,7 +50,8 @@ class RunEta:
             self._running = (self._running[0], evaluations, budget, now)
 
     def stage_finished(self, stage: int, seconds: float) -> None:
-        self._timed.append((self.bag_sizes[stage - 1], seconds))
+        if stage != self._setup_stage:
+            self._timed.append((self.bag_sizes[stage - 1], seconds))
         self.next_stage = stage + 1
         self._running = None
 
@@ -53,7 +60,7 @@ class RunEta:
         samples = list(self._timed)
         current, n = self.next_stage, len(self.bag_sizes)
         spent = projected = None
-        if self._running is not None:
+        if self._running is not None and current != self._setup_stage:
             started, evals, budget, now = self._running
             spent = now - started
             if evals >= _PROJECT_FROM * budget:

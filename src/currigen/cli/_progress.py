@@ -7,12 +7,15 @@ the wait for the teacher's answer, with the run's elapsed time and ETA. ``quiet`
 nothing. Everything goes to stderr; the results (the table) go to stdout.
 
 The ETA comes from the stages timed in this process (:mod:`currigen.cli._eta`), so a resumed
-run is not credited with the stages it already had.
+run is not credited with the stages it already had. The first stage of a first run includes a
+one-time compilation of the domain's kernels (the domain view's ``one_time_setup_s``): it is
+announced with its rough length, and no ETA is given until a compiled stage has been timed.
+Without a terminal, a status line is printed at least every :data:`PIPED_EVERY_S` seconds, so a
+log never goes silent during a long stage or a slow teacher.
 """
 
 from __future__ import annotations
 
-import textwrap
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -23,12 +26,29 @@ from rich.progress import BarColumn, Progress, ProgressColumn, SpinnerColumn, Ta
 from rich.table import Column
 from rich.text import Text
 
+from currigen import _interrupt
 from currigen._clock import clock
 from currigen.cli import _columns as col
 from currigen.cli._eta import RunEta
+from currigen.cli._heartbeat import Heartbeat
 from currigen.curriculum import CaseProposal, NullProgress, RunConfig, StageRecord, Usage, set_specs
 
-_REASONING_CHARS = 240
+#: A teacher's explanation is shown whole up to this many characters; a longer one keeps its
+#: start and its end, where teachers say what they picked and why.
+_REASONING_CHARS = 1200
+_REASONING_TAIL = 400
+#: Longest silence of piped progress during a stage or a wait, seconds.
+PIPED_EVERY_S = 30.0
+
+
+def reasoning_text(text: str) -> str:
+    """``text`` on one line, whole unless it is very long (then its start and its end)."""
+    flat = " ".join(text.split())
+    if len(flat) <= _REASONING_CHARS:
+        return flat
+    head = flat[: _REASONING_CHARS - _REASONING_TAIL].rsplit(" ", 1)[0]
+    tail = flat[-_REASONING_TAIL:].split(" ", 1)[-1]
+    return f"{head} ... {tail} (whole text in the transcript and the report)"
 
 
 def _asks_a_person(name: str) -> bool:
@@ -71,6 +91,8 @@ class RunProgress(NullProgress):
         quiet: Print nothing at all.
         live: Draw the live line; default: only when ``console`` is a terminal.
         now: Clock in seconds (tests pass a fake one).
+        heartbeat_s: How often a background thread checks whether piped output is due a
+            status line (:meth:`beat`); None starts no thread (tests call ``beat`` directly).
     """
 
     def __init__(
@@ -81,6 +103,7 @@ class RunProgress(NullProgress):
         quiet: bool = False,
         live: bool | None = None,
         now: Callable[[], float] = time.monotonic,
+        heartbeat_s: float | None = 1.0,
     ):
         self.config = config
         self._quality_label: str | None = None  # the domain's, asked for when first shown
@@ -112,6 +135,14 @@ class RunProgress(NullProgress):
         self._detail = ""
         self._waiting_for = "teacher"
         self._showing = False
+        self._view = None  # the domain's view, built when first needed
+        self._heartbeat_s = heartbeat_s
+        self._heartbeat: Heartbeat | None = None
+        self._last_line_at: float | None = None
+        self._running: tuple[int, int, int] | None = None  # stage, evaluations, budget
+        self._first_stage = True
+        self._setup_stage: int | None = None
+        self.first_stage = 1  # the first stage this process runs (later on resume)
 
     # what is shown ------------------------------------------------------------------------
     @property
@@ -136,7 +167,28 @@ class RunProgress(NullProgress):
 
     def _say(self, text: str, *, style: str | None = None) -> None:
         if not self.quiet:
+            self._last_line_at = self.now()
             self.console.print(text, style=style, highlight=False, soft_wrap=not self.live)
+
+    def beat(self) -> None:
+        """Print a status line if piped output has been silent for :data:`PIPED_EVERY_S`
+        during a stage or a wait for the teacher (a terminal has its live line instead)."""
+        if self.live or self.quiet or self._last_line_at is None:
+            return
+        if self.now() - self._last_line_at < PIPED_EVERY_S:
+            return
+        if self._running is not None:
+            stage, evals, budget = self._running
+            what = f"{self._stage(stage)}: {evals:,} of {budget:,} evaluations"
+            if stage == self._setup_stage and evals == 0:
+                what += " (compiling the kernels, once)"
+        elif self._asked_at is not None:
+            what = f"{self._waiting_for}, {self.now() - self._asked_at:.0f} s"
+        else:
+            return
+        eta = self.eta_s()
+        known = "" if eta is None else f" · ETA {clock(eta)}"
+        self._say(f"  ... {what} · {clock(self.elapsed_s)} elapsed{known}", style="dim")
 
     def _show(self, description: str, *, total: int | None) -> None:
         if not self.live:
@@ -154,7 +206,11 @@ class RunProgress(NullProgress):
 
     # events -------------------------------------------------------------------------------
     def run_started(self, out_dir: Path, n_stages: int, first_stage: int) -> None:
+        _interrupt.check()
         self._started_at = self.now()
+        self.first_stage = first_stage
+        if not self.live and not self.quiet and self._heartbeat_s and self._heartbeat is None:
+            self._heartbeat = Heartbeat(self.beat, self._heartbeat_s).start()
         self.eta = RunEta(self._bags, first_stage)
         c = self.config
         where = "" if first_stage == 1 else f"; continuing at stage {first_stage}"
@@ -169,6 +225,7 @@ class RunProgress(NullProgress):
         )
 
     def teacher_asked(self, stage: int) -> None:
+        _interrupt.check()
         self._asked_at = self.now()
         name = self.config.teacher.split(":", 1)[0]
         if _asks_a_person(name):  # a person is typing: no spinner may redraw over the prompt
@@ -177,6 +234,7 @@ class RunProgress(NullProgress):
         self._show(self._stage(min(stage, self.n)), total=None)
 
     def teacher_replied(self, stage: int, usage: Usage, latency_s: float) -> None:
+        _interrupt.check()
         self.replies += 1
         self.usage = self.usage + usage
         paid = usage.input_tokens or usage.output_tokens
@@ -187,6 +245,7 @@ class RunProgress(NullProgress):
     def case_accepted(
         self, stage: int, case_name: str, proposal: CaseProposal, source: str
     ) -> None:
+        _interrupt.check()
         took = ""
         if self._asked_at is not None:
             seconds = self.now() - self._asked_at
@@ -197,18 +256,33 @@ class RunProgress(NullProgress):
         where = "" if self.config.administration == "batch" else f"{self._stage(stage)} · "
         self._say(f"{where}[cyan]{case_name}[/]{note} from {escape(proposal.source)}{took}")
         if proposal.reasoning:
-            short = textwrap.shorten(proposal.reasoning, _REASONING_CHARS, placeholder=" ...")
-            self._say(f"  {escape(short)}", style="dim")
+            self._say(f"  {escape(reasoning_text(proposal.reasoning))}", style="dim")
         self._hide()
 
     def stage_started(self, stage: int, case_names: Sequence[str], budget: int) -> None:
+        _interrupt.check()
+        if self._first_stage:
+            self._first_stage = False
+            setup = getattr(self._domain_view(), "one_time_setup_s", lambda: None)()
+            if setup:
+                self._setup_stage = stage
+                self.eta.stage_includes_setup(stage)
+                self._say(
+                    f"  {self._stage(stage)} includes a one-time compilation of the simulator "
+                    f"(about {_rough(setup)} on a 2-core machine; later runs reuse it), so the "
+                    "ETA starts with the next stage",
+                    style="dim",
+                )
+        self._running = (stage, 0, budget)
         self.eta.stage_started(stage, self.now())
         self._show(self._stage(stage), total=budget)
 
     def optimizer_progress(
         self, stage: int, evaluations: int, budget: int, quality: Sequence[float]
     ) -> None:
+        _interrupt.check()
         self.eta.stage_progress(evaluations, budget, self.now())
+        self._running = (stage, evaluations, budget)
         if not self._showing or not quality:
             return
         mean = sum(quality) / len(quality)
@@ -221,7 +295,9 @@ class RunProgress(NullProgress):
         self._bar.update(self._task, completed=evaluations)
 
     def stage_finished(self, record: StageRecord) -> None:
+        _interrupt.check()
         self._hide()
+        self._running = None
         self.eta.stage_finished(record.stage, record.wall_time_s)
         m = record.metrics
         test = "-" if m.f_test is None else f"{m.f_test:.3f}"
@@ -231,22 +307,39 @@ class RunProgress(NullProgress):
         )
         worst = max(m.train, key=lambda c: c.quality, default=None)
         hardest = "" if worst is None else f", worst {worst.name} {worst.quality:.3f}"
+        eta = self.eta_s()
+        when = clock(eta)
+        if eta is None and record.stage == self._setup_stage and record.stage < self.n:
+            when = "after the next stage (this one compiled the simulator)"
         self._say(
             f"  {self._quality_name()} mean {m.quality_mean:.3f}{hardest} · "
-            f"{clock(self.elapsed_s)} elapsed · ETA {clock(self.eta_s())}"
+            f"{clock(self.elapsed_s)} elapsed · ETA {when}"
         )
 
     def run_finished(self, summary) -> None:
         self.stop()
+        _interrupt.check()
 
     def stop(self) -> None:
-        """Remove the live line (safe to call twice, and after an error)."""
+        """Remove the live line and stop the heartbeat (safe to call twice, after an error)."""
+        if self._heartbeat is not None:
+            self._heartbeat.stop()
+            self._heartbeat = None
         self._hide()
+
+    def _domain_view(self):
+        if self._view is None:
+            from currigen.domains import domain_view
+
+            self._view = domain_view(self.config.domain, self.config.optimizer)
+        return self._view
 
     def _quality_name(self) -> str:
         if self._quality_label is None:
-            from currigen.domains import domain_view
-
-            view = domain_view(self.config.domain, self.config.optimizer)
-            self._quality_label = view.quality_label
+            self._quality_label = self._domain_view().quality_label
         return self._quality_label
+
+
+def _rough(seconds: float) -> str:
+    """``90 s`` as ``1.5 min``: a rough length, as people say it."""
+    return f"{seconds:.0f} s" if seconds < 100 else f"{seconds / 60:.0f} min"

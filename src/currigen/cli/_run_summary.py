@@ -65,8 +65,15 @@ def episodes(summary: RunSummary) -> int:
     return sum(s.evaluations * len(s.metrics.train) for s in summary.stages)
 
 
-def totals_line(summary: RunSummary, *, elapsed_s: float | None = None) -> str:
-    """``8 stages · 4,000 evaluations (18,000 episodes) · ... · s* on test: ...``."""
+def totals_line(
+    summary: RunSummary, *, elapsed_s: float | None = None, first_stage: int = 1
+) -> str:
+    """``8 stages · 4,000 evaluations (18,000 episodes) · ... · s* on test: ...``.
+
+    ``elapsed_s`` is the wall time of this process, which ran stages ``first_stage`` to the
+    last; the optimizer and teacher times are the run's, over all its stages. A resumed run
+    says so, so that the two never read as one total.
+    """
     n = len(summary.stages)
     t = summary.totals
     parts = [
@@ -74,7 +81,10 @@ def totals_line(summary: RunSummary, *, elapsed_s: float | None = None) -> str:
         f"{t.evaluations:,} evaluations ({episodes(summary):,} episodes)",
         f"optimizer {clock(t.wall_time_s)}, teacher {clock(t.teacher_time_s)}",
     ]
-    if elapsed_s is not None:
+    if elapsed_s is not None and first_stage > 1:
+        ran = f"stage {n}" if first_stage == n else f"stages {first_stage}-{n}"
+        parts[-1] = f"{parts[-1]} over all stages; this session ran {ran} in {clock(elapsed_s)}"
+    elif elapsed_s is not None:
         parts[-1] = f"{clock(elapsed_s)} wall time ({parts[-1]})"
     if t.input_tokens or t.output_tokens:
         from currigen.curriculum import Usage
@@ -92,13 +102,15 @@ def totals_line(summary: RunSummary, *, elapsed_s: float | None = None) -> str:
     return "total: " + " · ".join(parts)
 
 
-def complete_message(run_dir: Path, summary: RunSummary) -> str:
-    """What ``resume`` says about a run that has nothing left to do, and what to do instead."""
+def complete_message(run_dir: Path, summary: RunSummary, verb: str = "resume") -> str:
+    """What ``resume`` (or ``run`` on the same finished directory) says about a run that has
+    nothing left to do, and what to do instead."""
     n = len(summary.stages)
     report = run_dir / "report.html"
     see = str(report) if report.exists() else f"none yet; write it with: currigen report {run_dir}"
     return (
-        f"{run_dir} is already complete ({n} of {n} stages); there is nothing to resume.\n"
+        f"{run_dir} is already complete ({n} of {n} stages); there is nothing to {verb}, "
+        "nothing ran.\n"
         f"  its report: {see}\n"
         f"  to train its curriculum again with another budget, start a new run:\n"
         f"  currigen run --teacher file:run:{run_dir} --evals N --out NEW_DIR"

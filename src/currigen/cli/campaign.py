@@ -101,8 +101,12 @@ def campaign(
 
     Example: currigen campaign campaigns/smoke.toml --out runs/smoke --workers 2
     """
+    import time
+
     from currigen.cli._errors import USAGE, CommandError
-    from currigen.experiments import CampaignError, load_campaign, run_campaign
+    from currigen.experiments import CampaignError, load_campaign
+
+    started = time.monotonic()  # the totals line's "in all" counts the checks too
 
     try:
         spec = load_campaign(file)
@@ -128,35 +132,66 @@ def campaign(
         return
     if out_dir is None:
         raise click.UsageError("Missing option '--out' (the campaign directory).")
+    options = {"workers": workers, "executor": executor, "address": address}
+    options |= {"methods": selected, "analyse": not no_analysis, "progress": not quiet}
+    _run(spec, file, out_dir, options, started)
+
+
+def _run(spec, file: Path, out_dir: Path, options: dict, started: float) -> None:
+    """Run the campaign, write its report, print the totals; Ctrl-C says how to resume."""
+    import time
+
+    from currigen.cli._errors import INTERRUPTED, USAGE, CommandError
+    from currigen.experiments import run_campaign
+
     try:
-        outcome = run_campaign(
-            spec,
-            out_dir,
-            workers=workers,
-            executor=executor,
-            address=address,
-            methods=selected,
-            analyse=not no_analysis,
-            progress=not quiet,
-        )
+        outcome = run_campaign(spec, out_dir, **options)
     except (ValueError, ImportError) as error:
         # Raised before any run starts (a run's own failure is recorded in the state, and
         # counted below): a directory of another campaign, a missing extra, a bad option.
         raise CommandError(str(error), USAGE) from None
-    click.echo(_totals_line(outcome, out_dir))
-    if not no_analysis:
-        from currigen.report import ReportError, write_report
-
-        try:
-            # The analysis just ran; the report reuses its tables and figures.
-            click.echo(f"report: {write_report(out_dir, analyse=False)}")
-        except ReportError as error:
-            click.echo(f"no report: {error}", err=True)
+    except KeyboardInterrupt:
+        click.echo(
+            f"\ninterrupted; finished runs and the finished stages of the others are kept. "
+            f"Rerun the same command to resume: currigen campaign {file} --out {out_dir}",
+            err=True,
+        )
+        raise SystemExit(INTERRUPTED) from None
+    report_s = 0.0
+    if options["analyse"]:
+        report_s = _write_report(out_dir, quiet=not options["progress"])
+    click.echo(_totals_line(outcome, out_dir, time.monotonic() - started, report_s))
     if outcome.failed:
-        raise click.ClickException(
+        raise CommandError(
             f"{len(outcome.failed)} run(s) failed: {', '.join(outcome.failed)}; errors are in "
             f"{out_dir / 'campaign_state.json'}; rerun the same command to retry them"
         )
+
+
+def _write_report(out_dir: Path, *, quiet: bool) -> float:
+    """Write the campaign's report (the analysis just ran; it reuses its tables and
+    figures) and return the seconds it took."""
+    import time
+
+    from currigen import _interrupt
+    from currigen.report import ReportError, write_report
+
+    started = time.monotonic()
+    if not quiet:
+        click.echo("writing the report ...", err=True)
+    try:
+        _interrupt.check()
+        click.echo(f"report: {write_report(out_dir, analyse=False)}")
+    except ReportError as error:
+        click.echo(f"no report: {error}", err=True)
+    except KeyboardInterrupt:
+        click.echo(
+            f"\ninterrupted while writing the report; every run is complete. Write it with: "
+            f"currigen report {out_dir} --no-analysis",
+            err=True,
+        )
+        raise SystemExit(130) from None
+    return time.monotonic() - started
 
 
 def _print_plan(spec, pilot: Path, workers: int) -> None:
@@ -170,8 +205,9 @@ def _print_plan(spec, pilot: Path, workers: int) -> None:
     click.echo(format_plan(plans, workers=workers, repetitions=spec.campaign.repetitions))
 
 
-def _totals_line(outcome, out_dir: Path) -> str:
-    """``total: 60 runs, 58 complete (12 already were), 2 failed · 0:52:10 · in DIR``."""
+def _totals_line(outcome, out_dir: Path, total_s: float, report_s: float = 0.0) -> str:
+    """``total: 60 runs, 58 complete (12 already were), 2 failed · runs 0:52:10, analysis
+    0:00:20, report 0:00:09 · 0:52:39 in all · in DIR``: the times add up to the command's."""
     from currigen._clock import clock
 
     statuses = [r.status for r in outcome.results.values()]
@@ -179,7 +215,12 @@ def _totals_line(outcome, out_dir: Path) -> str:
     complete = len(statuses) - failed
     before = f" ({skipped} already were)" if skipped else ""
     failures = f", {failed} failed" if failed else ""
+    parts = [f"runs {clock(outcome.wall_time_s)}"]
+    if outcome.analysis_s:
+        parts.append(f"analysis {clock(outcome.analysis_s)}")
+    if report_s:
+        parts.append(f"report {clock(report_s)}")
     return (
         f"total: {len(statuses)} runs, {complete} complete{before}{failures} · "
-        f"{clock(outcome.wall_time_s)} wall time · in {out_dir}"
+        f"{', '.join(parts)} · {clock(total_s)} in all · in {out_dir}"
     )

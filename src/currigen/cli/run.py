@@ -15,7 +15,7 @@ from pydantic import ValidationError
 
 from currigen.cli import _columns as col
 from currigen.cli._common import console
-from currigen.cli._errors import RUNTIME, USAGE, CommandError
+from currigen.cli._errors import INTERRUPTED, RUNTIME, USAGE, CommandError
 from currigen.cli._groups import option_groups
 from currigen.cli._progress import RunProgress
 from currigen.cli._run_flags import (
@@ -121,16 +121,19 @@ def _check_before_start(config: RunConfig) -> None:
 
 
 def _execute(action, out_dir: Path, progress: RunProgress, report: bool = True) -> None:
+    from currigen import _interrupt
+
     try:
         summary = action()
+        _interrupt.check()  # a Ctrl-C swallowed by a finaliser during the last stage
     except RunDirectoryError as exc:
         raise CommandError(str(exc), USAGE) from None
     except (TeacherError, CurriculumStopped) as exc:
         raise CommandError(str(exc), RUNTIME) from None
     except KeyboardInterrupt:
         progress.stop()
-        click.echo(f"\ninterrupted; continue with: currigen resume {out_dir}", err=True)
-        raise SystemExit(130) from None
+        click.echo(f"\n{_interrupted_message(out_dir)}", err=True)
+        raise SystemExit(INTERRUPTED) from None
     except Exception as exc:
         if os.environ.get("CURRIGEN_DEBUG"):
             raise
@@ -145,18 +148,51 @@ def _execute(action, out_dir: Path, progress: RunProgress, report: bool = True) 
     # The results go to stdout; the progress lines went to stderr.
     out = console()
     out.print(summary_table(summary))
-    out.print(totals_line(summary, elapsed_s=progress.elapsed_s))
+    out.print(totals_line(summary, elapsed_s=progress.elapsed_s, first_stage=progress.first_stage))
     if report:
-        _write_report(out_dir)
+        _write_report(out_dir, quiet=progress.quiet)
     click.echo(str(out_dir))
 
 
-def _write_report(out_dir: Path) -> None:
-    """Writes ``report.html``; a failure here must not hide the finished run."""
+def _already_complete(out_dir: Path) -> bool:
+    """Whether ``out_dir`` holds this very run, complete; if so, say that nothing runs."""
+    summary = RunDirectory(out_dir).read_summary()
+    if summary is None or summary.status != "complete":
+        return False
+    click.echo(complete_message(out_dir, summary, verb="run"))
+    click.echo(totals_line(summary))
+    return True
+
+
+def _interrupted_message(out_dir: Path) -> str:
+    summary = RunDirectory(out_dir).summary_path
     try:
+        complete = summary.exists() and '"complete"' in summary.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        complete = False
+    if complete:  # it came after the last stage: nothing to resume
+        return (
+            f"interrupted; the run in {out_dir} is complete. Write its report with: "
+            f"currigen report {out_dir}"
+        )
+    return f"interrupted; finished stages are kept. Continue with: currigen resume {out_dir}"
+
+
+def _write_report(out_dir: Path, *, quiet: bool = False) -> None:
+    """Writes ``report.html``; a failure here must not hide the finished run."""
+    from currigen import _interrupt
+
+    try:
+        _interrupt.check()
         from currigen.report import write_report
 
+        if not quiet:
+            click.echo("writing the report ...", err=True)
         click.echo(f"report: {write_report(out_dir)}")
+        _interrupt.check()
+    except KeyboardInterrupt:
+        click.echo(f"\n{_interrupted_message(out_dir)}", err=True)
+        raise SystemExit(INTERRUPTED) from None
     except Exception as exc:  # the run itself is complete and safe on disk
         click.echo(f"no report ({exc}); try: currigen report {out_dir}", err=True)
 
@@ -189,7 +225,8 @@ def run(
             return
         if out_dir is None:
             raise click.UsageError("Missing option '--out' / '-o' (the run directory).")
-        RunDirectory(out_dir).check(config)
+        if RunDirectory(out_dir).check(config) and _already_complete(out_dir):
+            return
         if settings is not None:
             _check_key(settings, config.teacher)
     except ValidationError as exc:

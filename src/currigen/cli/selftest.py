@@ -58,6 +58,20 @@ def _rows(counts: dict[str, dict[str, int]]) -> list[tuple[str, ...]]:
     return rows
 
 
+def _run_saying_so(command: list[str], env: dict) -> subprocess.CompletedProcess:
+    """Run the suites; a line every 30 s says they are still running (a log never goes
+    silent for two minutes)."""
+    from currigen._clock import clock
+    from currigen.cli._heartbeat import Heartbeat, Ticker
+
+    ticker = Ticker(lambda s: click.echo(f"  ... still running, {clock(s)} so far", err=True))
+    beat = Heartbeat(ticker.beat).start()
+    try:
+        return subprocess.run(command, env=env, capture_output=True, text=True, check=False)
+    finally:
+        beat.stop()
+
+
 @click.command("selftest")
 @click.option(
     "--tests",
@@ -102,7 +116,7 @@ def selftest(tests_dir: Path | None) -> None:
         ]  # fmt: skip
         click.echo(f"running the quick suites in {folder} (about two minutes) ...", err=True)
         started = time.perf_counter()
-        result = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
+        result = _run_saying_so(command, env)
         elapsed = time.perf_counter() - started
         counts: dict[str, dict[str, int]] = {}
         if report.exists():

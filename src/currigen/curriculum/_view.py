@@ -134,6 +134,11 @@ class GenericView:
         self.domain = domain
         self.case_noun = "case" if domain is None else domain.describe().case_noun
 
+    def one_time_setup_s(self) -> float | None:
+        """Seconds of one-time work (a JIT compilation) the first stage of a process will
+        include, or None when there is none. Optional: a view without it has none."""
+        return None
+
     def solved_rule(self) -> SolvedRule:
         return SolvedRule(
             word="solved",

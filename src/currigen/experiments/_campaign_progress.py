@@ -18,6 +18,7 @@ from rich.markup import escape
 from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn
 from rich.table import Column
 
+from currigen import _interrupt
 from currigen._clock import clock
 from currigen.experiments._jobs import JobResult, RunJob
 
@@ -29,6 +30,10 @@ def _final_test_f(out_dir: str) -> float | None:
         return float(summary["stages"][-1]["metrics"]["f_test"])
     except (OSError, ValueError, KeyError, IndexError, TypeError):
         return None
+
+
+#: Longest silence of a piped campaign's progress, seconds.
+PIPED_EVERY_S = 30.0
 
 
 class CampaignProgress:
@@ -72,6 +77,7 @@ class CampaignProgress:
             disable=not self.live,
         )
         self._task = self._bar.add_task("campaign", total=self.total_work, clock="")
+        self._last_line_at = self._started_at
 
     def __enter__(self) -> CampaignProgress:
         self._bar.__enter__()
@@ -93,6 +99,7 @@ class CampaignProgress:
 
     def _say(self, text: str) -> None:
         if self.enabled:
+            self._last_line_at = self.now()
             self.console.print(text, highlight=False, soft_wrap=not self.live)
 
     def job_skipped(self, job: RunJob) -> None:
@@ -125,6 +132,10 @@ class CampaignProgress:
         text = f"campaign: {self.done} of {self.runs} runs done, {running} running{queue}{failed}"
         clock_text = f"{clock(self.elapsed_s)} · ETA {clock(self.eta_s())}"
         self._bar.update(self._task, completed=work, description=text, clock=clock_text)
+        if not self.live and self.now() - self._last_line_at >= PIPED_EVERY_S:
+            # A log gets the live line's text every half minute: runs take minutes each.
+            self._say(f"  ... {text} · {clock_text}")
+        _interrupt.check()  # a Ctrl-C swallowed by a finaliser stops the campaign here
 
     def finish(self) -> None:
         self._bar.update(self._task, completed=self.total_work)

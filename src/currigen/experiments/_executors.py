@@ -36,6 +36,10 @@ class Executor(Protocol):
     def shutdown(self) -> None:
         """Release workers; pending jobs are cancelled."""
 
+    def abort(self) -> None:
+        """Stop now (Ctrl-C): running jobs are interrupted, pending ones cancelled. A run
+        keeps its finished stages, so the same campaign command resumes it."""
+
 
 class SerialExecutor:
     """Runs each job at once in this process (for debugging with pdb, and for tiny campaigns)."""
@@ -46,11 +50,15 @@ class SerialExecutor:
         future: cf.Future = cf.Future()
         try:
             future.set_result(fn(*args))
-        except BaseException as error:  # the runner records it like any other failure
+        except Exception as error:  # the runner records it like any other failure
             future.set_exception(error)
+        # A KeyboardInterrupt is not a failed run: it stops the campaign (run_campaign).
         return future
 
     def shutdown(self) -> None:
+        pass
+
+    def abort(self) -> None:
         pass
 
 
@@ -75,6 +83,27 @@ class LocalExecutor:
 
     def shutdown(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def abort(self, grace_s: float = 10.0) -> None:
+        """Interrupt the workers as Ctrl-C in a terminal would (SIGINT: a run stops between
+        two writes and keeps its finished stages), then end any that is still there after
+        ``grace_s`` seconds. A SIGINT sent to this process alone never reaches them."""
+        import signal
+        import time
+
+        processes = list((self._pool._processes or {}).values())  # no public accessor
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for process in processes:
+            if process.is_alive() and process.pid is not None:
+                try:
+                    os.kill(process.pid, signal.SIGINT)
+                except OSError:
+                    continue
+        deadline = time.monotonic() + grace_s
+        for process in processes:
+            process.join(max(0.0, deadline - time.monotonic()))
+            if process.is_alive():
+                process.terminate()
 
 
 class RayExecutor:
@@ -160,6 +189,9 @@ class RayExecutor:
     def shutdown(self) -> None:
         if self._owns_instance:
             self._ray.shutdown()
+
+    def abort(self) -> None:
+        self.shutdown()  # ray cancels the tasks of an instance it shuts down
 
 
 def _describe(args: tuple) -> str:

@@ -21,6 +21,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 import json
 import os
+import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,11 +46,13 @@ class CampaignOutcome:
         results: Outcome of every planned job, by key.
         skipped_methods: Methods not run, with the reason (e.g. a missing API key).
         wall_time_s: Seconds this call spent running the jobs (analysis not included).
+        analysis_s: Seconds of the analysis after the runs (0 without one).
     """
 
     results: dict[str, JobResult] = field(default_factory=dict)
     skipped_methods: dict[str, str] = field(default_factory=dict)
     wall_time_s: float = 0.0
+    analysis_s: float = 0.0
 
     @property
     def failed(self) -> list[str]:
@@ -288,6 +291,7 @@ def run_campaign(
         progress=bar,
     )
     with bar:
+        interrupted = False
         try:
             for job in progressive:
                 scheduler.submit(job)
@@ -299,11 +303,19 @@ def run_campaign(
                     scheduler.finished_work + partial, running, len(scheduler.running) - running
                 )
             bar.finish()
+        except KeyboardInterrupt:
+            interrupted = True
+            raise
         finally:
-            pool.shutdown()
+            # On Ctrl-C the workers are stopped at once, not waited for (minutes per run).
+            pool.abort() if interrupted else pool.shutdown()
     outcome.wall_time_s = bar.elapsed_s
     if analyse:
         from currigen.experiments._analysis import analyse_campaign
 
+        started = time.monotonic()
+        if progress:
+            console.print("analysing the results: results.csv, stats/ and figures/ ...")
         analyse_campaign(out)
+        outcome.analysis_s = time.monotonic() - started
     return outcome

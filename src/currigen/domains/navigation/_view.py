@@ -36,6 +36,13 @@ class NavigationView:
             "distance to the target (m)"
         )
 
+    def one_time_setup_s(self) -> float | None:
+        """About how long the first stage of a first run spends compiling the simulator's
+        kernels (numba), or None when they are in the cache already."""
+        from currigen.domains.navigation.sim._jit_cache import pending_compilation_s
+
+        return pending_compilation_s("paper" if self.profile == DEFAULT_PROFILE else "jgea")
+
     def solved_rule(self) -> SolvedRule:
         reach, weight, steps = self.sim.reach_threshold, self.sim.final_weight, self.sim.steps
         return SolvedRule(

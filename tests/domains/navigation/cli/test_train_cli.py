@@ -185,3 +185,34 @@ def test_init_from_a_damaged_archive_is_a_clear_error(bag_file, tmp_path):
     result = run("train", "--arenas", bag_file, "--evals", 10, "--init-from", tmp_path / "prev",
                  "--out", tmp_path / "o")  # fmt: skip
     assert_one_line_error(result, "archive.json")
+
+
+def test_train_piped_to_a_log_prints_plain_lines_and_no_progress_bar(tmp_path):
+    result = run("train", "--arenas", "builtin:classic", "--evals", 100, "--out", tmp_path / "o")
+    assert result.exit_code == 0, result.output
+    assert "━" not in result.stderr and "\x1b" not in result.stderr
+    assert "train: 100 of 100 evaluations · best f " in result.stderr
+
+
+def test_a_piped_stage_says_where_it_is_at_least_every_30_seconds():
+    import io
+
+    from rich.console import Console
+
+    from currigen.cli._common import stage_progress
+    from currigen.qd import IterationInfo
+
+    buffer, t = io.StringIO(), [0.0]
+    err = Console(file=buffer, force_terminal=False, width=80)
+    with stage_progress(1000, description="train", console_=err, now=lambda: t[0]) as tick:
+        for evals in range(100, 1001, 100):
+            t[0] += 12.0  # 120 s in all: lines at 36, 72 and 108 s, then the last one
+            quality = np.zeros(1)
+            tick(
+                IterationInfo(
+                    evals, 1000, best_fitness=0.5, best_case_quality=quality, archive_size=3
+                )
+            )
+    lines = buffer.getvalue().splitlines()
+    assert len(lines) == 4, lines
+    assert lines[-1] == "train: 1,000 of 1,000 evaluations · best f 0.5000 · 0:02:00 elapsed"

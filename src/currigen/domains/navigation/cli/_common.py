@@ -169,12 +169,19 @@ def load_archive(folder: str) -> ArchiveSnapshot:
 
 @contextmanager
 def stage_progress(
-    budget: int, *, description: str = "MAP-Elites"
+    budget: int, *, description: str = "MAP-Elites", console_=None, now=None
 ) -> Iterator[Callable[[IterationInfo], None]]:
     """A progress bar over one stage's evaluations; yields the ``on_iteration`` callback.
 
-    The bar goes to stderr, so stdout keeps only the command's results.
+    The bar goes to stderr, so stdout keeps only the command's results. Without a terminal
+    there is no bar (its characters would fill a log): a plain line at least every 30 s, even
+    while the first evaluations compile the simulator, and one when the stage ends.
     """
+    err = console_ or console(stderr=True)
+    if not err.is_terminal:
+        with _plain_stage_progress(budget, description, err, now) as on_iteration:
+            yield on_iteration
+        return
     from rich.progress import (
         BarColumn,
         MofNCompleteColumn,
@@ -193,7 +200,7 @@ def stage_progress(
         TextColumn("archive {task.fields[archive]}"),
         TimeElapsedColumn(),
         TimeRemainingColumn(),
-        console=console(stderr=True),
+        console=err,
     )
     task = progress.add_task(description, total=budget, best="-", archive=0)
 
@@ -207,3 +214,35 @@ def stage_progress(
 
     with progress:
         yield on_iteration
+
+
+@contextmanager
+def _plain_stage_progress(budget: int, description: str, err, now=None):
+    """:func:`stage_progress` for a pipe: plain lines, never a bar."""
+    from currigen._clock import clock
+    from currigen.cli._heartbeat import Heartbeat, Ticker
+
+    state = {"evals": 0, "best": None}
+
+    def line(elapsed: float) -> None:
+        best = "" if state["best"] is None else f" · best f {state['best']:.4f}"
+        err.print(
+            f"{description}: {state['evals']:,} of {budget:,} evaluations{best} · "
+            f"{clock(elapsed)} elapsed",
+            markup=False,
+            highlight=False,
+        )
+
+    ticker = Ticker(line, now=now)
+
+    def on_iteration(info: IterationInfo) -> None:
+        state["evals"], state["best"] = info.evaluations, info.best_fitness
+        ticker.beat()
+
+    beat = Heartbeat(ticker.beat).start() if now is None else None
+    try:
+        yield on_iteration
+    finally:
+        if beat is not None:
+            beat.stop()
+    line(ticker.now() - ticker.started_at)
