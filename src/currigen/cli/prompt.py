@@ -142,7 +142,7 @@ def copy(preset: str, folder: Path) -> None:
     from currigen.teachers._presets import PromptError, load_preset, save_preset
 
     if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
-        raise CommandError(f"{folder} is not an empty folder; choose a new folder", USAGE)
+        raise CommandError(f"{folder} is not empty (or not a folder); choose a new folder", USAGE)
     try:
         save_preset(load_preset(preset), folder)
     except PromptError as exc:

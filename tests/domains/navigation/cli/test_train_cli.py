@@ -199,7 +199,7 @@ def test_a_piped_stage_says_where_it_is_at_least_every_30_seconds():
 
     from rich.console import Console
 
-    from currigen.cli._common import stage_progress
+    from currigen.domains.navigation.cli._common import stage_progress
     from currigen.qd import IterationInfo
 
     buffer, t = io.StringIO(), [0.0]
