@@ -2,6 +2,12 @@
 
 pytest puts this folder (``tests/``) on ``sys.path`` because this conftest lives here, so
 ``tests/fake_llm`` imports as ``fake_llm`` from any test module.
+
+The suite runs on two pytest-xdist workers (``addopts`` in pyproject.toml). Each test file is
+one xdist group, so a file's module and session fixtures are built once, on one worker; files
+that must not run at the same time share a named group (``SERIAL_GROUPS``). The counters the
+workers gather (reliability suites, JGEA oracle matches) travel back to the controller, which
+prints them in the terminal summary as a single run would.
 """
 
 import os
@@ -15,6 +21,15 @@ import pytest
 from fake_llm import fake_llm  # noqa: F401  (fixture re-export)
 
 _RAY_TOKEN = pytest.StashKey[Path]()
+_FROM_WORKERS = pytest.StashKey[list]()
+
+#: Test files that must not run at the same time as each other, by xdist group: the Ray tests
+#: each start Ray processes sized for the whole machine (a local ``ray.init`` and a two-node
+#: cluster), which starve or time out when they overlap.
+SERIAL_GROUPS = {
+    "ray": ("experiments/test_experiments_ray.py", "experiments/test_ray_cluster.py"),
+}
+_SERIAL = {path: group for group, paths in SERIAL_GROUPS.items() for path in paths}
 
 
 def pytest_configure(config):
@@ -35,6 +50,39 @@ def pytest_configure(config):
     config.stash[_RAY_TOKEN] = path
 
 
+def pytest_collection_modifyitems(config, items):
+    """Under xdist (``--dist loadgroup``): one group per test file unless ``SERIAL_GROUPS``
+    names another, and the groups marked slow first so the longest ones do not end the run
+    alone on one worker."""
+    here = Path(__file__).parent
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None:
+            path = item.path.relative_to(here).as_posix() if item.path.is_relative_to(here) else ""
+            item.add_marker(pytest.mark.xdist_group(_SERIAL.get(path, path or item.nodeid)))
+    if hasattr(config, "workerinput"):  # collected on an xdist worker
+        slow_files = {item.path for item in items if item.get_closest_marker("slow")}
+        items.sort(key=lambda item: item.path not in slow_files)  # stable: order kept within
+
+
+def pytest_sessionfinish(session):
+    """On an xdist worker: hand the counters to the controller (``pytest_testnodedown``)."""
+    import oracle_report
+    import reliability
+
+    output = getattr(session.config, "workeroutput", None)
+    if output is not None:
+        counts = {"reliability": reliability.snapshot(), "oracle": oracle_report.snapshot()}
+        output["currigen_counts"] = counts
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_testnodedown(node, error):
+    """On the xdist controller: keep what a finished worker counted."""
+    counts = getattr(node, "workeroutput", {}).get("currigen_counts")
+    if counts is not None:
+        node.config.stash.setdefault(_FROM_WORKERS, []).append(counts)
+
+
 def pytest_unconfigure(config):
     path = config.stash.get(_RAY_TOKEN, None)
     if path is not None:
@@ -47,12 +95,13 @@ def pytest_terminal_summary(terminalreporter):
     import oracle_report
     import reliability
 
-    oracle_lines = oracle_report.lines()
+    workers = terminalreporter.config.stash.get(_FROM_WORKERS, [])
+    oracle_lines = oracle_report.lines([w["oracle"] for w in workers])
     if oracle_lines:
         terminalreporter.section("JGEA oracle: the jgea kernel against the authors' simulator")
         for line in oracle_lines:
             terminalreporter.write_line(line)
-    counts = reliability.snapshot()
+    counts = reliability.merged([w["reliability"] for w in workers])
     if not counts:
         return
     terminalreporter.section(f"reliability counters ({reliability.MODE} profile)")

@@ -12,5 +12,14 @@ def report(key: str, line: str) -> None:
     _LINES[key] = line
 
 
-def lines() -> list[str]:
-    return [_LINES[k] for k in sorted(_LINES)]
+def snapshot() -> dict[str, str]:
+    """The lines kept so far, by key (an xdist worker sends them to the controller)."""
+    return dict(_LINES)
+
+
+def lines(others: list[dict[str, str]] = ()) -> list[str]:
+    """The lines kept here and in ``others`` (the snapshots of xdist workers), by key."""
+    merged = dict(_LINES)
+    for other in others:
+        merged.update(other)
+    return [merged[k] for k in sorted(merged)]

@@ -82,6 +82,18 @@ def snapshot() -> dict[str, dict[str, int]]:
     return {suite: dict(counter) for suite, counter in _COUNTS.items()}
 
 
+def merged(others: list[dict[str, dict[str, int]]] = ()) -> dict[str, dict[str, int]]:
+    """The counters here plus those of ``others`` (the snapshots of xdist workers), by suite.
+
+    Only the terminal summary uses the sum: each process still flushes its own counters to
+    ``CURRIGEN_RELIABILITY_REPORT``, and ``currigen selftest`` adds up the lines."""
+    total: defaultdict[str, Counter] = defaultdict(Counter)
+    for counts in (snapshot(), *others):
+        for suite, counter in counts.items():
+            total[suite].update(counter)
+    return {suite: dict(counter) for suite, counter in total.items()}
+
+
 def _flush() -> None:
     path = os.environ.get(REPORT_ENV)
     if not path or not _COUNTS:
