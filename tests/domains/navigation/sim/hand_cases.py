@@ -13,7 +13,8 @@ Three families:
     SENSOR_CASES: a pose in a layout and the 7 expected raw readings.
     EPISODE_CASES: a tree, a layout, a step count and the expected record fields (None = not
         checked by the generic test).
-CROSS_CHECK_CASES hold layouts and trees with no hand values, for comparing implementations.
+CROSS_CHECK_CASES hold layouts and trees with no hand values, for comparing implementations
+(bit for bit, in ``test_slanted_walls.py``).
 """
 
 from __future__ import annotations
@@ -157,6 +158,8 @@ TREE_CASES = [
 # Sensors
 # --------------------------------------------------------------------------------------------
 
+_WALL_45 = (0.5625, 0.3125, 0.875, 0.625)  # on y = x - 0.25, from x = 0.5625 to 0.875
+
 
 @dataclass(frozen=True)
 class SensorCase:
@@ -211,6 +214,19 @@ SENSOR_CASES = [
     # Facing left (pi): rays -pi/2 .. pi/2 point up, up-left, left, down-left, down.
     SensorCase("facing left near the bottom left corner", layout(), (0.2, 0.1, math.pi),
                (0.2, 0.3), (0.5, 0.2 * SQRT2, 0.2, 0.1 * SQRT2, 0.1, 0.2, -math.pi / 2)),
+    # Slanted walls. _WALL_45 lies on y = x - 0.25: the front ray meets it at x = 0.75, the
+    # -pi/4 ray at (0.625, 0.375), 0.125 sqrt 2 away; the pi/4 ray runs parallel to it.
+    SensorCase("45 degree wall ahead", layout(_WALL_45), (0.5, 0.5, 0.0), (0.5, 0.8),
+               (0.5, 0.125 * SQRT2, 0.25, 0.5, 0.5, 0.3, math.pi / 2)),
+    # The front ray meets the slanted wall's lower end point (u = 0); the pi/4 ray would meet
+    # its line at u = 2, past the other end.
+    SensorCase("ray hits a slanted wall's end point", layout((0.75, 0.5, 0.875, 0.75)),
+               (0.5, 0.5, 0.0), (0.5, 0.2), (0.5, 0.5, 0.25, 0.5, 0.5, 0.3, -math.pi / 2)),
+    # Heading pi/4 square onto the wall x + y = 1: it is 0.25 sqrt 2 ahead; the rays at 0 and
+    # pi/2 meet it 0.5 away (at the cap); the side rays run parallel to it, to the frame.
+    SensorCase("heading square onto a wall across the diagonal",
+               layout((0.125, 0.875, 0.875, 0.125)), (0.25, 0.25, math.pi / 4), (0.75, 0.75),
+               (0.25 * SQRT2, 0.5, 0.25 * SQRT2, 0.5, 0.25 * SQRT2, 0.5, 0.0)),
 ]  # fmt: skip
 
 
@@ -307,6 +323,13 @@ _blocked_turn = _poses(
     [0.5] * 5 + [0.5 + 0.005 * math.sin(-1.0)],
     -0.25 * np.arange(6),
 )
+# Straight into _WALL_45 from x = 0.505 along y = 0.5, which is (0.75 - x) / sqrt 2 from it:
+# 21 moves reach 0.715 (0.0247 away); the candidate 0.725 would be 0.0177 away, so the
+# remaining 9 steps are blocked.
+_slanted_stop = _poses(0.505 + 0.01 * np.minimum(np.arange(31), 21), np.full(31, 0.5), np.zeros(31))
+# Past the upper end (0.75, 0.478) of a wall on y = x - 0.272: the disc centre passes at least
+# 0.022 from it (0.0311 from its interior), so no step is blocked.
+_WALL_END = (0.5, 0.228, 0.75, 0.478)
 _spin = _poses(np.full(11, 0.5), np.full(11, 0.5), -0.5 * np.arange(11))
 _arc_cw = arc_poses((0.5, 0.5), 0.005, -0.25, 30)
 _arc_ccw = arc_poses((0.3, 0.3), 0.007, 0.15, 45)
@@ -352,6 +375,13 @@ EPISODE_CASES = [
                 reached=True, fitness=0.9 * 0.04 + 0.1 * float(_offset.sum() / 3)),
     EpisodeCase("inputs hold current values, trends and means", layout(), (0.6, 0.5),
                 (0.9, 0.5), *STRAIGHT, 10, inputs=_straight_inputs(0.6, 10)),
+    EpisodeCase("straight into a 45 degree wall stops short of it", layout(_WALL_45),
+                (0.505, 0.5), (0.2, 0.8), *STRAIGHT, 30, poses=_slanted_stop,
+                final_distance=math.hypot(0.515, 0.3), collisions=9),
+    EpisodeCase("straight past the end of a slanted wall does not touch it", layout(_WALL_END),
+                (0.505, 0.5), (0.9, 0.5), *STRAIGHT, 30,
+                poses=_poses(0.505 + 0.01 * np.arange(31), np.full(31, 0.5), np.zeros(31)),
+                collisions=0),
 ]  # fmt: skip
 
 
@@ -373,6 +403,8 @@ class CrossCheckCase:
 
 _U_TRAP = layout((0.6, 0.3, 0.6, 0.7), (0.4, 0.3, 0.6, 0.3), (0.4, 0.7, 0.6, 0.7))
 _CORRIDOR = layout((0.0, 0.4, 0.7, 0.4), (0.3, 0.6, 1.0, 0.6))
+# A v-shaped trap of two slanted walls and a wall at a shallow angle across the way out.
+_V_TRAP = layout((0.4, 0.3, 0.7, 0.5), (0.4, 0.7, 0.7, 0.5), (0.75, 0.1, 0.9, 0.35))
 
 CROSS_CHECK_CASES = [
     CrossCheckCase("homing on the target angle", layout(), (0.1, 0.1), (0.9, 0.8),
@@ -383,4 +415,8 @@ CROSS_CHECK_CASES = [
                    (0.9, 0.8), *tree(ADD, MUL, c(4), x(8), SUB, x(20), TANH, x(16))),
     CrossCheckCase("protected operators in the loop", _U_TRAP, (0.2, 0.8), (0.8, 0.2),
                    *tree(DIV, LOG, x(5), MIN, x(13), MAX, x(1), x(3))),
+    CrossCheckCase("homing into a v trap of slanted walls", _V_TRAP, (0.2, 0.5), (0.9, 0.5),
+                   *tree(MUL, c(-3), x(6))),
+    CrossCheckCase("wall follower along slanted walls", _V_TRAP, (0.55, 0.5), (0.1, 0.9),
+                   *tree(IF, GT, x(2), c(-0.6), MUL, c(-2), x(6), c(3))),
 ]  # fmt: skip

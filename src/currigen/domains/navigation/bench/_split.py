@@ -25,10 +25,9 @@ import numba
 import numpy as np
 
 from currigen.domains.navigation.sim import SimConfig, pack_arenas
-from currigen.domains.navigation.sim._batch_args import Robot, new_outputs
+from currigen.domains.navigation.sim._batch_args import POSE_WIDTH, Robot, new_outputs
 from currigen.domains.navigation.sim._compile import compile_program, pack_programs, prepare_program
 from currigen.domains.navigation.sim._episodes import (
-    POSE_WIDTH,
     _used_inputs,
     blocked_at,
     candidate_position,
@@ -79,10 +78,10 @@ def _replay_rays(traj, steps, need, tasks_arena, geometry, slanted, cap):
             x, y, th = traj[t, k, 0], traj[t, k, 1], traj[t, k, 2]
             c = math.cos(th)
             s = math.sin(th)
-            side0 = (a * per_arena + _bin_of(x, y, geometry.box, a, bins)) * 2
+            cell = a * per_arena + _bin_of(x, y, geometry.box, a, bins)
             for r in range(5):
                 if need[t, r]:
-                    d = ray_distance(x, y, c, s, r, side0, a, geometry, slanted, cap)
+                    d = ray_distance(x, y, c, s, r, cell, geometry, slanted, cap)
                     acc += d / half - 1.0
             if need[t, 6]:
                 tx, ty = geometry.targets[a, 0], geometry.targets[a, 1]
@@ -117,7 +116,7 @@ def _replay_collisions(cand, tasks_arena, geometry, slanted, radius):
         for k in range(cand.shape[1]):
             x, y = cand[t, k, 0], cand[t, k, 1]
             cell = a * per_arena + _bin_of(x, y, geometry.box, a, bins)
-            hits += blocked_at(x, y, cell, a, geometry, slanted, radius)
+            hits += blocked_at(x, y, cell, geometry, slanted, radius)
     return hits
 
 
@@ -154,7 +153,7 @@ def step_split(
     n_t = n_p * n_a
     index = index_segments(pack, ray_reach=config.sensor_range, disc_reach=config.radius)
     geometry = index.geometry(pack)
-    slanted = None
+    slanted = index.slanted()
     robot = Robot(steps, config.radius, config.v_max, config.sensor_range)
 
     def run(record: bool):

@@ -4,9 +4,9 @@ Why named tuples: the kernel reads some thirty arrays and numbers. numba compile
 tuple into a plain struct of its fields, so a field read costs what a separate argument costs,
 while the kernel's signatures shrink to a handful of groups that say what each array is for.
 The caller builds them once per batch: :func:`~currigen.domains.navigation.sim._compile.
-pack_programs` returns the :class:`Programs`, :meth:`~currigen.domains.navigation.sim.
-_geometry_pack.SegmentIndex.geometry` the :class:`Geometry`; :class:`Slanted` walls (or None)
-come from the arena pack.
+pack_programs` returns the :class:`Programs`, the methods ``geometry`` and ``slanted`` of
+:class:`~currigen.domains.navigation.sim._geometry_pack.SegmentIndex` the :class:`Geometry` and
+the :class:`Slanted` walls (or None).
 """
 
 from __future__ import annotations
@@ -14,6 +14,11 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
+
+from currigen.gp._opcodes import N_INPUTS
+
+#: Columns of a recorded trajectory row: the pose (x, y, heading), then the inputs if asked.
+POSE_WIDTH = 3
 
 
 class Programs(NamedTuple):
@@ -57,12 +62,16 @@ class Geometry(NamedTuple):
 
 
 class Slanted(NamedTuple):
-    """Walls at any other angle: arena ``a`` owns rows ``seg[ptr[a]:ptr[a+1]]`` of ``(S, 4)``
-    ``x1, y1, x2, y2``. The kernel gets None instead when no arena of the batch has one, and
+    """Walls at any other angle, ``(x1, y1, x2, y2)`` rows listed per bin of the segment index
+    like its axis-aligned rows: bin ``i = a * (bins * bins + 1) + b`` casts rays against
+    ``ray[ray_ptr[i]:ray_ptr[i+1]]`` and tests the disc against ``hit[hit_ptr[i]:
+    hit_ptr[i+1]]``. The kernel gets None instead when no arena of the batch has one, and
     numba then compiles the slanted tests out."""
 
-    seg: np.ndarray
-    ptr: np.ndarray
+    ray: np.ndarray
+    ray_ptr: np.ndarray
+    hit: np.ndarray
+    hit_ptr: np.ndarray
 
 
 class Robot(NamedTuple):
@@ -100,7 +109,7 @@ class Outputs(NamedTuple):
 
 def new_outputs(n_tasks: int, steps: int, *, record: bool = False, inputs: bool = False):
     """Empty :class:`Outputs` for ``n_tasks`` tasks (``inputs``: record the inputs too)."""
-    width = 24 if inputs else 3
+    width = POSE_WIDTH + N_INPUTS if inputs else POSE_WIDTH
     return Outputs(
         final_d=np.empty(n_tasks),
         mean_d=np.empty(n_tasks),

@@ -87,15 +87,10 @@ class NavigationEnv(gym.Env):
         self._k = 0
         self._path: list[tuple[float, float]] = []
 
-    def _bounds(self):
-        p = self._pack
-        return p.hseg, p.h_ptr[0], p.h_ptr[1], p.vseg, p.v_ptr[0], p.v_ptr[1]
-
     def _observation(self) -> np.ndarray:
         x, y, th = self._pose
         tx, ty = self._pack.targets[0]
-        hseg, h0, h1, vseg, v0, v1 = self._bounds()
-        o = observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, self.config.sensor_range)
+        o = observe(x, y, th, tx, ty, self._pack.walls(0), self.config.sensor_range)
         if self._k == 0:
             self._history[:] = o
         else:
@@ -148,7 +143,7 @@ class NavigationEnv(gym.Env):
             h = 0.0
         left, right = steering_speeds(h, cfg.v_max)
         x, y, th = self._pose
-        x, y, th, blocked = drive(x, y, th, left, right, *self._bounds(), cfg.radius)
+        x, y, th, blocked = drive(x, y, th, left, right, self._pack.walls(0), cfg.radius)
         self._pose = np.array([x, y, th])
         self._k += 1
         self._path.append((x, y))

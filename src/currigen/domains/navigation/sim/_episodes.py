@@ -57,6 +57,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from currigen.domains.navigation.sim._batch_args import POSE_WIDTH
 from currigen.domains.navigation.sim._interpreter import run_code, run_code_scalar
 from currigen.domains.navigation.sim._kernels import (
     HISTORY,
@@ -77,8 +78,6 @@ from currigen.gp._opcodes import ARITY, N_INPUTS
 #: Longest cycle (in steps) the kernel looks for while a robot stands still.
 MAX_PERIOD = 4
 _RING = 8  # recent poses, distances and collisions kept per arena (> MAX_PERIOD)
-#: Columns of a recorded trajectory row: the pose (x, y, heading), then the inputs if asked.
-POSE_WIDTH = 3
 _ARITY = ARITY
 
 
@@ -201,50 +200,37 @@ def _start_columns(tasks_arena, t0, t1, geometry, outputs):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def ray_distance(x, y, c, s, r, side0, a, geometry, slanted, cap):
+def ray_distance(x, y, c, s, r, cell, geometry, slanted, cap):
     """Distance along ray ``r`` from ``(x, y)``, heading ``(c, s) = (cos, sin)``, capped.
 
-    Only the axis-aligned walls the segment index lists within the sensor range of the
-    robot's bin, on the side the ray points to (``side0`` is the bin's first side), and then
-    arena ``a``'s slanted walls if the batch has any: the same nearest hit as against all.
+    Only the walls the segment index lists within the sensor range of the robot's bin
+    ``cell`` (the axis-aligned ones on the side the ray points to), the slanted ones only if
+    the batch has any: the same nearest hit as against all of them. The slanted rows come
+    first and their hit caps the axis-aligned search, so that no array of theirs is held
+    across its loops (see "No reference counts in a step" above).
     """
     dx = c * RAY_COS[r] - s * RAY_SIN[r]
     dy = s * RAY_COS[r] + c * RAY_SIN[r]
-    d = _cast_near(
-        x,
-        y,
-        dx,
-        dy,
-        side0,
-        geometry.ray_h,
-        geometry.ray_h_ptr,
-        geometry.ray_v,
-        geometry.ray_v_ptr,
-        cap,
-    )
+    best = cap
     if slanted is not None:
-        d = _cast_slanted(x, y, dx, dy, slanted.seg, slanted.ptr[a], slanted.ptr[a + 1], d)
-    return d
+        s0, s1 = slanted.ray_ptr[cell], slanted.ray_ptr[cell + 1]
+        best = _cast_slanted(x, y, dx, dy, slanted.ray, s0, s1, best)
+    h, h_ptr, v, v_ptr = geometry.ray_h, geometry.ray_h_ptr, geometry.ray_v, geometry.ray_v_ptr
+    return _cast_near(x, y, dx, dy, cell * 2, h, h_ptr, v, v_ptr, best)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def blocked_at(x, y, cell, a, geometry, slanted, radius):
-    """Whether the disc at ``(x, y)``, in bin ``cell`` of the index, touches a wall of arena
-    ``a``: the axis-aligned walls near the bin, then the slanted ones if the batch has any."""
-    hit = _collides(
-        x,
-        y,
-        geometry.hit_h,
-        geometry.hit_h_ptr[cell],
-        geometry.hit_h_ptr[cell + 1],
-        geometry.hit_v,
-        geometry.hit_v_ptr[cell],
-        geometry.hit_v_ptr[cell + 1],
-        radius,
-    )
-    if slanted is not None and not hit:
-        hit = _near_slanted(x, y, slanted.seg, slanted.ptr[a], slanted.ptr[a + 1], radius)
-    return hit
+def blocked_at(x, y, cell, geometry, slanted, radius):
+    """Whether the disc at ``(x, y)``, in bin ``cell`` of the index, touches a wall: the
+    slanted walls near the bin if the batch has any, and the axis-aligned ones (both tested,
+    for the reason of :func:`ray_distance`)."""
+    near = False
+    if slanted is not None:
+        s0, s1 = slanted.hit_ptr[cell], slanted.hit_ptr[cell + 1]
+        near = _near_slanted(x, y, slanted.hit, s0, s1, radius)
+    h0, h1 = geometry.hit_h_ptr[cell], geometry.hit_h_ptr[cell + 1]
+    v0, v1 = geometry.hit_v_ptr[cell], geometry.hit_v_ptr[cell + 1]
+    return near | _collides(x, y, geometry.hit_h, h0, h1, geometry.hit_v, v0, v1, radius)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -269,7 +255,7 @@ def _sense(k, j, a, cols, obs, need, geometry, slanted, cap):
     if need[6] and cols.moved[j]:
         angle = math.atan2(ty - y, tx - x)
     dist = cols.last_d[j]  # the post-move distance of the previous step
-    side0 = cols.cell[j] * 2
+    cell = cols.cell[j]
     cols.cos[j] = c
     cols.sin[j] = s
     cols.angle[j] = angle
@@ -284,7 +270,7 @@ def _sense(k, j, a, cols, obs, need, geometry, slanted, cap):
         obs[6] = _wrap(angle - th) / math.pi
     for r in range(5):
         if need[r]:
-            d = ray_distance(x, y, c, s, r, side0, a, geometry, slanted, cap)
+            d = ray_distance(x, y, c, s, r, cell, geometry, slanted, cap)
             obs[r] = d / half - 1.0
 
 
@@ -516,7 +502,7 @@ def _simulate_program(programs, p, tasks_arena, t0, t1, geometry, slanted, robot
             a = tasks_arena[t]
             nx, ny = _aim(j, reg[out_row, j], cols, robot)
             cell = a * per_arena + _bin_of(nx, ny, geometry.box, a, geometry.bins)
-            blocked = blocked_at(nx, ny, cell, a, geometry, slanted, robot.radius)
+            blocked = blocked_at(nx, ny, cell, geometry, slanted, robot.radius)
             tx = geometry.targets[a, 0]
             ty = geometry.targets[a, 1]
             d = _settle(k, j, nx, ny, cell, blocked, tx, ty, cols, robot)

@@ -258,7 +258,7 @@ class Evaluator:
             np.array(task_ptr, dtype=np.int64),
             np.array(tasks_arena, dtype=np.int64),
             index.geometry(pack),
-            None,
+            index.slanted(),
             Robot(cfg.steps, cfg.radius, cfg.v_max, cfg.sensor_range),
             outputs,
         )

@@ -4,10 +4,12 @@ Why numba: a paper-sized run is 216 M robot steps, each casting 5 rays against t
 testing one collision. These functions are inlined into the batch kernel
 (:mod:`currigen.domains.navigation.sim._episodes`) and also serve the Gymnasium environment.
 
-Walls are axis-aligned, which makes ray casting and the collision test a few multiplications
-per segment. Segments are split per arena into horizontal rows ``(y, x_lo, x_hi)`` and
-vertical rows ``(x, y_lo, y_hi)``; the batch kernel passes these functions only the rows near
-the robot (:class:`~currigen.domains.navigation.sim._geometry_pack.SegmentIndex`, looked up by
+Most walls are axis-aligned, which makes ray casting and the collision test a few
+multiplications per segment. Segments are split per arena into horizontal rows
+``(y, x_lo, x_hi)``, vertical rows ``(x, y_lo, y_hi)`` and slanted rows ``(x1, y1, x2, y2)``,
+which take the general tests (:func:`_cast_slanted`, :func:`_near_slanted`) with the
+reference's expressions. The batch kernel passes these functions only the rows near the robot
+(:class:`~currigen.domains.navigation.sim._geometry_pack.SegmentIndex`, looked up by
 :func:`_bin_of`).
 """
 
@@ -171,15 +173,24 @@ def _wrap(a):
     return a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _cast_all(px, py, dx, dy, walls, cap):
+    """:func:`_cast`, then :func:`_cast_slanted`, against all of one arena's ``walls``
+    (its horizontal, vertical and slanted rows, as ``ArenaPack.walls`` gives them)."""
+    hseg, vseg, sseg = walls
+    d = _cast(px, py, dx, dy, hseg, 0, hseg.shape[0], vseg, 0, vseg.shape[0], cap)
+    return _cast_slanted(px, py, dx, dy, sseg, 0, sseg.shape[0], d)
+
+
 @numba.njit(cache=True, error_model="numpy")
-def _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out):
+def _observe(x, y, th, tx, ty, walls, cap, out):
     """Writes the 7 normalized readings of one pose into ``out`` (7,)."""
     c = math.cos(th)
     s = math.sin(th)
     for k in range(5):
         dx = c * RAY_COS[k] - s * RAY_SIN[k]
         dy = s * RAY_COS[k] + c * RAY_SIN[k]
-        d = _cast(x, y, dx, dy, hseg, h0, h1, vseg, v0, v1, cap)
+        d = _cast_all(x, y, dx, dy, walls, cap)
         out[k] = d / (cap / 2.0) - 1.0
     ddx = tx - x
     ddy = ty - y
@@ -202,9 +213,10 @@ def steering_speeds(h, v_max):
     return v_max * (1.0 + 2.0 * min(0.0, h)), v_max * (1.0 - 2.0 * max(0.0, h))
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius):
-    """Moves along the heading unless blocked, then turns.
+@numba.njit(cache=True, error_model="numpy")
+def drive(x, y, th, left, right, walls, radius):
+    """Moves along the heading unless blocked by one of one arena's ``walls`` (see
+    :func:`_cast_all`), then turns.
 
     Returns:
         ``(x, y, heading, blocked)`` after the step.
@@ -212,23 +224,18 @@ def drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius):
     s = (left + right) / 2.0
     nx = x + s * math.cos(th)
     ny = y + s * math.sin(th)
-    blocked = _collides(nx, ny, hseg, h0, h1, vseg, v0, v1, radius)
+    hseg, vseg, sseg = walls
+    blocked = _collides(nx, ny, hseg, 0, hseg.shape[0], vseg, 0, vseg.shape[0], radius)
+    blocked = blocked or _near_slanted(nx, ny, sseg, 0, sseg.shape[0], radius)
     if blocked:
         nx = x
         ny = y
     return nx, ny, th + (right - left) / (2.0 * radius), blocked
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def move(x, y, th, out, hseg, h0, h1, vseg, v0, v1, radius, v_max):
-    """One actuation from the raw tree output: wheel speeds, then ``drive``."""
-    left, right = wheel_speeds(out, v_max)
-    return drive(x, y, th, left, right, hseg, h0, h1, vseg, v0, v1, radius)
-
-
 @numba.njit(cache=True, error_model="numpy")
-def observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap):
-    """The 7 normalized readings of one pose, ``(7,)``."""
+def observe(x, y, th, tx, ty, walls, cap):
+    """The 7 normalized readings of one pose, ``(7,)``, against one arena's ``walls``."""
     out = np.empty(N_READINGS)
-    _observe(x, y, th, tx, ty, hseg, h0, h1, vseg, v0, v1, cap, out)
+    _observe(x, y, th, tx, ty, walls, cap, out)
     return out

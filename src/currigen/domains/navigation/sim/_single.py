@@ -6,10 +6,10 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from currigen.domains.navigation.sim._batch_args import Robot, new_outputs
+from currigen.domains.navigation.sim._batch_args import POSE_WIDTH, Robot, new_outputs
 from currigen.domains.navigation.sim._compile import compile_program, pack_programs, prepare_program
 from currigen.domains.navigation.sim._config import SimConfig
-from currigen.domains.navigation.sim._episodes import POSE_WIDTH, register_file, simulate_batch
+from currigen.domains.navigation.sim._episodes import register_file, simulate_batch
 from currigen.domains.navigation.sim._geometry_pack import index_segments, pack_arenas
 from currigen.domains.navigation.sim._interpreter import run_code
 from currigen.gp._opcodes import N_INPUTS
@@ -43,7 +43,8 @@ def kernel_episode(
     compiled = compile_program(*prepare_program(ops, vals))
     robot = Robot(steps, radius, v_max, sensor_range)
     tasks = (np.array([0, 1]), np.array([0]))
-    simulate_batch(pack_programs([compiled]), *tasks, index.geometry(pack), None, robot, out)
+    walls = (index.geometry(pack), index.slanted())
+    simulate_batch(pack_programs([compiled]), *tasks, *walls, robot, out)
     traj = out.traj
     poses = traj[0, :, :3].copy()
     distances = np.hypot(poses[1:, 0] - target[0], poses[1:, 1] - target[1])
