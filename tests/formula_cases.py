@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from currigen.gp import INPUTS, Tree, TreeShape, ramped_half_and_half
+from currigen.domains.navigation._inputs import INPUTS
+from currigen.gp import Tree, TreeShape, ramped_half_and_half
 
 _DATA = Path(__file__).parent / "gp" / "data" / "real_trees.json"
 

@@ -9,6 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from currigen.domains.navigation._inputs import NAVIGATION_INPUTS as NAV
 from currigen.domains.navigation.sim._reference import reference_tree_value
 from currigen.gp import (
     ADD,
@@ -181,7 +182,7 @@ def test_the_python_export_computes_the_same_value_as_the_tree():
     rng = np.random.default_rng(8)
     for tree in ramped_half_and_half(rng, 8):
         namespace: dict = {}
-        exec(to_python(tree), namespace)  # the test runs the export; currigen never does
+        exec(to_python(tree, space=NAV), namespace)  # the test runs the export; currigen never does
         for _ in range(5):
             inputs = rng.uniform(-1, 1, 21)
             want = reference_tree_value(tree.ops, tree.vals, inputs)
@@ -191,8 +192,8 @@ def test_the_python_export_computes_the_same_value_as_the_tree():
 
 def test_formulas_are_readable_and_latex_is_produced():
     tree = Tree(np.array([ADD, VAR, MUL, CONST, VAR], np.int8), np.array([0, 6, 0, 2.0, 6]))
-    assert to_infix(tree) == "(target_angle + (2 * target_angle))"
-    assert r"\theta_{t}" in to_latex(tree)
+    assert to_infix(tree, NAV.names) == "(target_angle + (2 * target_angle))"
+    assert r"\theta_{t}" in to_latex(tree, space=NAV)
 
 
 def test_sympy_builds_every_random_tree_whose_protected_operators_once_made_it_fail():
@@ -202,5 +203,5 @@ def test_sympy_builds_every_random_tree_whose_protected_operators_once_made_it_f
     from currigen.gp import to_sympy
 
     for tree in ramped_half_and_half(np.random.default_rng(3), 20):
-        expr = to_sympy(tree)
+        expr = to_sympy(tree, NAV)
         assert not expr.has(sp.zoo, sp.nan, sp.Piecewise)

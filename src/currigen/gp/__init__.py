@@ -6,7 +6,7 @@ any number of inputs, and a domain's own stack machine (navigation's numba kerne
 simulator. This package builds trees (full, grow, ramped half-and-half), mutates them (subtree
 and Gaussian constant mutation), simplifies them exactly before simulation, and prints them as
 readable, exact formulas (:func:`readable_formula`: text, LaTeX, SymPy; :func:`to_python`: a
-standalone function), with a glossary of the 21 inputs (:func:`input_glossary`), and reads and
+standalone function), naming the inputs as the domain's :class:`InputSpace` says, and reads and
 writes JGEA's ``Tree.toString()`` syntax (:func:`parse_jgea_tree`, :func:`to_jgea_string`).
 Generated text is never evaluated.
 """
@@ -30,15 +30,7 @@ from currigen.gp._formula import (
     to_sympy,
 )
 from currigen.gp._genotype import TreeGenotype
-from currigen.gp._inputs import (
-    CONVENTIONS,
-    INPUTS,
-    SCALES,
-    InputInfo,
-    glossary_lines,
-    glossary_markdown,
-    input_glossary,
-)
+from currigen.gp._input_space import InputSpace, neutral_inputs
 from currigen.gp._intervals import INPUT_DOMAINS
 from currigen.gp._jgea_syntax import parse_jgea_tree, to_jgea_string
 from currigen.gp._jgea_variation import JgeaTreeGenotype
@@ -56,7 +48,6 @@ from currigen.gp._opcodes import (
     DIV,
     GT,
     IF,
-    INPUT_NAMES,
     LOG,
     LT,
     MAX,
@@ -84,7 +75,6 @@ __all__ = [
     "DIV",
     "GT",
     "IF",
-    "INPUT_NAMES",
     "LOG",
     "LT",
     "MAX",
@@ -95,14 +85,11 @@ __all__ = [
     "SUB",
     "TANH",
     "VAR",
-    "CONVENTIONS",
     "DEFAULT_TIME_LIMIT",
-    "INPUTS",
     "INPUT_DOMAINS",
-    "SCALES",
     "Formula",
     "FormulaError",
-    "InputInfo",
+    "InputSpace",
     "MutationConfig",
     "POLICY_FORMAT",
     "PolicyFile",
@@ -115,13 +102,11 @@ __all__ = [
     "check_inputs",
     "constant_mutation",
     "full_tree",
-    "glossary_lines",
-    "glossary_markdown",
     "grow_tree",
-    "input_glossary",
     "load_policy",
     "mutate",
     "mutate_all",
+    "neutral_inputs",
     "node_depths",
     "parse_jgea_tree",
     "save_policy",

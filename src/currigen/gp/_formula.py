@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from currigen.gp._inputs import LATEX_NAMES
+from currigen.gp._input_space import InputSpace, space_for
 from currigen.gp._intervals import INPUT_DOMAINS
 from currigen.gp._nodes import Node, to_node
 from currigen.gp._opcodes import (
@@ -34,7 +34,6 @@ from currigen.gp._opcodes import (
     DIV,
     GT,
     IF,
-    INPUT_NAMES,
     LOG,
     LT,
     MAX,
@@ -83,6 +82,7 @@ class Formula:
         exact: The exactly rewritten program, as a nested node.
         digits: Significant digits of the constants in ``text`` and ``latex``.
         inputs: The input domain on which the formula equals the tree (``INPUT_DOMAINS``).
+        space: The names, symbols and bounds of the inputs.
     """
 
     text: str
@@ -97,6 +97,7 @@ class Formula:
     exact: Node
     digits: int
     inputs: str
+    space: InputSpace
 
     @property
     def inputs_used(self) -> tuple[str, ...]:
@@ -104,8 +105,8 @@ class Formula:
         if self.expression is not None:
             names = {str(s) for s in self.expression.free_symbols}
         else:
-            names = {INPUT_NAMES[int(n.value)] for n in _walk(self.exact) if n.op == VAR}
-        return tuple(name for name in INPUT_NAMES if name in names)
+            names = {self.space.names[int(n.value)] for n in _walk(self.exact) if n.op == VAR}
+        return tuple(name for name in self.space.names if name in names)
 
 
 def readable_formula(
@@ -115,6 +116,7 @@ def readable_formula(
     digits: int = 4,
     inputs: str = "finite",
     inline_ternary: bool = False,
+    space: InputSpace | None = None,
 ) -> Formula:
     """The simplest exact formula of ``tree`` found within ``time_limit`` seconds.
 
@@ -128,15 +130,18 @@ def readable_formula(
             not tried for ``any``.
         inline_ternary: Print the ternary as ``(a if c else b)`` in LaTeX, not as ``cases``
             (matplotlib's mathtext cannot render ``cases``).
+        space: The inputs' names, LaTeX symbols and bounds (the domain's); by default
+            ``x0, x1, ...`` over every double.
     """
     if inputs not in INPUT_DOMAINS:
         raise ValueError(f"inputs={inputs!r}; choose one of {', '.join(INPUT_DOMAINS)}")
     started = time.monotonic()
     ops, vals = (tree.ops, tree.vals) if isinstance(tree, Tree) else tree
-    exact = display_node(ops, vals, inputs)
+    space = space_for(ops, vals, space)
+    exact = display_node(ops, vals, inputs, space)
     best = Formula(
-        text=program_text(exact, digits=digits),
-        latex=program_latex(exact, digits=digits, inline_ternary=inline_ternary),
+        text=program_text(exact, space.names, digits=digits),
+        latex=program_latex(exact, space.latex, digits=digits, inline_ternary=inline_ternary),
         method="exact rewriting",
         note="",
         tree_nodes=len(ops),
@@ -147,6 +152,7 @@ def readable_formula(
         exact=exact,
         digits=digits,
         inputs=inputs,
+        space=space,
     )
     if inputs == "any":
         best = replace(best, note="SymPy not tried: its reals hold no NaN or infinite inputs")
@@ -165,7 +171,7 @@ def _try_sympy(exact: Formula, deadline: float, inline: bool) -> Formula:
     """
     from currigen.gp._sympy_print import FormulaLatexPrinter, FormulaStrPrinter
 
-    latex_names = dict(zip(symbols(), LATEX_NAMES, strict=True))
+    latex_names = dict(zip(symbols(exact.space.names), exact.space.latex, strict=True))
 
     def render(expr: Any) -> Formula:
         expr = tidy(expr)
@@ -182,7 +188,7 @@ def _try_sympy(exact: Formula, deadline: float, inline: bool) -> Formula:
         return deadline - time.monotonic()
 
     try:
-        built = call_with_time_limit(left(), lambda: render(to_sympy(exact.exact)))
+        built = call_with_time_limit(left(), lambda: render(to_sympy(exact.exact, exact.space)))
     except TimeLimitExceeded:
         return replace(exact, note="SymPy did not finish within the time limit")
     except FormulaError as exc:
@@ -224,9 +230,11 @@ def _walk(node: Node):
         pending.extend(current.children)
 
 
-def simplified_formula(tree: Tree, *, time_limit: float = DEFAULT_TIME_LIMIT) -> Any:
+def simplified_formula(
+    tree: Tree, *, time_limit: float = DEFAULT_TIME_LIMIT, space: InputSpace | None = None
+) -> Any:
     """The SymPy expression of :func:`readable_formula` (None if the exact tier won)."""
-    return readable_formula(tree, time_limit=time_limit).expression
+    return readable_formula(tree, time_limit=time_limit, space=space).expression
 
 
 # --------------------------------------------------------------------------------------------
@@ -234,11 +242,14 @@ def simplified_formula(tree: Tree, *, time_limit: float = DEFAULT_TIME_LIMIT) ->
 # --------------------------------------------------------------------------------------------
 
 
-def to_infix(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> str:
+def to_infix(tree: Tree, names: tuple[str, ...] | None = None) -> str:
     """The tree as given, fully parenthesized (``pdiv``/``plog`` name the protected forms).
 
-    This is the ``formula`` field of policy files: no rewriting, one node per operator.
+    This is the ``formula`` field of policy files: no rewriting, one node per operator. Inputs
+    are called ``names`` (the domain's), by default ``x0, x1, ...``.
     """
+    if names is None:
+        names = space_for(tree.ops, tree.vals, None).names
     templates = {
         ADD: "({0} + {1})",
         SUB: "({0} - {1})",
@@ -263,28 +274,39 @@ def to_infix(tree: Tree, names: tuple[str, ...] = INPUT_NAMES) -> str:
     return show(to_node(tree.ops, tree.vals))
 
 
-def to_latex(tree: Tree, *, simplify: bool = True, time_limit: float = DEFAULT_TIME_LIMIT) -> str:
+def to_latex(
+    tree: Tree,
+    *,
+    simplify: bool = True,
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    space: InputSpace | None = None,
+) -> str:
     """LaTeX of the tree's readable formula (``simplify=False``: of its exact rewriting)."""
-    return readable_formula(tree, time_limit=time_limit if simplify else 0.0).latex
+    return readable_formula(tree, time_limit=time_limit if simplify else 0.0, space=space).latex
 
 
 def to_python(
-    tree: Tree | tuple[np.ndarray, np.ndarray], name: str = "policy", inputs: str = "any"
+    tree: Tree | tuple[np.ndarray, np.ndarray],
+    name: str = "policy",
+    inputs: str = "any",
+    space: InputSpace | None = None,
 ) -> str:
     """The source of a standalone function ``name(inputs) -> float`` (needs only ``math``).
 
     It computes the exactly rewritten tree, so it returns the interpreter's value bit for bit
     on every input of the domain ``inputs`` (``any``: every double, NaN included); its
-    docstring shows the formula.
+    docstring shows the formula. It unpacks the inputs under the names of ``space`` (by
+    default ``x0, x1, ...``).
     """
     from currigen.gp._program_print import PYTHON_HELPERS
     from currigen.gp._wrap import wrap_formula
 
     ops, vals = (tree.ops, tree.vals) if isinstance(tree, Tree) else tree
-    formula = readable_formula((ops, vals), time_limit=0.0, inputs=inputs)
+    formula = readable_formula((ops, vals), time_limit=0.0, inputs=inputs, space=space)
+    space = formula.space
     shown = wrap_formula(f"a' = {formula.text}", width=96, indent=4)
-    body = wrap_formula(program_python_expression(formula.exact), width=92, indent=0)
-    unpack = wrap_formula(", ".join(INPUT_NAMES), width=92, indent=0)
+    body = wrap_formula(program_python_expression(formula.exact, space.names), width=92, indent=0)
+    unpack = wrap_formula(", ".join(space.names), width=92, indent=0)
     lines = [
         "import math",
         "",
@@ -292,9 +314,9 @@ def to_python(
         PYTHON_HELPERS,
         "",
         f"def {name}(inputs):",
-        '    """GP policy exported by currigen: the 21 controller inputs -> raw output a\'.',
+        f'    """GP policy exported by currigen: {space.summary} -> raw output a\'.',
         "",
-        "    ``inputs`` holds 21 floats in the order of docs/inputs.md. Every division is",
+        f"    ``inputs`` holds {space.n} floats in the order of {space.order}. Every division is",
         "    protected (1 where the divisor is 0), and so is log (0 where x <= 0). The result",
         f"    is the tree's value bit for bit {DOMAIN_TEXT[inputs]}.",
         "",

@@ -18,6 +18,7 @@ import math
 import sys
 from typing import NamedTuple
 
+from currigen.gp._input_space import InputSpace
 from currigen.gp._opcodes import ADD, DIV, GT, IF, LOG, LT, MAX, MIN, MUL, SUB, TANH
 
 _INF = math.inf
@@ -137,26 +138,16 @@ def apply(op: int, x: Interval, y: Interval, z: Interval) -> Interval:
 
 #: Where a formula may be exact: ``any`` double (NaN and infinities included), any
 #: ``finite`` input (everything the controller can feed in, and the domain of SymPy's
-#: reals), or every input ``in-range`` (its range in ``docs/inputs.md``).
+#: reals), or every input ``in-range`` (within the bounds of its :class:`InputSpace`).
 INPUT_DOMAINS = ("any", "finite", "in-range")
 
-# Rays and the target distance are capped, then scaled with exact arithmetic, so they never
-# leave [-1, 1] (nor their trends [-2, 2]); the wrapped target angle can round an ulp past
-# +-pi, so the boxes of the three angle inputs get this relative margin.
-_ANGLE_MARGIN = 1e-9
 
-
-def input_box(domain: str) -> tuple[Interval, ...]:
-    """Bounds of the 21 inputs for an input domain of :data:`INPUT_DOMAINS`."""
-    from currigen.gp._inputs import INPUTS
-
+def input_box(domain: str, space: InputSpace) -> tuple[Interval, ...]:
+    """Bounds of the inputs of ``space`` for an input domain of :data:`INPUT_DOMAINS`."""
     if domain == "any":
-        return (WHOLE,) * len(INPUTS)
+        return (WHOLE,) * space.n
     if domain == "finite":
-        return (FINITE,) * len(INPUTS)
+        return (FINITE,) * space.n
     if domain == "in-range":
-        margin = [_ANGLE_MARGIN if i.name.endswith("target_angle") else 0.0 for i in INPUTS]
-        return tuple(
-            Interval(i.low * (1 + m), i.high * (1 + m)) for i, m in zip(INPUTS, margin, strict=True)
-        )
+        return tuple(Interval(lo, hi) for lo, hi in zip(space.low, space.high, strict=True))
     raise ValueError(f"unknown input domain {domain!r}; choose one of {', '.join(INPUT_DOMAINS)}")

@@ -21,12 +21,7 @@ NAMES = ("add", "sub", "mul", "div", "log", "max", "min", "tanh", "gt", "lt", "i
 
 NAME_TO_OP = {name: op for op, name in enumerate(NAMES)}
 
-#: Number of controller inputs: 7 readings, their 7 trends and their 7 means (design §3).
+#: Number of navigation's controller inputs: 7 readings, their 7 trends and their 7 means
+#: (design §3). The default of ``TreeShape.n_inputs``; navigation's kernel in
+#: ``domains/navigation/sim`` imports it from here.
 N_INPUTS = 21
-
-_READINGS = ("ray_m90", "ray_m45", "ray_0", "ray_p45", "ray_p90", "target_dist", "target_angle")
-
-#: Input names in input order, used when printing formulas.
-INPUT_NAMES = tuple(
-    [f"{r}" for r in _READINGS] + [f"d_{r}" for r in _READINGS] + [f"m_{r}" for r in _READINGS]
-)

@@ -27,25 +27,31 @@ class PolicyFile:
         tree: The GP tree.
         meta: Free-form facts (fitness on the training bag, per-case results, descriptors,
             where it came from). Values must be JSON-ready.
+        input_names: What the ``formula`` field calls the inputs (the domain's names); by
+            default ``x0, x1, ...``.
     """
 
     tree: Tree
     meta: dict[str, Any] = field(default_factory=dict)
+    input_names: tuple[str, ...] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "format": POLICY_FORMAT,
             "size": self.tree.size,
             "height": self.tree.height,
-            "formula": to_infix(self.tree),
+            "formula": to_infix(self.tree, self.input_names),
             **self.meta,
             "tree": self.tree.to_dict(),
         }
 
 
-def save_policy(path: str | Path, tree: Tree, **meta: Any) -> None:
-    """Writes a policy file atomically."""
-    atomic_write_text(Path(path), json.dumps(PolicyFile(tree, meta).to_dict(), indent=1))
+def save_policy(
+    path: str | Path, tree: Tree, *, input_names: tuple[str, ...] | None = None, **meta: Any
+) -> None:
+    """Writes a policy file atomically; its ``formula`` calls the inputs ``input_names``."""
+    policy = PolicyFile(tree, meta, input_names)
+    atomic_write_text(Path(path), json.dumps(policy.to_dict(), indent=1))
 
 
 def load_policy(path: str | Path, *, n_inputs: int | None = None) -> PolicyFile:

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import math
 
-from currigen.gp._inputs import LATEX_NAMES
 from currigen.gp._nodes import Node
 from currigen.gp._opcodes import (
     ADD,
@@ -21,7 +20,6 @@ from currigen.gp._opcodes import (
     DIV,
     GT,
     IF,
-    INPUT_NAMES,
     LOG,
     LT,
     MAX,
@@ -230,23 +228,24 @@ def latex_number(text: str) -> str:
     return text
 
 
-def program_text(node: Node, *, digits: int = 4, names: tuple[str, ...] = INPUT_NAMES) -> str:
-    """One-line text of ``node`` with constants to ``digits`` significant digits."""
+def program_text(node: Node, names: tuple[str, ...], *, digits: int = 4) -> str:
+    """One-line text of ``node`` (inputs named ``names``), constants to ``digits`` significant
+    digits."""
     return _Printer(_Style(names, digits))(node)
 
 
 def program_latex(
     node: Node,
+    names: tuple[str, ...],
     *,
     digits: int = 4,
-    names: tuple[str, ...] = LATEX_NAMES,
     inline_ternary: bool = False,
 ) -> str:
     """LaTeX of ``node`` (``cases`` for the ternary, ``\\frac`` for protected division)."""
     return _Printer(_Latex(names, digits, inline_ternary))(node)
 
 
-def program_python_expression(node: Node, names: tuple[str, ...] = INPUT_NAMES) -> str:
+def program_python_expression(node: Node, names: tuple[str, ...]) -> str:
     """A Python expression computing ``node`` bit for bit (uses the helpers of
     the :data:`PYTHON_HELPERS`)."""
     return _Printer(_Python(names, 17))(node)

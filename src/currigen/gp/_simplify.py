@@ -33,6 +33,7 @@ import math
 import numba
 import numpy as np
 
+from currigen.gp._input_space import InputSpace, space_for
 from currigen.gp._intervals import Interval, apply, constant, input_box
 from currigen.gp._nodes import Node, to_node, to_program
 from currigen.gp._opcodes import ADD, ARITY, CONST, DIV, GT, IF, LT, MAX, MIN, MUL, SUB, TANH, VAR
@@ -126,23 +127,27 @@ def simplify_program(ops: np.ndarray, vals: np.ndarray) -> tuple[np.ndarray, np.
 
 
 def simplify_for_display(
-    ops: np.ndarray, vals: np.ndarray, domain: str = "any"
+    ops: np.ndarray, vals: np.ndarray, domain: str = "any", space: InputSpace | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """Returns the program after :func:`simplify_program` and the display rewrites above.
 
     The result computes the same value as ``(ops, vals)`` on every input vector of ``domain``
-    (see :data:`currigen.gp._intervals.INPUT_DOMAINS`); it is meant for printing, and the
-    simulator never runs it.
+    (see :data:`currigen.gp._intervals.INPUT_DOMAINS`; ``in-range`` takes the bounds of
+    ``space``, by default every double); it is meant for printing, and the simulator never
+    runs it.
     """
-    return to_program(display_node(ops, vals, domain))
+    return to_program(display_node(ops, vals, domain, space))
 
 
-def display_node(ops: np.ndarray, vals: np.ndarray, domain: str = "any") -> Node:
+def display_node(
+    ops: np.ndarray, vals: np.ndarray, domain: str = "any", space: InputSpace | None = None
+) -> Node:
     """The nested form of :func:`simplify_for_display`."""
+    box = input_box(domain, space_for(ops, vals, space))
     folded_ops, folded_vals = simplify_program(
         np.ascontiguousarray(ops, dtype=np.int8), np.ascontiguousarray(vals, dtype=np.float64)
     )
-    return _rewrite_bottom_up(to_node(folded_ops, folded_vals), input_box(domain))
+    return _rewrite_bottom_up(to_node(folded_ops, folded_vals), box)
 
 
 def _rewrite_bottom_up(root: Node, box: tuple[Interval, ...]) -> Node:

@@ -11,14 +11,14 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from currigen.gp._nodes import Node, to_node
+from currigen.gp._input_space import InputSpace, space_for
+from currigen.gp._nodes import Node, to_node, to_program
 from currigen.gp._opcodes import (
     ADD,
     CONST,
     DIV,
     GT,
     IF,
-    INPUT_NAMES,
     LOG,
     LT,
     MAX,
@@ -38,15 +38,17 @@ class FormulaError(ValueError):
     """SymPy cannot represent this program (the text, LaTeX and Python forms always work)."""
 
 
-def symbols() -> list[Any]:
-    """The 21 input symbols (SymPy caches symbols, so every call returns the same ones)."""
+def symbols(names: tuple[str, ...]) -> list[Any]:
+    """The input symbols (SymPy caches symbols, so every call returns the same ones)."""
     import sympy as sp
 
-    return [sp.Symbol(name, real=True, finite=True) for name in INPUT_NAMES]
+    return [sp.Symbol(name, real=True, finite=True) for name in names]
 
 
-def to_sympy(tree: Tree | Node) -> Any:
+def to_sympy(tree: Tree | Node, space: InputSpace | None = None) -> Any:
     """The SymPy expression of a tree (or of a rewritten node), equal to it on the reals.
+
+    Its symbols are the names of ``space`` (by default ``x0, x1, ...``).
 
     Constants are exact (113-bit floats hold every double); integer-valued ones are integers.
 
@@ -58,7 +60,7 @@ def to_sympy(tree: Tree | Node) -> Any:
     from currigen.gp._sympy_ops import IfPositive, ProtectedDiv, ProtectedLog, Sign
 
     node = to_node(tree.ops, tree.vals) if isinstance(tree, Tree) else tree
-    inputs = symbols()
+    inputs = symbols(space_for(*to_program(node), space).names)
     ops = {
         ADD: lambda a: a[0] + a[1],
         SUB: lambda a: a[0] - a[1],

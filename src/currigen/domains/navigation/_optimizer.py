@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from currigen.curriculum import Progression
+from currigen.domains.navigation._inputs import NAVIGATION_INPUTS
 from currigen.domains.navigation._profile import (
     DEFAULT_PROFILE,
     policy_record,
@@ -216,7 +217,7 @@ class NavigationProblem:
             "evaluations": evaluations,
             "source": "currigen run",
         }
-        save_policy(path, elite.solution, **meta)
+        save_policy(path, elite.solution, input_names=NAVIGATION_INPUTS.names, **meta)
 
 
 def make_evaluator(options: NavigationOptions):

@@ -61,22 +61,24 @@ class NavigationView:
     def solution_view(self, policy: Path, *, width: int) -> SolutionView:
         """s* as the simplest exact formula on the inputs the robot can sense, with the
         conventions of its operators and the glossary of the inputs it reads."""
-        from currigen.gp import (
+        from currigen.domains.navigation._inputs import (
             CONVENTIONS,
-            N_INPUTS,
+            NAVIGATION_INPUTS,
             SCALES,
             input_glossary,
-            load_policy,
-            readable_formula,
-            wrap_formula,
         )
+        from currigen.gp import N_INPUTS, load_policy, readable_formula, wrap_formula
         from currigen.gp._formula import DOMAIN_TEXT
 
         tree = load_policy(policy, n_inputs=N_INPUTS).tree  # TreeFormatError is a ValueError
         if self.profile != DEFAULT_PROFILE:
             return jgea_solution_view(tree, self.profile, width=width)
         formula = readable_formula(
-            tree, time_limit=FORMULA_SECONDS, inputs="in-range", inline_ternary=True
+            tree,
+            time_limit=FORMULA_SECONDS,
+            inputs="in-range",
+            inline_ternary=True,
+            space=NAVIGATION_INPUTS,
         )
         by = "SymPy" if formula.method == "sympy" else "exact rewriting"
         about = (

@@ -70,12 +70,15 @@ def measure(source: str, kind: str, tree, *, time_limit: float, inputs: str) -> 
     """Times one formula from a cold SymPy cache."""
     from sympy.core.cache import clear_cache
 
+    from currigen.domains.navigation._inputs import NAVIGATION_INPUTS
     from currigen.gp import readable_formula
 
     clear_cache()
     wall, cpu = time.monotonic(), time.process_time()
     try:
-        formula = readable_formula(tree, time_limit=time_limit, inputs=inputs)
+        formula = readable_formula(
+            tree, time_limit=time_limit, inputs=inputs, space=NAVIGATION_INPUTS
+        )
     except Exception as exc:  # a measurement records a failure instead of stopping
         return FormulaRecord(source, kind, tree.size, tree.size, tree.size, "failed",
                              time.monotonic() - wall, time.process_time() - cpu, False,

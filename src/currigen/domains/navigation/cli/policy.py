@@ -105,6 +105,7 @@ def show(
     jgea profiles (and a --tree) is printed in JGEA's syntax with the glossary of that
     profile's inputs, whose order and meaning differ (docs/fidelity.md).
     """
+    from currigen.domains.navigation._inputs import NAVIGATION_INPUTS
     from currigen.gp import readable_formula, to_python
 
     given = [
@@ -129,9 +130,15 @@ def show(
             click.echo(line)
         return
     if as_python:
-        click.echo(to_python(tree, inputs=inputs), nl=False)
+        click.echo(to_python(tree, inputs=inputs, space=NAVIGATION_INPUTS), nl=False)
         return
-    formula = readable_formula(tree, time_limit=simplify_timeout, digits=digits, inputs=inputs)
+    formula = readable_formula(
+        tree,
+        time_limit=simplify_timeout,
+        digits=digits,
+        inputs=inputs,
+        space=NAVIGATION_INPUTS,
+    )
     if latex:
         click.echo(formula.latex)
         return
@@ -163,7 +170,13 @@ def _jgea_report(tree, profile: str, text: str) -> list[str]:
 
 
 def _report(formula, tree, width: int) -> list[str]:
-    from currigen.gp import CONVENTIONS, SCALES, glossary_lines, readable_formula, wrap_formula
+    from currigen.domains.navigation._inputs import (
+        CONVENTIONS,
+        NAVIGATION_INPUTS,
+        SCALES,
+        glossary_lines,
+    )
+    from currigen.gp import readable_formula, wrap_formula
     from currigen.gp._formula import DOMAIN_TEXT
 
     by = "SymPy" if formula.method == "sympy" else "exact rewriting"
@@ -175,7 +188,7 @@ def _report(formula, tree, width: int) -> list[str]:
     if formula.note:
         lines.append(f"         ({formula.note})")
     if formula.inputs != "in-range":
-        narrower = readable_formula(tree, time_limit=0, inputs="in-range")
+        narrower = readable_formula(tree, time_limit=0, inputs="in-range", space=NAVIGATION_INPUTS)
         if narrower.nodes < formula.nodes:
             lines.append(
                 f"         {narrower.nodes} nodes with --inputs in-range (branches the robot "

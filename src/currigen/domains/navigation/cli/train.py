@@ -165,7 +165,15 @@ def _write_outputs(out_dir: Path, result, summary: dict, arenas, trajectories) -
     from currigen.domains.navigation import DEFAULT_PROFILE, policy_record
 
     facts.update(policy_record(facts.get("profile", DEFAULT_PROFILE), result.best))
-    save_policy(out_dir / "best.json", result.best, source="currigen train", **facts)
+    from currigen.domains.navigation._inputs import NAVIGATION_INPUTS
+
+    save_policy(
+        out_dir / "best.json",
+        result.best,
+        input_names=NAVIGATION_INPUTS.names,
+        source="currigen train",
+        **facts,
+    )
     # result.json last: its presence means every other file is complete.
     atomic_write_text(out_dir / "result.json", json.dumps(summary, indent=1))
 

@@ -3,7 +3,8 @@
 A policy reads 7 sensor values, each normalized to [-1, 1], plus the trend and the mean of each
 over the last steps. This module is the one place that explains them; ``currigen policy show``,
 the report and ``docs/inputs.md`` all print from it (a test keeps the page equal to
-:func:`glossary_markdown`).
+:func:`glossary_markdown`). :data:`NAVIGATION_INPUTS` hands their names, symbols and ranges to
+the domain-neutral formula code of :mod:`currigen.gp`.
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from currigen.gp._opcodes import INPUT_NAMES
+from currigen.gp import N_INPUTS, InputSpace
 
 
 @dataclass(frozen=True)
@@ -65,7 +66,7 @@ def _build() -> tuple[InputInfo, ...]:
         meaning = f"mean of {suffix} over the last 5 steps (0.5 s)"
         latex = rf"\bar{{{base}}}_{sub}"
         out.append(InputInfo(len(out), "m_" + suffix, latex, "mean", meaning, -1.0, 1.0))
-    assert tuple(info.name for info in out) == INPUT_NAMES
+    assert len(out) == N_INPUTS  # the kernel feeds currigen.gp.N_INPUTS values
     return tuple(out)
 
 
@@ -78,8 +79,33 @@ SCALES = (
 #: The 21 inputs in input order.
 INPUTS: tuple[InputInfo, ...] = _build()
 
+#: Name of every input, in input order (the names of formulas and policy files).
+INPUT_NAMES: tuple[str, ...] = tuple(info.name for info in INPUTS)
+
 #: LaTeX symbol of every input, in input order.
 LATEX_NAMES: tuple[str, ...] = tuple(info.latex for info in INPUTS)
+
+# Rays and the target distance are capped, then scaled with exact arithmetic, so they never
+# leave [-1, 1] (nor their trends [-2, 2]); the wrapped target angle can round an ulp past
+# +-pi, so the bounds of the three angle inputs get this relative margin.
+_ANGLE_MARGIN = 1e-9
+
+
+def _widened(info: InputInfo) -> tuple[float, float]:
+    m = _ANGLE_MARGIN if info.name.endswith("target_angle") else 0.0
+    return info.low * (1 + m), info.high * (1 + m)
+
+
+#: The inputs as :mod:`currigen.gp` prints and simplifies them: names, symbols and the bounds
+#: (with the angle margin) that the ``in-range`` input domain assumes.
+NAVIGATION_INPUTS = InputSpace(
+    names=INPUT_NAMES,
+    latex=LATEX_NAMES,
+    low=tuple(_widened(info)[0] for info in INPUTS),
+    high=tuple(_widened(info)[1] for info in INPUTS),
+    summary="the 21 controller inputs",
+    order="docs/inputs.md",
+)
 
 #: How to read a formula's operators and its output; printed under every formula.
 CONVENTIONS = (
