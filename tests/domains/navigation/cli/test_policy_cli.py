@@ -101,7 +101,7 @@ def test_a_slow_sympy_is_cut_off_at_the_time_limit_and_the_exact_formula_shown(
 
     import currigen.gp._formula
 
-    def stuck(node):
+    def stuck(node, space=None):
         time.sleep(30)
 
     monkeypatch.setattr(currigen.gp._formula, "to_sympy", stuck)
