@@ -34,7 +34,7 @@ def test_copy_writes_a_folder_that_run_accepts_and_refuses_a_folder_in_use(tmp_p
     shown = _invoke("prompt", "show", str(target), "--message", "repair")
     assert shown.exit_code == 0 and "row 7 has 14 characters" in shown.output  # the domain's words
     again = _invoke("prompt", "copy", "paper", str(target))
-    assert again.exit_code == 2 and "not an empty folder" in again.output
+    assert again.exit_code == 2 and "is not empty" in again.output
 
 
 def test_show_names_a_broken_folder_and_what_is_wrong(tmp_path):
