@@ -101,3 +101,22 @@ def test_pictures_sent_with_no_report_draws_nothing_and_the_report_draws_them_la
     assert result.exit_code == 0, result.output
     assert sorted(p.name for p in (out / "stages" / "stage_02").glob("*.png")) == [
         "behaviour.png", "progression.png", "test.png"]  # fmt: skip
+
+
+def test_the_run_table_keeps_every_number_whole_at_80_columns(tmp_path):
+    from rich.console import Console
+
+    from currigen.cli._run_summary import summary_table
+    from currigen.curriculum._rundir import RunDirectory
+
+    out = tmp_path / "run"
+    args = ["run", "--teacher", "random", "--stages", "2", "--evals", "20", "--quiet"]
+    assert _invoke(*args, "--no-report", "--out", str(out)).exit_code == 0
+    summary = RunDirectory(out).read_summary()
+    long = summary.stages[0].model_copy(update={"case_name": "c" * 70, "source": "repaired"})
+    summary = summary.model_copy(update={"stages": [long, *summary.stages[1:]]})
+    console = Console(width=80, record=True)
+    console.print(summary_table(summary))
+    text = console.export_text()
+    assert "…" not in text
+    assert f"{summary.stages[1].metrics.f_test:.3f}" in text

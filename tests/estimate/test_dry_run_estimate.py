@@ -40,7 +40,7 @@ def _reply(k: int) -> str:
 def _fast(monkeypatch):
     monkeypatch.setenv(KEY_ENV, "sk-test")
     monkeypatch.setattr(
-        "currigen.estimate._table.calibrate", lambda domain="navigation", options=None: FIXED
+        "currigen.estimate._table.calibrate", lambda domain="navigation", options=None, **_: FIXED
     )
 
 
@@ -256,3 +256,57 @@ def test_a_validation_feedback_run_matches_its_estimate_within_30_percent(tmp_pa
         sent = sum(r.input_tokens for r in fake.requests)
     assert estimate.input_tokens > without_v.input_tokens  # the numbers and a third image
     assert abs(estimate.input_tokens - sent) <= 0.3 * sent, (estimate.input_tokens, sent)
+
+
+def _text(*args: str, width: int = 80) -> str:
+    result = CliRunner().invoke(cli, list(args), terminal_width=width)
+    assert result.exit_code == 0, result.output
+    return result.output
+
+
+def test_a_dry_run_piped_at_80_columns_shows_every_number_whole(tmp_path):
+    long_path = tmp_path / ("a-rather-long-folder-name-" * 3) / "cases.txt"
+    long_path.parent.mkdir(parents=True)
+    long_path.write_text("".join(f"c{i} {a.grid}\n" for i, a in enumerate(EXPERT)))
+    out = _text("run", "--teacher", f"file:{long_path}", "--dry-run")
+    assert "…" not in out, out
+    assert f"teacher: file:{long_path}" in out
+    row = next(line for line in out.splitlines() if line.lstrip().startswith("run "))
+    # 360,000 episodes x 1 ms x 0.9, the ratio of a whole progressive run to the calibration
+    assert row.split()[-4:] == ["1", "360.0k", "5", "min"], row  # no LLM columns offline
+
+
+def test_the_campaign_rows_add_up_to_the_total_with_workers():
+    from rich.console import Console
+
+    from currigen.estimate import Estimate, estimate_table
+
+    rows = [
+        Estimate("a", 10, 0, 0, 0, 0, 0.0, None, 100, 600.0, 600.0),
+        Estimate("b", 10, 0, 0, 0, 0, 0.0, None, 100, 1200.0, 1200.0),
+    ]
+    console = Console(file=io.StringIO(), width=80)
+    console.print(estimate_table(rows, title="t", workers=2, overhead_s=30.0))
+    lines = console.file.getvalue().splitlines()
+    walls = {line.split()[0]: line.split()[-2:] for line in lines if line.split()}
+    assert walls["a"] == ["5", "min"] and walls["b"] == ["10", "min"]  # each over 2 workers
+    assert walls["analysis"] == ["30", "s"] and walls["total"] == ["16", "min"]  # 5+10+0.5
+
+
+def test_the_wall_time_model_reproduces_the_committed_paper_campaign_within_30_percent():
+    # docs/reproduction/paper-s15: campaigns/paper.toml, methods expert, random, procedural,
+    # --workers 2, measured 1,961 s (32 min 41 s) on 2026-12-23. The calibration that day is
+    # today's scaled by the kernel's speed then and now (221 ns per robot-step then, in
+    # docs/reproduction/bench/2026-12-23-s15-full-run.json; docs/cost-estimate.md).
+    from currigen.estimate._table import CAMPAIGN_OVERHEAD_S, campaign_estimates, total
+    from currigen.experiments import load_campaign
+
+    that_day = Calibration(seconds_per_episode=0.204e-3, episodes=2000, seconds=0.41, parallel=2)
+    rows = campaign_estimates(
+        load_campaign("campaigns/paper.toml"),
+        ["expert", "random", "procedural"],
+        calibration=that_day,
+        parallel=2,
+    )
+    wall = total(rows).wall_s / 2 + CAMPAIGN_OVERHEAD_S
+    assert 0.7 * 1961 <= wall <= 1.3 * 1961, wall

@@ -41,7 +41,10 @@ def summary_table(summary: RunSummary) -> Table:
         collapse_padding=True,
     )
     for column in columns:
-        table.add_column(column, justify="left" if column == "case" else "right")
+        if column == "case":  # a long case name folds; the numbers keep their width
+            table.add_column(column, justify="left", overflow="fold")
+        else:
+            table.add_column(column, justify="right", no_wrap=True, min_width=len(column))
     for s in summary.stages:
         m = s.metrics
         case = s.case_name if s.source == "teacher" else f"{s.case_name} ({s.source})"

@@ -112,6 +112,23 @@ def _asks_a_person(config: RunConfig) -> bool:
     return check_spec(config.teacher).asks_a_person
 
 
+#: Seconds per training episode of a whole run over the calibration's seconds per episode,
+#: by administration. A whole run also scores its policies on the test cases after every
+#: stage, lets the teacher screen its candidates and writes its files, but it steps a bag of
+#: up to 8 cases together and caches repeated episodes, which the short calibration stage on
+#: 4 cases does not. Fitted to the paper campaign's offline part as committed
+#: (docs/reproduction/paper-s15: 2,062 s for 30 progressive runs, 1,800 s for 30 batch runs,
+#: 2 workers) with that day's machine speed, and checked against whole runs timed beside the
+#: calibration on 2027-01 (docs/cost-estimate.md, "Wall time").
+RUN_PER_CALIBRATION = {"progressive": 0.9, "batch": 0.8}
+
+
+def run_seconds(config: RunConfig, calibration: Calibration) -> float:
+    """The optimizer's seconds of one run of ``config`` at the calibration's pace."""
+    ratio = RUN_PER_CALIBRATION.get(config.administration, 1.0)
+    return run_episodes(config) * calibration.seconds_per_episode * ratio
+
+
 def estimate_run(
     config: RunConfig, *, calibration: Calibration | None = None, name: str = "run"
 ) -> Estimate:
@@ -124,7 +141,7 @@ def estimate_run(
         name: Label of the estimate.
     """
     episodes = run_episodes(config)
-    optimizer_s = None if calibration is None else episodes * calibration.seconds_per_episode
+    optimizer_s = None if calibration is None else run_seconds(config, calibration)
     settings = _llm(config)
     if settings is None:
         return Estimate(

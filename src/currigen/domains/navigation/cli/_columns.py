@@ -44,10 +44,11 @@ def policy_table(title: Any, arenas: Iterable[Mapping[str, Any]]):
     from rich.table import Table
 
     table = Table(title=title, caption=POLICY_LEGEND, caption_justify="left")
-    table.add_column("arena")
-    table.add_column(F, justify="right")
-    table.add_column(FINAL_DISTANCE, justify="right")
-    table.add_column(REACHED, justify="center")
+    # Numbers keep their width at 80 columns; only a long arena name folds onto more lines.
+    table.add_column("arena", overflow="fold")
+    table.add_column(F, justify="right", no_wrap=True, min_width=6)
+    table.add_column(FINAL_DISTANCE, justify="right", no_wrap=True, min_width=len(FINAL_DISTANCE))
+    table.add_column(REACHED, justify="center", no_wrap=True, min_width=len(REACHED))
     for r in arenas:
         table.add_row(r["name"], f"{r['fitness']:.4f}", f"{r['final_distance']:.4f}",
                       "yes" if r["reached"] else "no")  # fmt: skip
