@@ -6,6 +6,7 @@ import json
 import shutil
 import subprocess
 from importlib import metadata
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
@@ -15,6 +16,7 @@ from currigen.domains.navigation.bench._environment import (
     PACKAGES,
     cpu_model,
     environment,
+    repo_root,
     source_commit,
 )
 from currigen.domains.navigation.cli.bench import _environment_line
@@ -89,3 +91,14 @@ def test_bench_json_carries_the_environment(monkeypatch):
     result = CliRunner().invoke(cli, ["bench", "--json", "--baseline", "none"])
     assert result.exit_code == 0, result.output
     assert json.loads(result.output)["environment"]["packages"]["numba"]
+
+
+def test_the_bench_finds_the_checkout_it_runs_from():
+    # The bench sits four folders below src/; a worktree's .git is a file, a clone's a folder.
+    import currigen
+
+    checkout = Path(__file__).resolve().parents[4]
+    if Path(currigen.__file__).resolve().parents[2] != checkout:
+        pytest.skip("currigen is not imported from this checkout")
+    assert repo_root() == checkout
+    assert source_commit() is not None

@@ -26,6 +26,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from currigen.domains.navigation.bench._environment import repo_root
+
 #: main before the issue-12 speed-ups: the "today" of the issue's 49-60 s figure.
 BASELINE_REV = "4d5b0f9"
 
@@ -41,14 +43,6 @@ class Version:
 
     label: str
     src: Path | None
-
-
-def _repo_root() -> Path | None:
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        if (parent / ".git").exists():
-            return parent
-    return None
 
 
 def _cache_dir() -> Path:
@@ -79,7 +73,7 @@ def baseline_source(spec: str) -> Version:
 
 def _export_revision(rev: str) -> Path:
     """``src/`` of ``rev`` exported once into the user cache (its numba cache lives there)."""
-    root = _repo_root()
+    root = repo_root()
     if root is None:
         raise BaselineError(
             "this currigen is not installed from a git checkout, so the previous release "

@@ -53,14 +53,22 @@ def cpu_model(cpuinfo: Path = Path("/proc/cpuinfo")) -> str:
     return platform.processor() or platform.machine() or "unknown"
 
 
+def repo_root() -> Path | None:
+    """The git checkout (or worktree) this package's files sit in, or None outside one."""
+    for parent in Path(__file__).resolve().parents:
+        if (parent / ".git").exists():  # a folder in a clone, a file in a worktree
+            return parent
+    return None
+
+
 def source_commit(root: Path | None = None) -> dict | None:
     """``{"sha", "dirty"}`` of the git checkout currigen runs from, or None outside one.
 
     ``dirty`` is True when tracked files differ from the commit, so a figure measured on
     uncommitted changes says so.
     """
-    root = root or Path(__file__).resolve().parents[3]
-    if not (root / ".git").exists():
+    root = root or repo_root()
+    if root is None or not (root / ".git").exists():
         return None
     try:
         sha = _git(root, "rev-parse", "HEAD")
