@@ -127,6 +127,7 @@ CASES: list[tuple[str, int]] = [
     ("campaign campaigns/smoke.toml", 2),  # no --out
     ("campaign campaigns/smoke.toml --plan TMP", 2),  # not a finished campaign
     ("report TMP", 2),
+    ("report FINISHED --runs", 2),  # --runs is for a campaign
     ("report TMP/missing", 2),
     ("prompt show nosuch", 2),
     ("prompt copy paper FULL", 2),

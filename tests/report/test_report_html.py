@@ -238,3 +238,43 @@ def test_campaign_report_opens_with_the_comparison_table_and_the_paper_figure(
         row = summary[(summary["method"] == method) & (summary["metric"] == metric)]
         assert float(value) == float(row["median"].iloc[0])
     assert headline.count("best</span>") == 4 and "vs best: " in headline and ", p " in headline
+
+
+def test_a_procedural_run_shows_its_teachers_validation_bag_not_the_unused_modality_one():
+    from currigen.report._config_table import config_table
+
+    config = {
+        "teacher": "procedural",
+        "feedback": None,
+        "validation_size": 12,
+        "validation_seed": None,
+        "select": "train",
+        "selection_size": 12,
+    }
+    table = config_table(config, {})
+    assert "validation size 12" not in table and ">validation size<" not in table
+    assert "teacher option validation_size" in table and "24" in table  # the screen's bag
+    assert "not used: the run&#x27;s validation bag is sent only with feedback nv" in table
+    with_v = config_table({**config, "feedback": "npbv"}, {})
+    assert "12 cases in the validation bag sent with the feedback" in with_v
+
+
+def test_the_campaign_report_links_every_run_and_runs_writes_their_reports(campaign_dir, tmp_path):
+    import shutil
+
+    root = tmp_path / "campaign"
+    shutil.copytree(campaign_dir, root)
+    html = render_report(root, analyse=False)
+    assert 'href="runs/expert/rep_01"' in html  # the folder, until its report is written
+    result = CliRunner().invoke(cli, ["report", str(root), "--runs", "--no-analysis"])
+    assert result.exit_code == 0, result.output
+    assert (root / "runs" / "expert" / "rep_01" / "report.html").is_file()
+    html = (root / "report.html").read_text()
+    assert 'href="runs/expert/rep_01/report.html"' in html
+    assert 'href="runs/random/rep_03_batch/report.html"' in html
+
+
+def test_the_run_report_speaks_the_clis_names_and_shows_no_duplicate_column(run_html):
+    for name in ("f(s*; C_train)", "f(s*; C_test)", "min_s f(s; C_test)"):
+        assert name in run_html
+    assert "<th>f train</th>" not in run_html and "<th>archive best test</th>" not in run_html

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from currigen.curriculum._metrics import METRIC_NAMES
+
 F = "f"
 MEAN_QUALITY = "mean quality"
-F_TRAIN = "f(s*; C_train)"
-F_TEST = "f(s*; C_test)"
-ARCHIVE_BEST_TEST = "min_s f(s; C_test)"
+F_TRAIN = METRIC_NAMES["f_train"]
+F_TEST = METRIC_NAMES["f_test"]
+ARCHIVE_BEST_TEST = METRIC_NAMES["archive_best_test"]
 
 # Short enough that "  name  meaning" fits 80 columns in --help.
 MEANINGS: dict[str, str] = {

@@ -72,6 +72,16 @@ class TestSetScore(BaseModel):
     f_val_test: float | None = None
 
 
+#: The one name of each stage metric, wherever a person reads it: the CLI's tables and
+#: totals, the run and campaign reports (design §4's notation; lower is better for all).
+METRIC_NAMES = {
+    "f_train": "f(s*; C_train)",
+    "f_test": "f(s*; C_test)",
+    "archive_best_test": "min_s f(s; C_test)",
+    "f_val_test": "f(s_v; C_test)",
+}
+
+
 class StageMetrics(BaseModel):
     """A stage's assessment (``metrics.json``): train and held-out numbers of its results.
 

@@ -72,7 +72,30 @@ def _design(campaign: dict) -> str:
     )
 
 
-def _runs(state: dict) -> str:
+def _run_links(root: Path, runs: dict) -> str:
+    """Every run with its status and time, linked to its own report (or, before that report
+    is written, to its folder): the drill-down from the campaign to one run."""
+    from currigen._clock import clock
+
+    rows = []
+    for key, r in runs.items():
+        folder = str(r.get("path") or "")
+        target = f"{folder}/report.html" if (root / folder / "report.html").is_file() else folder
+        seconds = r.get("wall_time_s")
+        took = clock(seconds) if isinstance(seconds, int | float) else "-"
+        link = f'<a href="{esc(target)}">{esc(key)}</a>' if folder else esc(key)
+        rows.append(f"<tr><td>{link}</td><td>{status(r['status'])}</td><td>{took}</td></tr>")
+    return (
+        f"<details><summary>Every run ({len(rows)}), linked to its own report</summary>"
+        '<p class="note">A run links to its folder until its report is written: '
+        "<code>currigen report DIR --runs</code> writes every run's report (and this one), "
+        "<code>currigen report DIR/runs/METHOD/rep_01</code> one.</p>"
+        '<div class="scroll"><table><thead><tr><th>run</th><th>status</th><th>wall time</th>'
+        f"</tr></thead><tbody>{''.join(rows)}</tbody></table></div></details>"
+    )
+
+
+def _runs(state: dict, root: Path | None = None) -> str:
     runs = state.get("runs", {})
     counts: dict[str, int] = {}
     for r in runs.values():
@@ -90,6 +113,8 @@ def _runs(state: dict) -> str:
             f'<details><summary class="error">{esc(key)} failed</summary>'
             f'<pre class="error">{esc(r.get("error"))}</pre></details>'
         )
+    if root is not None and runs:
+        parts.append(_run_links(root, runs))
     return "".join(parts)
 
 
@@ -174,7 +199,7 @@ def campaign_report(root: Path) -> tuple[str, str, str]:
         *([("claims", "The paper's claims", claims)] if claims else []),
         ("design", "Design", _design(campaign)),
         ("methods", "Methods", _methods(campaign)),
-        ("runs", "Runs", _runs(state)),
+        ("runs", "Runs", _runs(state, root)),
         ("verdicts", "Verdicts", verdicts_section(root)),
         ("figures", "Figures", _figures(root)),
         ("statistics", "Statistics", _stats_tables(root)),

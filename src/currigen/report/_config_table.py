@@ -115,6 +115,29 @@ def _pictures(value: Any, config: Mapping[str, Any]) -> str:
     return "all: every stage's pictures drawn as the run went"
 
 
+def _validation_size(value: Any, config: Mapping[str, Any]) -> str:
+    # The run's validation bag is the one feedback modality v sends; a teacher's own bag (the
+    # procedural teacher's screen) is a teacher option, listed with the teacher's rows.
+    if "v" not in str(config.get("feedback") or ""):
+        return (
+            "not used: the run's validation bag is sent only with feedback nv, npv or npbv "
+            "(a teacher's own validation bag is among its options)"
+        )
+    return _count(value, "cases in the validation bag sent with the feedback")
+
+
+def _validation_seed(value: Any, config: Mapping[str, Any]) -> str:
+    if "v" not in str(config.get("feedback") or ""):
+        return "not used: no validation bag is sent"
+    return "derived from the run seed" if value is None else str(value)
+
+
+def _select(value: Any, config: Mapping[str, Any]) -> str:
+    if value == "validation":
+        return "validation: best.json holds s_v, the archive member best on the selection bag"
+    return "train: best.json holds s*, the archive member best on the training bag"
+
+
 #: setting -> (label, how its value reads). Order is the table's order; a setting that a
 #: run directory of another version lacks is left out, one this table does not know is shown
 #: as plain words.
@@ -137,6 +160,13 @@ _ROWS: dict[str, tuple[str, Callable[[Any, Mapping[str, Any]], str]]] = {
     "top_k": ("top_k (probe)", _top_k),
     "image_size": ("image size", _image_size),
     "pictures": ("stage pictures", _pictures),
+    "validation_size": ("validation bag (modality v)", _validation_size),
+    "validation_seed": ("validation seed (modality v)", _validation_seed),
+    "select": ("final policy", _select),
+    "selection_size": (
+        "selection bag",
+        lambda v, c: _count(v, "cases that pick s_v (never test cases)"),
+    ),
 }
 
 

@@ -19,6 +19,7 @@ from currigen.curriculum import (
     draw_missing_pictures,
     stage_pictures,
 )
+from currigen.curriculum._metrics import METRIC_NAMES
 from currigen.curriculum._rundir import split_config_document
 from currigen.report._config_table import config_table, totals_table
 from currigen.report._conversation import (
@@ -34,16 +35,22 @@ from currigen.report._html import case_html, esc, img, img_file, status, table, 
 from currigen.teachers import resolved_options
 
 
-def _scores(rows: list[dict], caption: str) -> str:
-    """Per-case scores: the contract's columns, then every extra the domain recorded."""
+def _scores(rows: list[dict], caption: str, view: DomainView) -> str:
+    """Per-case scores: the contract's columns, headed with the domain's names (``d(600)``,
+    ``reached``), then every extra the domain recorded that is not the quality again (for
+    navigation the final distance is the quality)."""
     extras = list(dict.fromkeys(k for r in rows for k in (r.get("extras") or {})))
+    extras = [
+        k for k in extras if any((r.get("extras") or {}).get(k) != r.get("quality") for r in rows)
+    ]
     return table(
         (
             [r.get("name"), r.get("fitness"), r.get("quality"), r.get("solved")]
             + [(r.get("extras") or {}).get(k) for k in extras]
             for r in rows
         ),
-        ["case", "f", "quality", "solved", *(k.replace("_", " ") for k in extras)],
+        ["case", "f", view.quality_label, view.solved_rule().word]
+        + [k.replace("_", " ") for k in extras],
         caption=caption,
     )
 
@@ -98,10 +105,10 @@ def _stage(
                 ]
             ],
             [
-                "f train",
-                "f test",
-                "archive best test",
-                "s_v test (chosen on validation)",
+                METRIC_NAMES["f_train"],
+                METRIC_NAMES["f_test"],
+                METRIC_NAMES["archive_best_test"],
+                f"{METRIC_NAMES['f_val_test']} (s_v: chosen on validation)",
                 view.quality_heading,
                 "evaluations",
                 "wall time (s)",
@@ -122,13 +129,19 @@ def _stage(
                     ]
                     for t in m["test_sets"]
                 ],
-                ["test set", "cases", "f test", "archive best test", "s_v test"],
+                [
+                    "test set",
+                    "cases",
+                    METRIC_NAMES["f_test"],
+                    METRIC_NAMES["archive_best_test"],
+                    METRIC_NAMES["f_val_test"],
+                ],
             )
         )
     parts.append(
         '<div class="figures">'
-        + _scores(m.get("train", []), "training cases")
-        + _scores(m.get("test", []), f"test {view.case_noun}s")
+        + _scores(m.get("train", []), "training cases", view)
+        + _scores(m.get("test", []), f"test {view.case_noun}s", view)
         + "</div>"
     )
     figs = [
@@ -241,7 +254,7 @@ def run_report(run_dir: Path) -> tuple[str, str, str]:
         sections.append(("final", "Test results of the final s*", 1))
         rest.append(
             '<h2 id="final">Test results of the final s*</h2>'
-            + _scores(stages[-1]["metrics"].get("test", []), f"test {view.case_noun}s")
+            + _scores(stages[-1]["metrics"].get("test", []), f"test {view.case_noun}s", view)
             + _stored_formula(run_dir)
         )
     toc_entries = [("headline", "Final policy s* on the test cases", 1), *sections]

@@ -83,7 +83,10 @@ class NavigationView:
         by = "SymPy" if formula.method == "sympy" else "exact rewriting"
         about = (
             f"{formula.nodes} nodes (the tree has {formula.tree_nodes}), by {by}; it equals the "
-            f"tree {DOMAIN_TEXT[formula.inputs]}, which is every input the robot can sense."
+            f"tree {DOMAIN_TEXT[formula.inputs]}, which is every input the robot can sense. "
+            "`currigen policy show RUN --inputs in-range` prints this form; its default, "
+            "--inputs finite, also keeps the branches for inputs the robot never senses, so it "
+            "can be longer."
         )
         if formula.note:
             about += f" ({formula.note}.)"

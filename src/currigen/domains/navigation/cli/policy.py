@@ -192,7 +192,7 @@ def _report(formula, tree, width: int) -> list[str]:
         if narrower.nodes < formula.nodes:
             lines.append(
                 f"         {narrower.nodes} nodes with --inputs in-range (branches the robot "
-                "can never take dropped)"
+                "can never take dropped; the form the run report shows)"
             )
     lines += ["", *wrap_formula(f"a' = {formula.text}", width=width, indent=6), ""]
     for convention in CONVENTIONS:
