@@ -1,16 +1,17 @@
 """Whether numba's on-disk cache already holds the simulator's kernels.
 
 The first run after installing (or after the kernels' source changed) compiles them, about a
-minute and a half on the project's 2-core machine, inside its first stage; later runs load them
+minute on the project's 2-core machine, inside its first stage; later runs load them
 from ``__pycache__`` in a few seconds. Progress lines say so instead of letting that stage look
 like the pace of the run (issue 28).
 """
 
 from __future__ import annotations
 
-#: Seconds the first stage of a first run spends compiling, measured on the project's 2-core
-#: machine: the first stage of `currigen run` took 80-100 s against 2-10 s with the cache.
-FIRST_COMPILE_S = 90.0
+#: Seconds the first stage of a first run spends compiling, on the project's 2-core machine:
+#: the first stage of `currigen run` took 32 s (expert teacher, load 3), 80 s (issue 28) and
+#: 100 s (procedural, load 7), against 1-10 s with the cache.
+FIRST_COMPILE_S = 60.0
 
 
 def kernels_cached(profile: str = "paper") -> bool | None:
