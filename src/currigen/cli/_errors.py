@@ -64,9 +64,15 @@ def _usage_types() -> tuple[type[BaseException], ...]:
     # CaseInputError: any domain's bad case text, case file or case set name (navigation's
     # arena errors derive from it).
     return (
-        CaseInputError, CampaignError, TreeFormatError, RunDirectoryError, PromptError,
-        PluginError, JSONInputError, ValidationError,
-    )  # fmt: skip
+        CaseInputError,
+        CampaignError,
+        TreeFormatError,
+        RunDirectoryError,
+        PromptError,
+        PluginError,
+        JSONInputError,
+        ValidationError,
+    )
 
 
 def _runtime_types() -> tuple[type[BaseException], ...]:

@@ -48,8 +48,14 @@ def summary_table(summary: RunSummary) -> Table:
     for s in summary.stages:
         m = s.metrics
         case = s.case_name if s.source == "teacher" else f"{s.case_name} ({s.source})"
-        table.add_row(str(s.stage), case, _fmt(m.quality_mean), _fmt(m.f_train),
-                      _fmt(m.f_test), _fmt(m.archive_best_test))  # fmt: skip
+        table.add_row(
+            str(s.stage),
+            case,
+            _fmt(m.quality_mean),
+            _fmt(m.f_train),
+            _fmt(m.f_test),
+            _fmt(m.archive_best_test),
+        )
     return table
 
 

@@ -63,18 +63,29 @@ def _example_feedback(domain, feedback: str, stages: int, after: int):
             names = [str(getattr(c, "name", "") or n) for c, n in zip(cases, names, strict=True)]
         optimal = domain.describe().scale.optimal_below
         validation = ValidationRecord(
-            case_names=names, quality=shown,
-            solved=[q < optimal for q in shown], quality_mean=sum(shown) / 3,
-            archive_best_mean=0.19, archive_size=60,
-        )  # fmt: skip
+            case_names=names,
+            quality=shown,
+            solved=[q < optimal for q in shown],
+            quality_mean=sum(shown) / 3,
+            archive_best_mean=0.19,
+            archive_size=60,
+        )
     return StageFeedback(
-        stage=after, n_stages=stages, feedback=feedback,
-        case_names=tuple(f"s{i}" for i in range(after)), case_texts=("",) * after,
-        quality=quality, fitness=quality, best_fitness=sum(quality) / after,
-        quality_mean=sum(quality) / after, newest_quality=quality[-1],
-        progression_png=b"", behaviour_png=b"", validation=validation,
+        stage=after,
+        n_stages=stages,
+        feedback=feedback,
+        case_names=tuple(f"s{i}" for i in range(after)),
+        case_texts=("",) * after,
+        quality=quality,
+        fitness=quality,
+        best_fitness=sum(quality) / after,
+        quality_mean=sum(quality) / after,
+        newest_quality=quality[-1],
+        progression_png=b"",
+        behaviour_png=b"",
+        validation=validation,
         validation_png=b"" if validation else None,
-    )  # fmt: skip
+    )
 
 
 @click.group()
@@ -89,10 +100,16 @@ def prompt() -> None:
 
 @prompt.command()
 @click.argument("preset", default="paper")
-@click.option("--feedback", type=click.Choice(FEEDBACK_MODALITIES), default="npb",
-              show_default=True, help=FEEDBACK_HELP)  # fmt: skip
-@click.option("--stages", default=8, show_default=True, type=click.IntRange(2, 100),
-              help="Stages of the run.")  # fmt: skip
+@click.option(
+    "--feedback",
+    type=click.Choice(FEEDBACK_MODALITIES),
+    default="npb",
+    show_default=True,
+    help=FEEDBACK_HELP,
+)
+@click.option(
+    "--stages", default=8, show_default=True, type=click.IntRange(2, 100), help="Stages of the run."
+)
 @click.option(
     "--message",
     type=click.Choice(["system", "context", "feedback", "repair", "static"]),
@@ -100,8 +117,13 @@ def prompt() -> None:
     show_default=True,
     help="Which message to show.",
 )
-@click.option("--after", default=2, show_default=True, type=click.IntRange(1, 99),
-              help="For --message feedback: the stage just finished.")  # fmt: skip
+@click.option(
+    "--after",
+    default=2,
+    show_default=True,
+    type=click.IntRange(1, 99),
+    help="For --message feedback: the stage just finished.",
+)
 @click.option(
     "--domain",
     "domain_name",

@@ -111,9 +111,15 @@ def selftest(tests_dir: Path | None) -> None:
             "CURRIGEN_SELFTEST_SECRET": key,
         }
         command = [
-            sys.executable, "-m", "pytest", *(str(folder / s) for s in SUITES), "-q",
-            "-p", "no:cacheprovider", f"--basetemp={Path(scratch) / 'work'}",
-        ]  # fmt: skip
+            sys.executable,
+            "-m",
+            "pytest",
+            *(str(folder / s) for s in SUITES),
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            f"--basetemp={Path(scratch) / 'work'}",
+        ]
         click.echo(f"running the quick suites in {folder} (about two minutes) ...", err=True)
         started = time.perf_counter()
         result = _run_saying_so(command, env)

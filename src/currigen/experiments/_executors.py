@@ -170,8 +170,11 @@ class RayExecutor:
                 self.retried.append((what, reason))
                 log.warning(
                     "ray lost %s (%s); submitting it again, attempt %d of %d",
-                    what, reason, attempt + 1, self.max_retries + 1,
-                )  # fmt: skip
+                    what,
+                    reason,
+                    attempt + 1,
+                    self.max_retries + 1,
+                )
                 self._launch(outer, fn, args, attempt + 1)
             else:
                 outer.set_exception(error)

@@ -258,8 +258,14 @@ def headline_figure(
     right.set_title("final stage (brackets: Holm p < 0.05)", fontsize=9)
     handles, names = left.get_legend_handles_labels()
     if handles:
-        fig.legend(handles, names, loc="outside upper center", ncols=min(len(names), 6),
-                   frameon=False, fontsize=8)  # fmt: skip
+        fig.legend(
+            handles,
+            names,
+            loc="outside upper center",
+            ncols=min(len(names), 6),
+            frameon=False,
+            fontsize=8,
+        )
     return fig
 
 

@@ -110,14 +110,24 @@ def headline_curve_figure(run_dir: str | Path) -> plt.Figure:
     train = [np.nan if s.metrics.f_train is None else s.metrics.f_train for s in stages]
     ax.plot(x, test, marker="o", color=OKABE_ITO[1], linewidth=2, label=AXIS_LABELS["f_test"])
     ax.plot(
-        x, train, marker=".", color="0.45", linewidth=1, linestyle="--",
+        x,
+        train,
+        marker=".",
+        color="0.45",
+        linewidth=1,
+        linestyle="--",
         label=AXIS_LABELS["f_train"] + " (its training cases)",
-    )  # fmt: skip
+    )
     if stages:
         ax.annotate(
-            f"{test[-1]:.3f}", (x[-1], test[-1]), textcoords="offset points", xytext=(-6, 6),
-            ha="right", fontsize=8, color=OKABE_ITO[1],
-        )  # fmt: skip
+            f"{test[-1]:.3f}",
+            (x[-1], test[-1]),
+            textcoords="offset points",
+            xytext=(-6, 6),
+            ha="right",
+            fontsize=8,
+            color=OKABE_ITO[1],
+        )
     ax.set(xlabel="stage", ylabel="mean f (lower is better)")
     ax.set_title(r"training curve of $s^\star$ on the test cases", fontsize=9)
     ax.grid(alpha=0.3)

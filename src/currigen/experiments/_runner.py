@@ -125,7 +125,7 @@ def plan_jobs(
                     str(run_dir),
                     config,
                     work=progressive_work,
-                )  # fmt: skip
+                )
             )
             if budget is not None:
                 batch.append(
@@ -140,7 +140,7 @@ def plan_jobs(
                         source_dir=str(run_dir),
                         batch_budget=budget,
                         work=float(budget * s.stages),
-                    )  # fmt: skip
+                    )
                 )
     return progressive, batch, skipped
 

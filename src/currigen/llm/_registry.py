@@ -21,8 +21,13 @@ from currigen.llm._base import BaseProvider, ChatProvider
 from currigen.llm._openai import OpenAIProvider
 from currigen.llm._settings import ProviderSettings
 
-__all__ = ["DEFAULT_PROVIDER", "PROVIDERS", "available_providers", "make_provider",
-           "provider_class"]  # fmt: skip
+__all__ = [
+    "DEFAULT_PROVIDER",
+    "PROVIDERS",
+    "available_providers",
+    "make_provider",
+    "provider_class",
+]
 
 #: The provider an LLM method of a campaign uses when it names none.
 DEFAULT_PROVIDER = AnthropicProvider.name

@@ -88,8 +88,10 @@ class MapElitesOptimizer:
         result: StageResult = outcome.state
         folder.mkdir(parents=True, exist_ok=True)
         result.archive.save(folder / "archive.json", self.problem.genotype)
-        progression = {"case_names": list(result.archive.case_names),
-                       **result.progression.to_dict()}  # fmt: skip
+        progression = {
+            "case_names": list(result.archive.case_names),
+            **result.progression.to_dict(),
+        }
         atomic_write_text(folder / "progression.json", json.dumps(progression))
         state = MapElitesState(result.archive, result.progression, int(result.evaluations))
         self.save_best(state, folder / "best.json")

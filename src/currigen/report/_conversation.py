@@ -87,8 +87,10 @@ def text_html(text: object) -> str:
             span = f'<span class="gridtext" style="width:{width}ch">{esc(match.group())}</span>'
             out.append(span)
         else:
-            lines = "".join(f"<span>{esc(r)}{'|' if i < len(rows) - 1 else ''}</span>"
-                            for i, r in enumerate(rows))  # fmt: skip
+            lines = "".join(
+                f"<span>{esc(r)}{'|' if i < len(rows) - 1 else ''}</span>"
+                for i, r in enumerate(rows)
+            )
             out.append(f'<span class="gridtext ragged">{lines}</span>')
         last = match.end()
     out.append(esc(text[last:]))

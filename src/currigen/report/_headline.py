@@ -76,7 +76,7 @@ def run_headline(
                 statistics.median(fitness),
                 f"{statistics.median(fitness):.3f}",
                 "median f",
-            )  # fmt: skip
+            )
             + _kpi("solved", solved, f"{solved} of {len(test)}", f"test cases {rule.word}")
             + "</div>"
             + f'<p class="note definition">{esc(rule.sentence)}</p>'

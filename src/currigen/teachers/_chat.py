@@ -173,8 +173,9 @@ class ChatTeacher:
         self._start(history.context, snapshot=False)
         self.stage = len(history.proposals)
         self.messages = self._replayed(history)
-        opening = next((e.text for e in history.transcript if e.kind == "context"
-                        and e.role == "user"), None)  # fmt: skip
+        opening = next(
+            (e.text for e in history.transcript if e.kind == "context" and e.role == "user"), None
+        )
         if opening is not None and opening != self._book().context():
             # A run from before the snapshot existed, or one whose snapshot was removed.
             logger.warning(

@@ -275,8 +275,11 @@ def load_preset(spec: str) -> PromptPreset:
     builtin = builtin_presets()
     if spec in builtin:
         folder = builtin[spec]
-        sources = {p.name: p.read_text(encoding="utf-8") for p in folder.iterdir()
-                   if p.name.endswith(".md")}  # fmt: skip
+        sources = {
+            p.name: p.read_text(encoding="utf-8")
+            for p in folder.iterdir()
+            if p.name.endswith(".md")
+        }
         meta = folder / "preset.toml"
         return _preset(spec, sources, meta.read_text(encoding="utf-8"), "preset.toml")
     path = Path(spec).expanduser()

@@ -266,44 +266,92 @@ DEFAULT_TEACHER = "procedural"
 DEFAULT_LLM_TEACHER = "llm"
 
 _BUILTINS: tuple[tuple[str, TeacherPlugin], ...] = (
-    ("procedural", TeacherPlugin(
-        "currigen.teachers.procedural:make", argument="optional",
-        options="currigen.teachers.procedural:ProceduralOptions",
-        check="currigen.teachers.procedural:check",
-        summary="offline adaptive teacher: screens candidate cases on the live archive "
-        "(procedural:v1 = the first version)")),
-    ("expert", TeacherPlugin(
-        "currigen.teachers.expert:make",
-        summary="fixed hand-designed curriculum (navigation)")),
-    ("random", TeacherPlugin(
-        "currigen.teachers.random_teacher:make",
-        summary="random valid cases from the domain's generator")),
-    ("file", TeacherPlugin(
-        "currigen.teachers.file_teacher:make", argument="required", path_argument=True,
-        cases_argument=True, check="currigen.teachers.file_teacher:check",
-        summary="fixed curriculum read from a case file, in order")),
-    ("llm", TeacherPlugin(
-        "currigen.teachers.llm:make", uses_llm=True,
-        options="currigen.teachers._chat_options:LLMOptions",
-        summary="interactive LLM teacher with stage feedback")),
-    ("llm-static", TeacherPlugin(
-        "currigen.teachers.llm_static:make", uses_llm=True, asks_once=True,
-        options="currigen.teachers._chat_options:LLMOptions",
-        summary="one LLM request for the whole curriculum, no feedback")),
-    ("hybrid", TeacherPlugin(
-        "currigen.teachers.hybrid:make", uses_llm=True,
-        options="currigen.teachers.hybrid:HybridOptions",
-        summary="the LLM proposes --candidates cases per answer, the procedural screen picks")),
-    ("manual", TeacherPlugin(
-        "currigen.teachers.manual:make", reads_feedback=True, asks_a_person=True,
-        options="currigen.teachers.manual:ManualOptions",
-        guide="currigen.teachers.manual:GUIDE",
-        summary="you carry the messages to a chat window and paste the answers back")),
-    ("replay", TeacherPlugin(
-        "currigen.teachers.replay:make", argument="required", path_argument=True,
-        reads_feedback=True, check="currigen.teachers.replay:check",
-        summary="play back the responses recorded in a run directory")),
-)  # fmt: skip
+    (
+        "procedural",
+        TeacherPlugin(
+            "currigen.teachers.procedural:make",
+            argument="optional",
+            options="currigen.teachers.procedural:ProceduralOptions",
+            check="currigen.teachers.procedural:check",
+            summary="offline adaptive teacher: screens candidate cases on the live archive "
+            "(procedural:v1 = the first version)",
+        ),
+    ),
+    (
+        "expert",
+        TeacherPlugin(
+            "currigen.teachers.expert:make", summary="fixed hand-designed curriculum (navigation)"
+        ),
+    ),
+    (
+        "random",
+        TeacherPlugin(
+            "currigen.teachers.random_teacher:make",
+            summary="random valid cases from the domain's generator",
+        ),
+    ),
+    (
+        "file",
+        TeacherPlugin(
+            "currigen.teachers.file_teacher:make",
+            argument="required",
+            path_argument=True,
+            cases_argument=True,
+            check="currigen.teachers.file_teacher:check",
+            summary="fixed curriculum read from a case file, in order",
+        ),
+    ),
+    (
+        "llm",
+        TeacherPlugin(
+            "currigen.teachers.llm:make",
+            uses_llm=True,
+            options="currigen.teachers._chat_options:LLMOptions",
+            summary="interactive LLM teacher with stage feedback",
+        ),
+    ),
+    (
+        "llm-static",
+        TeacherPlugin(
+            "currigen.teachers.llm_static:make",
+            uses_llm=True,
+            asks_once=True,
+            options="currigen.teachers._chat_options:LLMOptions",
+            summary="one LLM request for the whole curriculum, no feedback",
+        ),
+    ),
+    (
+        "hybrid",
+        TeacherPlugin(
+            "currigen.teachers.hybrid:make",
+            uses_llm=True,
+            options="currigen.teachers.hybrid:HybridOptions",
+            summary="the LLM proposes --candidates cases per answer, the procedural screen picks",
+        ),
+    ),
+    (
+        "manual",
+        TeacherPlugin(
+            "currigen.teachers.manual:make",
+            reads_feedback=True,
+            asks_a_person=True,
+            options="currigen.teachers.manual:ManualOptions",
+            guide="currigen.teachers.manual:GUIDE",
+            summary="you carry the messages to a chat window and paste the answers back",
+        ),
+    ),
+    (
+        "replay",
+        TeacherPlugin(
+            "currigen.teachers.replay:make",
+            argument="required",
+            path_argument=True,
+            reads_feedback=True,
+            check="currigen.teachers.replay:check",
+            summary="play back the responses recorded in a run directory",
+        ),
+    ),
+)
 
 for _name, _plugin in _BUILTINS:
     _REGISTRY[_name] = _plugin

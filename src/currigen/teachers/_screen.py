@@ -122,8 +122,9 @@ class Screen:
             regret = float(min(star[i], 1.0) - min(col.min(), 1.0))
             learn = 4.0 * p * (1.0 - p)
             clipped = np.minimum(col, 1.0)
-            novelty = float(np.min(np.mean(np.abs(
-                np.minimum(self.bag_sig, 1.0) - clipped[:, None]), axis=0)))  # fmt: skip
+            novelty = float(
+                np.min(np.mean(np.abs(np.minimum(self.bag_sig, 1.0) - clipped[:, None]), axis=0))
+            )
             similar = False
             if self.distance is not None and self.bag:
                 nearest = min(float(self.distance(cand.case, b)) for b in self.bag)
@@ -138,9 +139,22 @@ class Screen:
                 + w.relevance * relevance
                 + w.gap * gap
             )
-            out.append(Screened(cand, float(star[i]), float(col.min()), p, regret, learn,
-                                novelty, relevance, gap, float(total),
-                                bool(star[i] < self.scale.optimal_below), similar))  # fmt: skip
+            out.append(
+                Screened(
+                    cand,
+                    float(star[i]),
+                    float(col.min()),
+                    p,
+                    regret,
+                    learn,
+                    novelty,
+                    relevance,
+                    gap,
+                    float(total),
+                    bool(star[i] < self.scale.optimal_below),
+                    similar,
+                )
+            )
         return out
 
     def pick(self, scored: Sequence[Screened]) -> Screened:

@@ -171,8 +171,9 @@ class HybridTeacher(ChatTeacher):
                     CaseProblem("no-usable-candidate", f"candidate {e.number}: {e.problem}")
                     for e in entries
                 ) or (CaseProblem("no-candidates", "the 'cases' list is empty"),)
-            return CaseProposal("", "", "", self.source, raw=answer.text, problems=problems,
-                                usage=answer.usage)  # fmt: skip
+            return CaseProposal(
+                "", "", "", self.source, raw=answer.text, problems=problems, usage=answer.usage
+            )
         if feedback is None or feedback.probe is None:
             chosen, note = usable[0], self._first_note(entries, stage, usable[0])
         else:
@@ -192,15 +193,26 @@ class HybridTeacher(ChatTeacher):
         )
 
     def _first_note(self, entries: list[_Entry], stage: int, chosen: _Entry) -> dict:
-        rows = [{"number": e.number, "usable": e.case is not None, "problem": e.problem or ""}
-                for e in entries]  # fmt: skip
-        return {"name": case_name(stage - 1), "count": len(entries), "used": chosen.number,
-                "first": True, "elites": 0, "rows": rows, "reason": ""}  # fmt: skip
+        rows = [
+            {"number": e.number, "usable": e.case is not None, "problem": e.problem or ""}
+            for e in entries
+        ]
+        return {
+            "name": case_name(stage - 1),
+            "count": len(entries),
+            "used": chosen.number,
+            "first": True,
+            "elites": 0,
+            "rows": rows,
+            "reason": "",
+        }
 
     def _screened(self, entries, usable, feedback: StageFeedback, stage: int):
         domain = self.context.domain
-        bag = [domain.parse_case(t, name=n)
-               for t, n in zip(feedback.case_texts, feedback.case_names, strict=True)]  # fmt: skip
+        bag = [
+            domain.parse_case(t, name=n)
+            for t, n in zip(feedback.case_texts, feedback.case_names, strict=True)
+        ]
         validation = self._validation_bag()
         screen = Screen(
             probe=feedback.probe,
@@ -221,12 +233,22 @@ class HybridTeacher(ChatTeacher):
             s = by_number.get(e.number)
             row = {"number": e.number, "usable": s is not None, "problem": e.problem or ""}
             if s is not None:
-                row.update(star=quality(s.star), elite=quality(s.elite_best),
-                           solid=int(round(s.solid_share * k)), score=f"{s.score:.2f}")  # fmt: skip
+                row.update(
+                    star=quality(s.star),
+                    elite=quality(s.elite_best),
+                    solid=int(round(s.solid_share * k)),
+                    score=f"{s.score:.2f}",
+                )
             rows.append(row)
-        note = {"name": case_name(stage - 1), "count": len(entries), "used": chosen.number,
-                "first": False, "elites": k, "rows": rows,
-                "reason": _reason(pick, screen)}  # fmt: skip
+        note = {
+            "name": case_name(stage - 1),
+            "count": len(entries),
+            "used": chosen.number,
+            "first": False,
+            "elites": k,
+            "rows": rows,
+            "reason": _reason(pick, screen),
+        }
         return chosen, note
 
     def _validation_bag(self) -> list:

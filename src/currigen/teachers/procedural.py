@@ -172,8 +172,9 @@ class ProceduralTeacher(TeacherBase):
             text = domain.case_text(case)
             if text not in taken:
                 taken.add(text)
-                replay.append(Candidate(case, f"an edit of candidate '{parent.origin}'",
-                                        parent.kind))  # fmt: skip
+                replay.append(
+                    Candidate(case, f"an edit of candidate '{parent.origin}'", parent.kind)
+                )
         scored += screen.score(replay)
         pick = screen.pick(scored)
         return pick, screen.explain(pick, scored, stage=fb.stage, pool=pool, replayed=len(replay))
@@ -190,8 +191,10 @@ class ProceduralTeacher(TeacherBase):
     def _fresh(self, rng, name: str, n: int, *, level: float | None = None) -> list[Candidate]:
         domain, kinds = self.context.domain, self._kinds()
         if not kinds:
-            return [Candidate(domain.random_case(rng, name=name), "fresh random case", None)
-                    for _ in range(n)]  # fmt: skip
+            return [
+                Candidate(domain.random_case(rng, name=name), "fresh random case", None)
+                for _ in range(n)
+            ]
         offset = int(rng.integers(len(kinds)))
         out = []
         for i in range(n):

@@ -75,8 +75,9 @@ def load_builtin(name: str) -> list[AnyArena]:
     """
     _check(name)
     resource = resources.files("currigen.domains.navigation.arena") / "data" / f"{name}.txt"
-    return parse_arena_text(resource.read_text(encoding="utf-8"), source=f"builtin:{name}",
-                            stem=name)  # fmt: skip
+    return parse_arena_text(
+        resource.read_text(encoding="utf-8"), source=f"builtin:{name}", stem=name
+    )
 
 
 def resolve_arenas(spec: str) -> list[AnyArena]:

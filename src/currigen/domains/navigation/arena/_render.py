@@ -308,8 +308,16 @@ def _legend_handles(keys: list[str]) -> list:
         if key in RANGE_SYMBOLS:
             return Patch(facecolor=s.color, alpha=0.18, edgecolor=s.color, label=s.label)
         if s.marker:
-            return Line2D([], [], color="none", marker=s.marker, markerfacecolor=s.color,
-                          markeredgecolor=edge(key), markersize=s.size, label=s.label)  # fmt: skip
+            return Line2D(
+                [],
+                [],
+                color="none",
+                marker=s.marker,
+                markerfacecolor=s.color,
+                markeredgecolor=edge(key),
+                markersize=s.size,
+                label=s.label,
+            )
         return Line2D([], [], color=s.color, linewidth=max(s.linewidth, 1.6), label=s.label)
 
     return [handle(k) for k in keys]
@@ -317,10 +325,16 @@ def _legend_handles(keys: list[str]) -> list:
 
 def _plot_trajectory(ax, traj: np.ndarray) -> None:
     line, end = SYMBOLS["trajectory"], SYMBOLS["end"]
-    ax.plot(traj[:, 0], traj[:, 1], color=line.color, linewidth=line.linewidth,
-            zorder=line.zorder)  # fmt: skip
-    ax.plot(*traj[-1, :2], marker=end.marker, color=end.color, markersize=end.size,
-            markeredgecolor=edge("end"), markeredgewidth=0.6, zorder=end.zorder)  # fmt: skip
+    ax.plot(traj[:, 0], traj[:, 1], color=line.color, linewidth=line.linewidth, zorder=line.zorder)
+    ax.plot(
+        *traj[-1, :2],
+        marker=end.marker,
+        color=end.color,
+        markersize=end.size,
+        markeredgecolor=edge("end"),
+        markeredgewidth=0.6,
+        zorder=end.zorder,
+    )
 
 
 def _per_arena(values, n: int, what: str) -> list:

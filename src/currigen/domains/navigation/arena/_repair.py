@@ -135,8 +135,10 @@ def _place(cells: list[list[str]], other: str) -> Cell:
     in_reach = reachable(rows, anchor)
     pool = [cell for cell in candidates if cell in in_reach] or candidates
     # Farthest (Manhattan) from the other marker; ties go to the first cell in reading order.
-    return max(pool, key=lambda cell: (abs(cell[0] - anchor[0]) + abs(cell[1] - anchor[1]),
-                                       -cell[0], -cell[1]))  # fmt: skip
+    return max(
+        pool,
+        key=lambda cell: (abs(cell[0] - anchor[0]) + abs(cell[1] - anchor[1]), -cell[0], -cell[1]),
+    )
 
 
 def _connect(cells: list[list[str]], changes: list[str]) -> None:

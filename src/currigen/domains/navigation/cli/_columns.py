@@ -50,6 +50,10 @@ def policy_table(title: Any, arenas: Iterable[Mapping[str, Any]]):
     table.add_column(FINAL_DISTANCE, justify="right", no_wrap=True, min_width=len(FINAL_DISTANCE))
     table.add_column(REACHED, justify="center", no_wrap=True, min_width=len(REACHED))
     for r in arenas:
-        table.add_row(r["name"], f"{r['fitness']:.4f}", f"{r['final_distance']:.4f}",
-                      "yes" if r["reached"] else "no")  # fmt: skip
+        table.add_row(
+            r["name"],
+            f"{r['fitness']:.4f}",
+            f"{r['final_distance']:.4f}",
+            "yes" if r["reached"] else "no",
+        )
     return table

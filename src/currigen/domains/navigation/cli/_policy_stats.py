@@ -80,9 +80,18 @@ def measure(source: str, kind: str, tree, *, time_limit: float, inputs: str) -> 
             tree, time_limit=time_limit, inputs=inputs, space=NAVIGATION_INPUTS
         )
     except Exception as exc:  # a measurement records a failure instead of stopping
-        return FormulaRecord(source, kind, tree.size, tree.size, tree.size, "failed",
-                             time.monotonic() - wall, time.process_time() - cpu, False,
-                             f"{type(exc).__name__}: {exc}")  # fmt: skip
+        return FormulaRecord(
+            source,
+            kind,
+            tree.size,
+            tree.size,
+            tree.size,
+            "failed",
+            time.monotonic() - wall,
+            time.process_time() - cpu,
+            False,
+            f"{type(exc).__name__}: {exc}",
+        )
     return FormulaRecord(
         source=source,
         kind=kind,

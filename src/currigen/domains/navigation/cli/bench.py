@@ -192,8 +192,11 @@ def _print_table(r: dict) -> None:
 def _environment_line(env: dict) -> str:
     p = env["packages"]
     commit = env["commit"]
-    source = (f"commit {commit['sha'][:10]}{' with uncommitted changes' if commit['dirty'] else ''}"
-              if commit else "not a git checkout")  # fmt: skip
+    source = (
+        f"commit {commit['sha'][:10]}{' with uncommitted changes' if commit['dirty'] else ''}"
+        if commit
+        else "not a git checkout"
+    )
     return (
         f"machine: {env['cpu']}, {env['usable_cpus']} usable CPUs, {env['numba_threads']} numba "
         f"threads; Python {env['python']}, numpy {p['numpy']}, numba {p['numba']}, llvmlite "

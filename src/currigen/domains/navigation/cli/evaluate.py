@@ -100,6 +100,11 @@ def _print_table(policy: str, arenas_spec: str, report: dict) -> None:
     n = len(report["arenas"])
     reached = round(report["reached_fraction"] * n)
     table.add_section()
-    table.add_row("mean", f"{report['mean_fitness']:.4f}", f"{report['mean_final_distance']:.4f}",
-                  f"{reached}/{n}", style="bold")  # fmt: skip
+    table.add_row(
+        "mean",
+        f"{report['mean_fitness']:.4f}",
+        f"{report['mean_final_distance']:.4f}",
+        f"{reached}/{n}",
+        style="bold",
+    )
     console().print(table)

@@ -258,8 +258,9 @@ def stats(
     err = console(stderr=True)
     for source, kind, tree in find_policies(list(paths), elites):
         records.append(measure(source, kind, tree, time_limit=simplify_timeout, inputs=inputs))
-        err.print(f"{len(records):5d} {kind:6s} {records[-1].seconds:5.1f} s  {source}",
-                  markup=False)  # fmt: skip
+        err.print(
+            f"{len(records):5d} {kind:6s} {records[-1].seconds:5.1f} s  {source}", markup=False
+        )
     if not records:
         raise CliError(
             f"no best.json under {', '.join(paths)}; pass run directories (from `currigen run`) "
@@ -268,8 +269,13 @@ def stats(
     rows = summary_rows(records, budget)
     _print_summary(rows, budget)
     if json_out:
-        settings = {"inputs": inputs, "simplify_timeout": simplify_timeout, "budget": budget,
-                    "elites": elites, "paths": list(paths)}  # fmt: skip
+        settings = {
+            "inputs": inputs,
+            "simplify_timeout": simplify_timeout,
+            "budget": budget,
+            "elites": elites,
+            "paths": list(paths),
+        }
         write_json(json_out, records, rows, settings)
 
 

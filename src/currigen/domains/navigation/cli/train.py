@@ -199,8 +199,15 @@ def progression_png(progression, names: Sequence[str], *, dpi: int = 110) -> byt
     colors = _palette(dist.shape[1])
     marker = "o" if len(evals) <= 40 else None  # one dot per iteration while they stay apart
     for c in range(dist.shape[1]):
-        ax.plot(evals, dist[:, c], label=names[c], color=colors[c], linewidth=1.6,
-                marker=marker, markersize=3)  # fmt: skip
+        ax.plot(
+            evals,
+            dist[:, c],
+            label=names[c],
+            color=colors[c],
+            linewidth=1.6,
+            marker=marker,
+            markersize=3,
+        )
     ax.set_xlabel("fitness evaluations")
     ax.set_ylabel("final distance to target (m)")
     ax.set_title("Progression of the best-so-far policy (lower is better)")
@@ -208,8 +215,9 @@ def progression_png(progression, names: Sequence[str], *, dpi: int = 110) -> byt
     ax.set_ylim(0, max(float(np.nanmax(dist)) * 1.05, 0.1))
     ax.grid(True, alpha=0.3)
     # Outside the axes, so it never hides a line.
-    fig.legend(title="arena", loc="outside right upper", fontsize=8,
-               ncol=1 if dist.shape[1] <= 12 else 2)  # fmt: skip
+    fig.legend(
+        title="arena", loc="outside right upper", fontsize=8, ncol=1 if dist.shape[1] <= 12 else 2
+    )
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
     return buf.getvalue()
