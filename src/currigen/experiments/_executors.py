@@ -16,7 +16,9 @@ import concurrent.futures as cf
 import logging
 import multiprocessing
 import os
+import signal
 import sys
+import threading
 from collections.abc import Callable
 from typing import Any, Protocol
 
@@ -62,6 +64,16 @@ class SerialExecutor:
         pass
 
 
+def _interruptible(fn: Callable[..., Any], *args: Any) -> Any:
+    """Run ``fn`` in a pool worker with Ctrl-C on (a run stops between two writes), and off
+    again while the worker waits for its next job."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        return fn(*args)
+    finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 class LocalExecutor:
     """A ``ProcessPoolExecutor`` with the spawn start method.
 
@@ -79,7 +91,16 @@ class LocalExecutor:
         )
 
     def submit(self, fn: Callable[..., Any], *args: Any) -> cf.Future:
-        return self._pool.submit(fn, *args)
+        # The pool spawns its workers inside submit. A worker spawned while SIGINT is ignored
+        # inherits that, so a Ctrl-C that reaches it while it is still starting up cannot print
+        # a traceback from its bootstrap; the job turns SIGINT back on (_interruptible).
+        if threading.current_thread() is not threading.main_thread():
+            return self._pool.submit(_interruptible, fn, *args)
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        try:
+            return self._pool.submit(_interruptible, fn, *args)
+        finally:
+            signal.signal(signal.SIGINT, previous)
 
     def shutdown(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
