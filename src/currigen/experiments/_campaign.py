@@ -89,6 +89,10 @@ class MethodSpec(_Strict):
         profile: The domain's semantics profile for this method (navigation: ``paper``,
             ``jgea``, ``jgea-jan29``); overrides the campaign's. It reaches the run as the
             optimizer option ``profile``; the domain checks the name.
+        role: The paper role this method plays in "The paper's claims" (``N``, ``N+P``,
+            ``N+P+B``, ``Static``, ``Random``, ``Expert``); by default the teacher decides
+            (``currigen.experiments._claims``). A replayed curriculum is the usual case: the
+            paper's N+P+B grids read from a file play ``N+P+B``.
         teacher_options: The teacher's own options (``RunConfig.teacher_options``), validated
             by the teacher: e.g. ``{ candidates = 6 }`` for ``hybrid``. ``prompt`` and the
             provider fields above are sugar for its ``prompt`` and ``provider`` options; an
@@ -108,6 +112,7 @@ class MethodSpec(_Strict):
     provider_options: dict[str, Any] = Field(default_factory=dict)
     prompt: str | None = None
     profile: str | None = Field(None, min_length=1)
+    role: Literal["N", "N+P", "N+P+B", "Static", "Random", "Expert"] | None = None
     teacher_options: dict[str, Any] = Field(default_factory=dict)
     overrides: dict[str, Any] = Field(default_factory=dict)
 

@@ -14,7 +14,9 @@ verdict, with the same machinery as every other comparison (``_effects``):
 
 Methods play the paper's roles by their teacher, not their name: N, N+P and N+P+B are ``llm``
 with feedback ``n``, ``np``, ``npb``; Static is ``llm-static``; Random ``random``; Expert
-``expert``. "Across stages" compares the final stage with the first, run by run (paired by
+``expert``. A method's ``role`` setting overrides this (a curriculum replayed from a file has
+no role of its own). A campaign whose methods run under several semantics profiles gets the
+claims once per profile, each checked on that profile's methods only, as its statistics are. "Across stages" compares the final stage with the first, run by run (paired by
 seed), Holm-corrected over the methods of the claim. All claims are about ``f(s*; C_test)``
 (pooled over the test sets when there are several), except the archive-best value.
 """
@@ -24,7 +26,7 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -53,6 +55,7 @@ class Claim:
     measurement: str
     verdict: str
     needs: str = ""
+    profile: str = ""
 
 
 @dataclass
@@ -67,6 +70,8 @@ class _Evidence:
 
 
 def _role_of(method: Mapping) -> str | None:
+    if method.get("role"):
+        return str(method["role"])
     teacher = str(method.get("teacher", "")).split(":", 1)[0]
     for role, (name, feedback) in ROLES.items():
         if teacher == name and (feedback is None or method.get("feedback") == feedback):
@@ -268,10 +273,50 @@ def paper_claims(
         results: The tidy results.
         comparisons: ``comparisons.csv``'s table.
         margin: The campaign's equivalence margin.
+
+    Returns:
+        The six claims, or six per profile (``Claim.profile`` set) when the campaign's
+        methods ran under more than one.
     """
+    methods = list(campaign.get("methods", []))
+    groups = _profile_groups(campaign, results)
+    if len(groups) <= 1:
+        return _claims_of(methods, state, results, comparisons, margin)
+    claims = []
+    for profile, names in groups.items():
+        own = [m for m in methods if m["name"] in names]
+        rows = results[results["method"].isin(names)]
+        within = comparisons
+        if not comparisons.empty:
+            within = comparisons[comparisons["method_a"].isin(names)]
+        found = _claims_of(own, state, rows, within, margin)
+        claims += [replace(c, profile=profile) for c in found]
+    return claims
+
+
+def _profile_groups(campaign: Mapping, results: pd.DataFrame) -> dict[str, list[str]]:
+    """Method names by the profile their runs name, else the one ``campaign.json`` gives."""
+    default = str((campaign.get("campaign") or {}).get("profile") or "")
+    groups: dict[str, list[str]] = {}
+    for m in campaign.get("methods", []):
+        profile = str(m.get("profile") or default)
+        if "profile" in results:
+            named = results.loc[results["method"] == m["name"], "profile"].dropna().astype(str)
+            profile = named.iloc[0] if len(named) and named.iloc[0] else profile
+        groups.setdefault(profile, []).append(m["name"])
+    return groups
+
+
+def _claims_of(
+    methods: Sequence[Mapping],
+    state: Mapping,
+    results: pd.DataFrame,
+    comparisons: pd.DataFrame,
+    margin: float,
+) -> list[Claim]:
     done = results[(results["status"] == "complete") & (results["variant"] == "progressive")]
     ran = set(done["method"])
-    roles, missing = _roles(campaign.get("methods", []), ran, state.get("skipped_methods", {}))
+    roles, missing = _roles(methods, ran, state.get("skipped_methods", {}))
     ev = _Evidence(roles, missing, comparisons, results, margin)
     llm = list(LLM_ROLES)
     return [
@@ -314,7 +359,9 @@ def _batch_claim(ev: _Evidence) -> Claim:
 
 
 def claims_table(claims: Sequence[Claim]) -> pd.DataFrame:
-    """The claims as a table (``claim, measurement, verdict, needs``)."""
-    return pd.DataFrame(
-        [asdict(c) for c in claims], columns=["claim", "measurement", "verdict", "needs"]
-    )
+    """The claims as a table (``claim, measurement, verdict, needs``), with a first column
+    ``profile`` when they were checked profile by profile."""
+    columns = ["claim", "measurement", "verdict", "needs"]
+    if any(c.profile for c in claims):
+        columns = ["profile", *columns]
+    return pd.DataFrame([asdict(c) for c in claims], columns=columns)

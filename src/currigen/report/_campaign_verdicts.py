@@ -63,7 +63,12 @@ _CLAIMS_NOTE = (
     "<b>untested</b>: a method the claim needs did not run, and the last column says what it "
     "takes. Methods play the paper's roles by their teacher (llm with feedback n, np, npb; "
     'llm-static; random; expert). "Across stages" compares the final stage with the first, '
-    "run by run.</p>"
+    "run by run. A method's <code>role</code> setting gives it a role its teacher does not "
+    "(a replayed curriculum).</p>"
+)
+_BY_PROFILE_NOTE = (
+    '<p class="note">This campaign ran under several semantics profiles: each claim is checked '
+    "once per profile, on that profile's methods only.</p>"
 )
 
 
@@ -75,15 +80,22 @@ def claims_section(root: Path) -> str:
     if not path.exists():
         return ""
     table = pd.read_csv(path, keep_default_na=False)
+    by_profile = "profile" in table.columns
     rows = "".join(
-        f"<tr><td>{esc(r.claim)}</td><td>{esc(r.measurement)}</td>"
+        "<tr>"
+        + (f"<td>{esc(r.profile)}</td>" if by_profile else "")
+        + f"<td>{esc(r.claim)}</td><td>{esc(r.measurement)}</td>"
         f'<td class="verdict {esc(r.verdict.split(" (")[0].replace(" ", "-"))}">'
         f"<b>{esc(r.verdict)}</b></td>"
         f"<td>{esc(r.needs)}</td></tr>"
         for r in table.itertuples(index=False)
     )
+    note = _CLAIMS_NOTE + (_BY_PROFILE_NOTE if by_profile else "")
     return (
-        _CLAIMS_NOTE + '<div class="scroll"><table class="claims"><thead><tr><th>claim</th><th>our '
-        "measurement</th><th>verdict</th><th>what an untested claim needs</th></tr></thead>"
+        note
+        + '<div class="scroll"><table class="claims"><thead><tr>'
+        + ("<th>profile</th>" if by_profile else "")
+        + "<th>claim</th><th>our measurement</th><th>verdict</th>"
+        "<th>what an untested claim needs</th></tr></thead>"
         f"<tbody>{rows}</tbody></table></div>"
     )
