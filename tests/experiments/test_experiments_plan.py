@@ -28,3 +28,18 @@ def test_the_time_is_the_repetitions_times_both_methods_runs_scaled_by_the_desig
 def test_methods_the_pilot_did_not_run_are_left_out(analysed_campaign):
     campaign = make_campaign(methods=("expert", "llm-static"), reps=5)
     assert plan_campaign(campaign, analysed_campaign) == []
+
+
+def _plan(pilot_runs: int):
+    from currigen.experiments._plan import PairPlan
+
+    return PairPlan("f_test", "a", "b", pilot_runs, 0.05, 12, 60.0)
+
+
+def test_a_plan_from_fewer_than_five_pilot_runs_warns_that_it_cannot_be_trusted():
+    from currigen.experiments._plan import format_plan
+
+    thin = format_plan([_plan(3), _plan(8)], workers=2, repetitions=10)
+    assert "Warning: 1 comparison(s) rest on fewer than 5 pilot runs" in thin
+    assert "as few as 3" in thin and "plan again" in thin
+    assert "Warning" not in format_plan([_plan(5)], workers=2, repetitions=10)

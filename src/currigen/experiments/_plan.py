@@ -28,6 +28,10 @@ from currigen.experiments._effects import MAX_REPETITIONS, POWER, repetitions_ne
 from currigen.experiments._tidy import final_rows, metric_columns, read_results, tidy_results
 
 
+#: Below this many complete pilot runs per method, the plan says its numbers are unreliable.
+MIN_PILOT_RUNS = 5
+
+
 class PlanError(ValueError):
     """The pilot directory holds no finished runs to plan from."""
 
@@ -153,6 +157,16 @@ def format_plan(plans: list[PairPlan], *, workers: int, repetitions: int) -> str
             f"{needed:>7} {time:>10}"
         )
     reachable = [p for p in plans if p.needed is not None and p.needed > repetitions]
+    thin = [p for p in plans if p.pilot_runs < MIN_PILOT_RUNS]
+    if thin:
+        lines += [
+            "",
+            f"Warning: {len(thin)} comparison(s) rest on fewer than {MIN_PILOT_RUNS} pilot runs "
+            f"per method (as few as {min(p.pilot_runs for p in thin)}). Their observed "
+            "difference and spread are too uncertain for the repetitions above to be trusted: "
+            f"finish at least {MIN_PILOT_RUNS} repetitions of each method in the pilot, then "
+            "plan again.",
+        ]
     lines += [
         "",
         f"FILE has {repetitions} repetitions; {len(reachable)} comparison(s) need more. "
