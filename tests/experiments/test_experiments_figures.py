@@ -85,3 +85,27 @@ def test_archive_without_elites_is_a_clear_error(tmp_path):
     (tmp_path / "archive.json").write_text("{}")
     with pytest.raises(ValueError, match="no 'elites' list"):
         archive_heatmap(tmp_path / "archive.json")
+
+
+def _ticks(width_in: float, names: list[str]):
+    import matplotlib.pyplot as plt
+
+    from currigen.experiments._figures import _set_method_ticks
+
+    fig, ax = plt.subplots(figsize=(width_in, 3))
+    try:
+        _set_method_ticks(ax, range(len(names)), names)
+        return [(t.get_text(), t.get_rotation()) for t in ax.get_xticklabels()]
+    finally:
+        plt.close(fig)
+
+
+def test_method_labels_that_would_collide_are_broken_then_slanted():
+    names = ["Expert", "Random", "Procedural v1", "Procedural v2"]
+    # Wide: one line each, upright.
+    assert _ticks(12, names) == [(n, 0.0) for n in names]
+    # Four boxes in 4.3 inches (the final-stage figure): two lines, upright.
+    assert _ticks(4.3, names)[2:] == [("Procedural\nv1", 0.0), ("Procedural\nv2", 0.0)]
+    # Narrower still: one line each, slanted.
+    assert {r for _, r in _ticks(2.2, names)} == {30.0}
+    assert _ticks(2.2, names)[2][0] == "Procedural v1"

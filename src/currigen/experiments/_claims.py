@@ -16,8 +16,9 @@ Methods play the paper's roles by their teacher, not their name: N, N+P and N+P+
 with feedback ``n``, ``np``, ``npb``; Static is ``llm-static``; Random ``random``; Expert
 ``expert``. A method's ``role`` setting overrides this (a curriculum replayed from a file has
 no role of its own). A campaign whose methods run under several semantics profiles gets the
-claims once per profile, each checked on that profile's methods only, as its statistics are. "Across stages" compares the final stage with the first, run by run (paired by
-seed), Holm-corrected over the methods of the claim. All claims are about ``f(s*; C_test)``
+claims once per profile, each checked on that profile's methods only, as its statistics are.
+"Across stages" compares the final stage with the first, run by run (paired by seed),
+Holm-corrected over the methods of the claim. All claims are about ``f(s*; C_test)``
 (pooled over the test sets when there are several), except the archive-best value.
 """
 

@@ -16,6 +16,7 @@ matplotlib.use("Agg")  # files only; never open a window, also on machines witho
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.font_manager import FontProperties  # noqa: E402
 
 from currigen._atomic import atomic_write_bytes  # noqa: E402
 from currigen.experiments._palette import method_colors  # noqa: E402
@@ -88,6 +89,31 @@ def _stars(p: float) -> str:
     return "***" if p < 0.001 else "**" if p < 0.01 else "*"
 
 
+def _set_method_ticks(ax: plt.Axes, positions: Sequence[float], names: Sequence[str]) -> None:
+    """One tick label per method, broken at spaces (then slanted) when they would not fit
+    side by side: "Procedural v1" beside "Procedural v2" collides at four boxes a panel."""
+    size = FontProperties(size=plt.rcParams["xtick.labelsize"]).get_size_in_points()
+    width_in = ax.get_position().width * ax.figure.get_figwidth()
+    fits = width_in * 72 / (0.55 * size) / max(1, len(names))  # about 0.55 em a character
+    shown, slanted = list(names), False
+    if max(map(len, shown), default=0) > fits:
+        shown = [_break_at_middle_space(n) for n in shown]
+        if max(len(line) for n in shown for line in n.split("\n")) > fits:
+            shown, slanted = list(names), True  # slanted on one line reads better than both
+    ax.set_xticks(
+        list(positions), shown, rotation=30 if slanted else 0, ha="right" if slanted else "center"
+    )
+
+
+def _break_at_middle_space(name: str) -> str:
+    """``name`` on two lines, broken at the space nearest its middle (as it is without one)."""
+    spaces = [i for i, c in enumerate(name) if c == " "]
+    if not spaces:
+        return name
+    cut = min(spaces, key=lambda i: abs(i - len(name) / 2))
+    return name[:cut] + "\n" + name[cut + 1 :]
+
+
 def plot_final(
     ax: plt.Axes,
     final: pd.DataFrame,
@@ -116,12 +142,7 @@ def plot_final(
     for i, values in enumerate(data, start=1):
         jitter = np.random.default_rng(i).uniform(-0.12, 0.12, len(values))  # fixed, not global
         ax.scatter(i + jitter, values, s=8, color="black", alpha=0.5, zorder=3, linewidths=0)
-    ax.set_xticks(
-        range(1, len(shown) + 1),
-        [labels.get(m, m) for m in shown],
-        rotation=30 if len(shown) > 4 else 0,
-        ha="right" if len(shown) > 4 else "center",
-    )
+    _set_method_ticks(ax, range(1, len(shown) + 1), [labels.get(m, m) for m in shown])
     ax.set_ylabel(AXIS_LABELS.get(metric, metric))
     ax.grid(axis="y", alpha=0.3)
     if pairs is None or pairs.empty:
@@ -231,7 +252,7 @@ def plot_batch(
         ax.text(i, y + 0.03 * (hi - lo), text, ha="center", va="bottom", fontsize=9)
     if marks:
         ax.set_ylim(top=max(hi, max(y for _, y, _ in marks) + 0.12 * (hi - lo)))
-    ax.set_xticks(range(len(shown)), [labels.get(m, m) for m in shown])
+    _set_method_ticks(ax, range(len(shown)), [labels.get(m, m) for m in shown])
     ax.set_xlim(-0.6, len(shown) - 0.4)
     ax.set_ylabel(AXIS_LABELS.get(metric, metric))
     ax.grid(axis="y", alpha=0.3)

@@ -27,7 +27,6 @@ from currigen.experiments._campaign import Campaign
 from currigen.experiments._effects import MAX_REPETITIONS, POWER, repetitions_needed
 from currigen.experiments._tidy import final_rows, metric_columns, read_results, tidy_results
 
-
 #: Below this many complete pilot runs per method, the plan says its numbers are unreliable.
 MIN_PILOT_RUNS = 5
 
