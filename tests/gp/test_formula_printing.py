@@ -108,7 +108,9 @@ def test_sympy_shrinks_what_the_exact_rewriting_cannot():
     # (x + 1) - x is 1 on the reals; in floating point only for moderate x, so the exact tier
     # keeps it and SymPy removes it.
     t = tree(op(SUB), op(ADD), var(0), c(1.0), var(0))
-    formula = readable_formula(t, space=NAV)
+    # A generous limit: this checks what SymPy finds, not how fast; on a loaded machine the
+    # default limit can run out while SymPy is still being imported.
+    formula = readable_formula(t, time_limit=60.0, space=NAV)
     assert formula.method == "sympy" and formula.text == "1"
     assert readable_formula(t, time_limit=0, space=NAV).text == "ray_m90 + 1 - ray_m90"
 
