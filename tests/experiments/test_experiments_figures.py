@@ -42,6 +42,13 @@ def test_method_colours_are_fixed_by_campaign_order():
     assert len(set(a.values())) == 3
 
 
+def test_ten_methods_get_ten_colours_and_the_first_eight_keep_theirs():
+    names = [f"m{i}" for i in range(10)]
+    ten = method_colors(names)
+    assert len(set(ten.values())) == 10
+    assert [ten[n] for n in names[:8]] == list(method_colors(names[:8]).values())
+
+
 @pytest.fixture
 def run_dir(analysed_campaign):
     return analysed_campaign / "runs" / "expert" / "rep_01"
