@@ -6,9 +6,8 @@ import json
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
+from navigation_cli_helpers import assert_one_line_error, run
 
-from currigen.cli.main import cli
 from currigen.domains.navigation.arena import load_builtin
 from currigen.domains.navigation.sim import evaluate_trees
 from currigen.gp import ADD, CONST, MUL, TANH, VAR, Tree, save_policy
@@ -25,19 +24,6 @@ def policy_file(tmp_path):
     path = tmp_path / "best.json"
     save_policy(path, TREE, fitness=0.5, source="test")
     return path
-
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args])
-
-
-def assert_one_line_error(result, *fragments: str) -> None:
-    assert result.exit_code == 2, result.output
-    assert "Traceback" not in result.output
-    lines = [line for line in result.stderr.splitlines() if line.strip()]
-    assert len(lines) == 1 and lines[0].startswith("Error: "), result.stderr
-    for fragment in fragments:
-        assert fragment in lines[0]
 
 
 def test_json_output_is_one_object_matching_the_simulator(policy_file):

@@ -6,9 +6,8 @@ import json
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
+from navigation_cli_helpers import assert_one_line_error, run
 
-from currigen.cli.main import cli
 from currigen.domains.navigation.sim import evaluate_trees
 from currigen.gp import TreeGenotype, load_policy
 from currigen.qd import ArchiveSnapshot
@@ -37,19 +36,6 @@ def bag_file(tmp_path):
         f"barrier {grid((12, 7), (2, 7), {7: BARRIER})}\n"
     )
     return path
-
-
-def run(*args: str):
-    return CliRunner().invoke(cli, [str(a) for a in args])
-
-
-def assert_one_line_error(result, *fragments: str) -> None:
-    assert result.exit_code == 2, result.output
-    assert "Traceback" not in result.output
-    lines = [line for line in result.stderr.splitlines() if line.strip()]
-    assert len(lines) == 1 and lines[0].startswith("Error: "), result.stderr
-    for fragment in fragments:
-        assert fragment in lines[0]
 
 
 def test_train_writes_the_policy_results_archive_progression_and_both_plots(bag_file, tmp_path):
