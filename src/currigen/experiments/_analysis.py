@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -60,14 +61,22 @@ class CampaignStats:
         return len(self.profiles) > 1
 
 
-def methods_by_profile(results: pd.DataFrame, methods: list[str]) -> dict[str, list[str]]:
-    """``{profile: [methods]}`` in method order; a table without profiles is one group."""
+def methods_by_profile(
+    results: pd.DataFrame, methods: list[str], declared: Mapping[str, str] | None = None
+) -> dict[str, list[str]]:
+    """``{profile: [methods]}`` in method order; a table without profiles is one group.
+
+    A method's profile is the one its runs name; ``declared`` (method -> profile, from the
+    campaign file) places a method with no runs named, such as a skipped LLM method.
+    """
+    declared = declared or {}
     groups: dict[str, list[str]] = {}
     for m in methods:
         values = []
         if "profile" in results:
             values = results.loc[results["method"] == m, "profile"].dropna().astype(str).unique()
-        groups.setdefault(values[0] if len(values) else "", []).append(m)
+        named = values[0] if len(values) and values[0] else ""
+        groups.setdefault(named or declared.get(m, ""), []).append(m)
     return groups
 
 

@@ -296,16 +296,13 @@ def paper_claims(
 
 
 def _profile_groups(campaign: Mapping, results: pd.DataFrame) -> dict[str, list[str]]:
-    """Method names by the profile their runs name, else the one ``campaign.json`` gives."""
+    """Method names by profile: the one their runs name, else the campaign file's."""
+    from currigen.experiments._analysis import methods_by_profile
+
     default = str((campaign.get("campaign") or {}).get("profile") or "")
-    groups: dict[str, list[str]] = {}
-    for m in campaign.get("methods", []):
-        profile = str(m.get("profile") or default)
-        if "profile" in results:
-            named = results.loc[results["method"] == m["name"], "profile"].dropna().astype(str)
-            profile = named.iloc[0] if len(named) and named.iloc[0] else profile
-        groups.setdefault(profile, []).append(m["name"])
-    return groups
+    methods = list(campaign.get("methods", []))
+    declared = {m["name"]: str(m.get("profile") or default) for m in methods}
+    return methods_by_profile(results, [m["name"] for m in methods], declared)
 
 
 def _claims_of(
