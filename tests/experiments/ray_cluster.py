@@ -107,22 +107,38 @@ class LocalRayCluster:
                 raise RuntimeError(f"ray cluster at {self.address} not ready:\n{self.logs()}")
             time.sleep(1.0)
 
-    def running_tasks(self, name: str) -> list[str]:
-        """The tasks node ``name``'s workers run now, by the process title Ray gives a busy
-        worker (``ray::FUNCTION``; an idle one is ``ray::IDLE``)."""
+    def _session(self, name: str) -> list[int]:
+        """Every process of node ``name``: those of the session ``ray start`` began. Ray may
+        put a worker in a process group of its own, so a signal to the node's group alone
+        can miss the very worker that runs a job."""
         session = self._nodes[name].pid
-        tasks = []
+        pids = []
         for entry in Path("/proc").iterdir():
             if not entry.name.isdigit():
                 continue
             try:
-                if os.getsid(int(entry.name)) != session:
-                    continue
-                title = (entry / "cmdline").read_bytes().split(b"\0")[0].decode(errors="replace")
-            except (OSError, ValueError):
+                if os.getsid(int(entry.name)) == session:
+                    pids.append(int(entry.name))
+            except OSError:
                 continue  # the process ended while we looked
-            task = title.strip().removeprefix("ray::")
-            if title.startswith("ray::") and task not in _NOT_TASKS:
+        return pids
+
+    def _signal_all(self, name: str, sig: signal.Signals) -> None:
+        for pid in self._session(name):
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, sig)
+
+    def running_tasks(self, name: str) -> list[str]:
+        """The tasks node ``name``'s workers run now, by the process title Ray gives a busy
+        worker (``ray::FUNCTION``; an idle one is ``ray::IDLE``)."""
+        tasks = []
+        for pid in self._session(name):
+            try:
+                title = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")[0]
+            except OSError:
+                continue  # the process ended while we looked
+            task = title.decode(errors="replace").strip().removeprefix("ray::")
+            if title.startswith(b"ray::") and task not in _NOT_TASKS:
                 tasks.append(task)
         return tasks
 
@@ -130,16 +146,16 @@ class LocalRayCluster:
     def frozen(self, name: str):
         """Stops every process of node ``name`` (SIGSTOP) while the block runs, so what the
         block sees of it (its tasks, their files) cannot change before the block acts."""
-        group = self._nodes[name].pid
-        os.killpg(group, signal.SIGSTOP)
+        self._signal_all(name, signal.SIGSTOP)
         try:
             yield
         finally:
-            with contextlib.suppress(ProcessLookupError):
-                os.killpg(group, signal.SIGCONT)
+            if name in self._nodes:  # not killed in the block
+                self._signal_all(name, signal.SIGCONT)
 
     def kill_node(self, name: str) -> None:
         """SIGKILLs every process of node ``name``: a node dying without warning."""
+        self._signal_all(name, signal.SIGKILL)
         proc = self._nodes.pop(name)
         with contextlib.suppress(ProcessLookupError):
             os.killpg(proc.pid, signal.SIGKILL)
